@@ -1,0 +1,10 @@
+# One small driver per figure-type study of the paper (examples/<study>/main.cpp).
+file(GLOB BLASTGRAN_EXAMPLE_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir IN LISTS BLASTGRAN_EXAMPLE_DIRS)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/main.cpp)
+    get_filename_component(name ${dir} NAME)
+    add_executable(${name} ${dir}/main.cpp)
+    target_link_libraries(${name} PRIVATE blastgran::blastgran blastgran_warnings)
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
+  endif()
+endforeach()

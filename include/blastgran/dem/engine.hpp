@@ -1,0 +1,646 @@
+#pragma once
+// Engine<D, Law>: soft-sphere DEM for discs (D = 2) and spheres (D = 3) with translational
+// degrees of freedom, velocity-Verlet integration, a Verlet neighbour list on a cell grid,
+// contact history that survives list rebuilds and particle reordering, planar walls, and
+// symmetry boundaries (periodic box, rotationally periodic sector, mirror planes) realised
+// with image ghosts.
+//
+// Pairs with an image ghost are evaluated once per physical contact. A contact between grain
+// i and the image T(o) of grain o is kept on the side i < o; its reaction -F acts on the image
+// and is carried back to o as -A^T F (A the linear part of T). A grain touching its own image
+// under a reflection (T = T^-1) is a contact that the symmetry maps onto itself: the force acts
+// on i only and its energy counts half, so that the reduced domain holds exactly its share of
+// the full body's energy.
+#include <blastgran/core/error.hpp>
+#include <blastgran/core/vec.hpp>
+#include <blastgran/dem/cell_grid.hpp>
+#include <blastgran/dem/contact_law.hpp>
+#include <blastgran/dem/particle_set.hpp>
+#include <blastgran/dem/symmetry.hpp>
+#include <blastgran/dem/wall.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <span>
+#include <vector>
+
+namespace blastgran::dem {
+
+struct EngineSettings {
+  double dt_s = 0.0;                  // time step; 0 = pick time_step_fraction * t_c(min)
+  double time_step_fraction = 0.02;   // of the shortest binary contact time, when dt_s == 0
+  double skin_m = 1e-4;               // Verlet skin: lists rebuilt when a grain moved skin/2
+  bool allow_unstable_dt = false;     // permit dt above the stable limit (stability studies)
+  double max_overlap_fraction = 0.5;  // stop when an overlap exceeds this fraction of the smaller radius
+  int reorder_every = 1;              // reorder grains along the cell grid every N list builds (0 = never)
+  bool sphere_mass_in_2d = false;     // only for bookkeeping of masses made elsewhere
+};
+
+/// Energy bookkeeping [J] (2D: J per metre of depth). total() is conserved when all sources
+/// and sinks are counted: kinetic + elastic + potential + dissipated - external work.
+struct EnergyBudget {
+  double kinetic = 0.0;
+  double elastic_normal = 0.0;
+  double elastic_tangential = 0.0;
+  double potential = 0.0;            // in the gravity field, relative to the origin
+  double dissipated_damping = 0.0;   // by the normal dashpots, accumulated
+  double dissipated_friction = 0.0;  // by Coulomb slip, accumulated
+  double external_work = 0.0;        // done on the grains by moving walls and external forces
+  double elastic() const { return elastic_normal + elastic_tangential; }
+  double dissipated() const { return dissipated_damping + dissipated_friction; }
+  double total() const { return kinetic + elastic() + potential + dissipated() - external_work; }
+};
+
+/// A contact as seen by diagnostics: the force acts on grain i; partner is a grain index
+/// (for a ghost partner, the owner's index), or -1 - wall index for a wall.
+template <int D>
+struct ContactView {
+  std::uint32_t i;
+  std::int64_t partner;
+  int transform;      // symmetry transform of the partner image (0 = none)
+  Vec<D> normal;      // unit, from partner to i
+  double overlap_m;
+  Vec<D> force_on_i;  // N
+  Vec<D> contact_point;
+  double weight;      // 1, or 1/2 for a grain against its own mirror image
+};
+
+template <int D, class Law = LinearSpringDashpot<D>>
+class Engine {
+ public:
+  using VecD = Vec<D>;
+
+  Engine(ParticleSet<D> particles, Law law, EngineSettings settings = {},
+         Symmetry<D> symmetry = Symmetry<D>::none(), std::vector<Wall<D>> walls = {})
+      : particles_(std::move(particles)),
+        law_(std::move(law)),
+        settings_(settings),
+        symmetry_(std::move(symmetry)),
+        walls_(std::move(walls)) {
+    validate_setup();
+    dt_ = settings_.dt_s > 0.0 ? settings_.dt_s : settings_.time_step_fraction * shortest_contact_time();
+    check_time_step(dt_);
+    rebuild();
+    compute_forces(/*history_dt=*/0.0);
+  }
+
+  // ---- state ------------------------------------------------------------------------
+  const ParticleSet<D>& particles() const { return particles_; }
+  /// Mutable access for couplers and initial conditions; call `invalidate()` after moving grains.
+  ParticleSet<D>& particles() { return particles_; }
+  const Law& law() const { return law_; }
+  const Symmetry<D>& symmetry() const { return symmetry_; }
+  const std::vector<Wall<D>>& walls() const { return walls_; }
+  double dt() const { return dt_; }
+  double time() const { return time_; }
+  std::int64_t steps() const { return steps_; }
+  std::int64_t list_builds() const { return builds_; }
+  VecD gravity() const { return gravity_; }
+  void set_gravity(const VecD& g_m_s2) {
+    gravity_ = g_m_s2;
+    compute_forces(0.0);
+  }
+  /// Forces the neighbour list to be rebuilt before the next force evaluation.
+  void invalidate() { force_rebuild_ = true; }
+
+  /// Extra forces (e.g. from a coupled solver), called after contact forces each step with
+  /// the half-step velocities. It adds to particles().force and returns the power [W] it put in.
+  void set_external_forces(std::function<double(ParticleSet<D>&, double time_s)> hook) {
+    external_ = std::move(hook);
+  }
+
+  /// Changes the time step (checked against the stable limit).
+  void set_dt(double dt_s) {
+    check_time_step(dt_s);
+    dt_ = dt_s;
+  }
+
+  // ---- stability ---------------------------------------------------------------------
+  /// Stable limit of central differences for the stiffest, lightest pair:
+  /// dt_crit = (2 / omega0) (sqrt(1 + xi^2) - xi), omega0 = sqrt(k_n / m_eff).
+  double critical_time_step() const { return stiffest_pair().dt_crit; }
+  /// Duration pi / (omega0 sqrt(1 - xi^2)) of the shortest binary contact.
+  double shortest_contact_time() const { return stiffest_pair().t_contact; }
+
+  // ---- stepping ----------------------------------------------------------------------
+  void step() {
+    const double half = 0.5 * dt_;
+    auto& p = particles_;
+    const std::size_t n = p.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      p.velocity[i] += half * p.inv_mass[i] * p.force[i];
+      p.position[i] += dt_ * p.velocity[i];
+    }
+    for (auto& wall : walls_) wall.advance(dt_);
+    time_ += dt_;
+    ++steps_;
+    if (force_rebuild_ || needs_rebuild()) rebuild();
+    else update_ghosts();
+    compute_forces(dt_);
+    for (std::size_t i = 0; i < n; ++i) p.velocity[i] += half * p.inv_mass[i] * p.force[i];
+  }
+
+  void run(std::int64_t count) {
+    for (std::int64_t k = 0; k < count; ++k) step();
+  }
+
+  // ---- diagnostics -------------------------------------------------------------------
+  EnergyBudget energy() const {
+    EnergyBudget e = budget_;
+    e.kinetic = particles_.kinetic_energy();
+    e.potential = 0.0;
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+      if (particles_.inv_mass[i] > 0.0) e.potential -= particles_.mass[i] * gravity_.dot(particles_.position[i]);
+    for_each_contact([&](const ContactView<D>& c, const VecD& history) {
+      const double r_j = c.partner >= 0 ? partner_radius(c) : Wall<D>::radius_m;
+      const double r_i = particles_.radius[c.i];
+      e.elastic_normal += c.weight * 0.5 * law_.normal_stiffness(r_i, r_j) * c.overlap_m * c.overlap_m;
+      e.elastic_tangential += c.weight * 0.5 * law_.tangential_stiffness(r_i, r_j) * history.squaredNorm();
+    });
+    return e;
+  }
+
+  /// Visits every contact with positive overlap: visit(ContactView, tangential history).
+  template <class Visit>
+  void for_each_contact(Visit&& visit) const {
+    const auto& p = particles_;
+    for (std::uint32_t i = 0; i < p.size(); ++i) {
+      for (std::uint32_t e = rr_start_[i]; e < rr_start_[i + 1]; ++e) {
+        const std::uint32_t j = rr_partner_[e];
+        emit(i, p.position[j], p.velocity[j], p.radius[j], p.inv_mass[j], std::int64_t(j), 0, 1.0, rr_history_[e],
+             visit);
+      }
+      for (std::uint32_t e = rg_start_[i]; e < rg_start_[i + 1]; ++e) {
+        const std::uint32_t g = rg_ghost_[e];
+        emit(i, ghost_pos_[g], ghost_vel_[g], p.radius[ghost_owner_[g]], p.inv_mass[ghost_owner_[g]],
+             std::int64_t(ghost_owner_[g]), ghost_transform_[g], rg_weight(e), rg_history_[e], visit);
+      }
+      for (std::uint32_t e = wall_start_[i]; e < wall_start_[i + 1]; ++e) {
+        const auto& wall = walls_[wall_index_[e]];
+        const double overlap = p.radius[i] - wall.distance(p.position[i]);
+        if (overlap <= 0.0) continue;
+        VecD history = wall_history_[e];
+        const VecD v_rel = p.velocity[i] - wall.velocity;
+        const VecD force =
+            law_.evaluate(wall.normal, overlap, v_rel, p.radius[i], Wall<D>::radius_m, p.mass[i], history, 0.0).force;
+        visit(ContactView<D>{i, -1 - std::int64_t(wall_index_[e]), 0, wall.normal, overlap, force,
+                             VecD(p.position[i] - (p.radius[i] - overlap) * wall.normal), 1.0},
+              wall_history_[e]);
+      }
+    }
+  }
+
+  /// Contacts (with positive overlap) per grain, counting both partners of a grain-grain pair.
+  double coordination_number() const {
+    double count = 0.0;
+    for_each_contact([&](const ContactView<D>& c, const VecD&) { count += c.partner >= 0 ? 2.0 * c.weight : 1.0; });
+    return particles_.empty() ? 0.0 : count / double(particles_.size());
+  }
+
+  std::size_t neighbour_pairs() const { return rr_partner_.size() + rg_ghost_.size(); }
+  std::size_t ghosts() const { return ghost_owner_.size(); }
+  /// Bytes held per grain by the engine's arrays (particles, lists, history, ghosts).
+  double bytes_per_particle() const {
+    const double n = std::max<double>(1.0, double(particles_.size()));
+    double bytes = double(particles_.size()) * (4 * sizeof(VecD) + 3 * sizeof(double) + sizeof(std::int64_t));
+    bytes += double(rr_partner_.capacity()) * (sizeof(std::uint32_t) + sizeof(VecD));
+    bytes += double(rg_ghost_.capacity()) * (sizeof(std::uint32_t) + sizeof(VecD));
+    bytes += double(build_position_.capacity()) * sizeof(VecD);
+    bytes += double(rr_start_.capacity() + rg_start_.capacity() + wall_start_.capacity()) * sizeof(std::uint32_t);
+    bytes += double(ghost_owner_.capacity()) * (2 * sizeof(VecD) + sizeof(std::uint32_t) + sizeof(int));
+    return bytes / n;
+  }
+
+ private:
+  struct PairLimit {
+    double dt_crit, t_contact, k_n, m_eff;
+  };
+
+  // ---- setup checks -------------------------------------------------------------------
+  void validate_setup() {
+    const auto& p = particles_;
+    require(!p.empty(), "the DEM engine needs at least one grain");
+    require(settings_.skin_m > 0.0, "neighbour skin {} m must be positive", settings_.skin_m);
+    require(settings_.max_overlap_fraction > 0.0 && settings_.max_overlap_fraction <= 1.0,
+            "max_overlap_fraction {} must lie in (0, 1]", settings_.max_overlap_fraction);
+    // Identities must be 0..N-1 (each once): the history carry is indexed by them.
+    std::vector<char> seen(p.size(), 0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto id = p.id[i];
+      require(id >= 0 && std::size_t(id) < p.size() && !seen[std::size_t(id)],
+              "grain ids must be a permutation of 0..{} (grain {} has id {})", p.size() - 1, i, id);
+      seen[std::size_t(id)] = 1;
+    }
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (int d = 0; d < D; ++d)
+        require(std::isfinite(p.position[i][d]) && std::isfinite(p.velocity[i][d]),
+                "grain {} has a non-finite position or velocity", p.id[i]);
+  }
+
+  PairLimit stiffest_pair() const {
+    const auto& p = particles_;
+    // Candidates: the lightest, heaviest, smallest and largest grains (k/m falls with size in
+    // every stiffness convention, but check the combinations rather than assume it).
+    std::vector<std::size_t> pick(4, 0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.mass[i] < p.mass[pick[0]]) pick[0] = i;
+      if (p.mass[i] > p.mass[pick[1]]) pick[1] = i;
+      if (p.radius[i] < p.radius[pick[2]]) pick[2] = i;
+      if (p.radius[i] > p.radius[pick[3]]) pick[3] = i;
+    }
+    PairLimit worst{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), 0, 0};
+    auto consider = [&](double r_a, double m_a, double r_b, double m_b) {
+      const double m_eff = std::isinf(m_b) ? m_a : m_a * m_b / (m_a + m_b);
+      const double k = law_.normal_stiffness(r_a, r_b);
+      const double omega = std::sqrt(k / m_eff);
+      const double xi = std::min(law_.damping_ratio(k, m_eff), 0.999999);
+      const double dt_crit = 2.0 / omega * (std::sqrt(1.0 + xi * xi) - xi);
+      const double t_contact = std::numbers::pi / (omega * std::sqrt(1.0 - xi * xi));
+      if (dt_crit < worst.dt_crit) worst = {dt_crit, std::min(worst.t_contact, t_contact), k, m_eff};
+      worst.t_contact = std::min(worst.t_contact, t_contact);
+    };
+    for (auto a : pick) {
+      for (auto b : pick) consider(p.radius[a], p.mass[a], p.radius[b], p.mass[b]);
+      if (!walls_.empty()) consider(p.radius[a], p.mass[a], Wall<D>::radius_m, std::numeric_limits<double>::infinity());
+    }
+    return worst;
+  }
+
+  void check_time_step(double dt_s) const {
+    require(dt_s > 0.0 && std::isfinite(dt_s), "time step {} s must be positive and finite", dt_s);
+    const auto limit = stiffest_pair();
+    if (dt_s > limit.dt_crit && !settings_.allow_unstable_dt)
+      fail("time step {:.4g} s exceeds the stable limit {:.4g} s of the stiffest contact (k_n = {:.4g} N/m, "
+           "m_eff = {:.4g} kg); lower it, or allow_unstable_dt for a stability study",
+           dt_s, limit.dt_crit, limit.k_n, limit.m_eff);
+  }
+
+  // ---- neighbour list -----------------------------------------------------------------
+  bool needs_rebuild() const {
+    const auto& p = particles_;
+    const double limit2 = 0.25 * settings_.skin_m * settings_.skin_m;
+    bool rebuild = false;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double moved2 = (p.position[i] - build_position_[i]).squaredNorm();
+      if (!(moved2 <= limit2)) {
+        if (!std::isfinite(moved2)) report_non_finite(i);
+        rebuild = true;
+      }
+    }
+    return rebuild;
+  }
+
+  [[noreturn]] void report_non_finite(std::size_t i) const {
+    fail<NumericalError>("grain {} has a non-finite position or velocity at step {} (t = {:.6g} s)",
+                         particles_.id[i], steps_, time_);
+  }
+
+  struct Carry {
+    std::int64_t partner_id;  // grain id, or -1 - wall index
+    int transform;
+    VecD history;
+  };
+
+  void rebuild() {
+    auto& p = particles_;
+    const std::size_t n = p.size();
+    // 1. Save the tangential history of open contacts, indexed by grain id.
+    std::vector<std::uint32_t> carry_start(n + 1, 0);
+    std::vector<Carry> carry;
+    collect_history(carry_start, carry);
+    // 2. Wrap grains that left a periodic domain; rotate their history along.
+    std::vector<int> wrap_of_id(n, 0);
+    if (symmetry_.kind() == Symmetry<D>::Kind::periodic_box ||
+        symmetry_.kind() == Symmetry<D>::Kind::rotational_sector) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const int wrap = symmetry_.wrap(p.position[i], p.velocity[i]);
+        wrap_of_id[std::size_t(p.id[i])] = wrap;
+      }
+      for (std::size_t id = 0; id < n; ++id)
+        for (std::uint32_t k = carry_start[id]; k < carry_start[id + 1]; ++k) {
+          auto& c = carry[k];
+          const int wrap_i = wrap_of_id[id];
+          const int wrap_o = c.partner_id >= 0 ? wrap_of_id[std::size_t(c.partner_id)] : 0;
+          if (c.partner_id >= 0) c.transform = symmetry_.rewrap(c.transform, wrap_i, wrap_o);
+          if (wrap_i != 0) c.history = symmetry_.transforms()[std::size_t(wrap_i)].linear * c.history;
+        }
+    }
+    // 3. Reorder grains along the cell grid for memory locality.
+    const double reach = 2.0 * p.max_radius() + settings_.skin_m;
+    if (settings_.reorder_every > 0 && builds_ % settings_.reorder_every == 0) {
+      grid_.build(std::span<const VecD>(p.position), reach);
+      const auto order = grid_.order();
+      p.permute(order);
+    }
+    // 4. Ghost images near the symmetry boundaries.
+    make_ghosts(reach);
+    // 5. Bin grains and ghosts together; build the half list (grain pairs), the ghost list and
+    //    the wall list, carrying the history over.
+    std::vector<VecD> all(p.position);
+    all.insert(all.end(), ghost_pos_.begin(), ghost_pos_.end());
+    grid_.build(std::span<const VecD>(all), reach);
+    const double skin = settings_.skin_m;
+    rr_start_.assign(n + 1, 0);
+    rg_start_.assign(n + 1, 0);
+    wall_start_.assign(n + 1, 0);
+    rr_partner_.clear();
+    rr_history_.clear();
+    rg_ghost_.clear();
+    rg_history_.clear();
+    wall_index_.clear();
+    wall_history_.clear();
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const VecD xi = p.position[i];
+      const double ri = p.radius[i];
+      const auto id_i = p.id[i];
+      const std::size_t rr_begin = rr_partner_.size();
+      grid_.for_each_near(xi, [&](std::uint32_t k) {
+        if (k < n) {
+          if (k <= i) return;
+          const double cut = ri + p.radius[k] + skin;
+          if ((xi - p.position[k]).squaredNorm() < cut * cut) rr_partner_.push_back(k);
+        } else {
+          const std::uint32_t g = k - std::uint32_t(n);
+          const std::uint32_t o = ghost_owner_[g];
+          const int t = ghost_transform_[g];
+          if (o < i) return;
+          if (o == i && !symmetry_.is_involution(t) && t > symmetry_.transforms()[std::size_t(t)].inverse) return;
+          const double cut = ri + p.radius[o] + skin;
+          if ((xi - ghost_pos_[g]).squaredNorm() >= cut * cut) return;
+          rg_ghost_.push_back(g);
+          rg_history_.push_back(find_history(carry_start, carry, id_i, p.id[o], t));
+        }
+      });
+      // Sorted partners walk memory forwards; history follows the sort.
+      std::sort(rr_partner_.begin() + std::ptrdiff_t(rr_begin), rr_partner_.end());
+      for (std::size_t e = rr_begin; e < rr_partner_.size(); ++e)
+        rr_history_.push_back(find_history(carry_start, carry, id_i, p.id[rr_partner_[e]], 0));
+      rr_start_[i + 1] = std::uint32_t(rr_partner_.size());
+      rg_start_[i + 1] = std::uint32_t(rg_ghost_.size());
+      for (std::uint32_t w = 0; w < walls_.size(); ++w) {
+        if (walls_[w].distance(xi) < ri + skin) {
+          wall_index_.push_back(w);
+          wall_history_.push_back(find_history(carry_start, carry, id_i, -1 - std::int64_t(w), 0));
+        }
+      }
+      wall_start_[i + 1] = std::uint32_t(wall_index_.size());
+    }
+    build_position_ = p.position;
+    force_rebuild_ = false;
+    ++builds_;
+  }
+
+  void collect_history(std::vector<std::uint32_t>& start, std::vector<Carry>& carry) const {
+    const auto& p = particles_;
+    if (rr_start_.size() != p.size() + 1) return;  // first build
+    auto count = [&](auto&& visit_all) {
+      for (std::uint32_t i = 0; i < p.size(); ++i) visit_all(i);
+    };
+    std::vector<std::uint32_t> per_id(p.size(), 0);
+    count([&](std::uint32_t i) {
+      auto& c = per_id[std::size_t(p.id[i])];
+      for (auto e = rr_start_[i]; e < rr_start_[i + 1]; ++e) c += !rr_history_[e].isZero();
+      for (auto e = rg_start_[i]; e < rg_start_[i + 1]; ++e) c += !rg_history_[e].isZero();
+      for (auto e = wall_start_[i]; e < wall_start_[i + 1]; ++e) c += !wall_history_[e].isZero();
+    });
+    for (std::size_t id = 0; id < p.size(); ++id) start[id + 1] = start[id] + per_id[id];
+    carry.resize(start.back());
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    count([&](std::uint32_t i) {
+      auto& f = fill[std::size_t(p.id[i])];
+      for (auto e = rr_start_[i]; e < rr_start_[i + 1]; ++e)
+        if (!rr_history_[e].isZero()) carry[f++] = {p.id[rr_partner_[e]], 0, rr_history_[e]};
+      for (auto e = rg_start_[i]; e < rg_start_[i + 1]; ++e)
+        if (!rg_history_[e].isZero()) {
+          const auto g = rg_ghost_[e];
+          carry[f++] = {p.id[ghost_owner_[g]], ghost_transform_[g], rg_history_[e]};
+        }
+      for (auto e = wall_start_[i]; e < wall_start_[i + 1]; ++e)
+        if (!wall_history_[e].isZero()) carry[f++] = {-1 - std::int64_t(wall_index_[e]), 0, wall_history_[e]};
+    });
+  }
+
+  /// History of the contact (id_i, partner T(id_o)) as seen from i: stored on i's side, or on
+  /// the partner's side as (id_o, T^-1(id_i)) and then seen from i as -A_T xi_o.
+  VecD find_history(const std::vector<std::uint32_t>& start, const std::vector<Carry>& carry, std::int64_t id_i,
+                    std::int64_t partner, int t) const {
+    if (carry.empty()) return VecD::Zero();
+    for (auto k = start[std::size_t(id_i)]; k < start[std::size_t(id_i) + 1]; ++k)
+      if (carry[k].partner_id == partner && carry[k].transform == t) return carry[k].history;
+    if (partner < 0) return VecD::Zero();
+    const int t_inv = symmetry_.transforms()[std::size_t(t)].inverse;
+    for (auto k = start[std::size_t(partner)]; k < start[std::size_t(partner) + 1]; ++k)
+      if (carry[k].partner_id == id_i && carry[k].transform == t_inv)
+        return -(symmetry_.transforms()[std::size_t(t)].linear * carry[k].history);
+    return VecD::Zero();
+  }
+
+  void make_ghosts(double reach) {
+    ghost_owner_.clear();
+    ghost_transform_.clear();
+    ghost_pos_.clear();
+    ghost_vel_.clear();
+    if (symmetry_.kind() == Symmetry<D>::Kind::none) return;
+    const auto& p = particles_;
+    const auto& table = symmetry_.transforms();
+    for (std::uint32_t i = 0; i < p.size(); ++i) {
+      if (symmetry_.depth_inside(p.position[i]) > reach) continue;  // far from every boundary
+      for (std::size_t t = 1; t < table.size(); ++t) {
+        const VecD image = table[t].apply(p.position[i]);
+        if (!symmetry_.near_domain(image, reach)) continue;
+        if ((image - p.position[i]).squaredNorm() < 1e-24) continue;  // on a mirror plane: itself
+        ghost_owner_.push_back(i);
+        ghost_transform_.push_back(int(t));
+        ghost_pos_.push_back(image);
+        ghost_vel_.push_back(table[t].linear * p.velocity[i]);
+      }
+    }
+  }
+
+  void update_ghosts() {
+    const auto& table = symmetry_.transforms();
+    for (std::size_t g = 0; g < ghost_owner_.size(); ++g) {
+      const auto& t = table[std::size_t(ghost_transform_[g])];
+      ghost_pos_[g] = t.apply(particles_.position[ghost_owner_[g]]);
+      ghost_vel_[g] = t.linear * particles_.velocity[ghost_owner_[g]];
+    }
+  }
+
+  double rg_weight(std::uint32_t e) const {
+    const auto g = rg_ghost_[e];
+    return symmetry_.is_involution(ghost_transform_[g]) && ghost_owner_[g] == owner_of_entry(e) ? 0.5 : 1.0;
+  }
+  std::uint32_t owner_of_entry(std::uint32_t e) const {
+    // Row of entry e in the ghost list (binary search over rg_start_).
+    return std::uint32_t(std::upper_bound(rg_start_.begin(), rg_start_.end(), e) - rg_start_.begin() - 1);
+  }
+  double partner_radius(const ContactView<D>& c) const { return particles_.radius[std::size_t(c.partner)]; }
+
+  // Reports one grain contact; the force is re-evaluated (elastic + damping, with the current
+  // velocities) without advancing the history, so no per-contact force array is kept.
+  template <class Visit>
+  void emit(std::uint32_t i, const VecD& x_j, const VecD& v_j, double r_j, double inv_m_j, std::int64_t partner,
+            int transform, double weight, const VecD& history, Visit& visit) const {
+    const auto& p = particles_;
+    const VecD d = p.position[i] - x_j;
+    const double dist = d.norm();
+    const double overlap = p.radius[i] + r_j - dist;
+    if (overlap <= 0.0 || dist <= 0.0) return;
+    const VecD normal = d / dist;
+    const VecD point = p.position[i] - (p.radius[i] - 0.5 * overlap) * normal;
+    VecD scratch = history;
+    const double m_eff = 1.0 / (p.inv_mass[i] + inv_m_j);
+    const VecD v_rel = p.velocity[i] - v_j;
+    const VecD force = law_.evaluate(normal, overlap, v_rel, p.radius[i], r_j, m_eff, scratch, 0.0).force;
+    visit(ContactView<D>{i, partner, transform, normal, overlap, force, point, weight}, history);
+  }
+
+  // ---- forces -----------------------------------------------------------------------
+  void compute_forces(double history_dt) {
+    auto& p = particles_;
+    const std::size_t n = p.size();
+    for (std::size_t i = 0; i < n; ++i) p.force[i] = p.mass[i] * gravity_;
+    if (std::isinf(gravity_.squaredNorm())) fail("gravity must be finite");
+    double damping_power = 0.0, friction_loss = 0.0;
+    double worst_overlap = 0.0;
+    std::int64_t worst_i = -1, worst_j = -1;
+    const double limit = settings_.max_overlap_fraction;
+    auto track = [&](double overlap, double r_small, std::int64_t a, std::int64_t b) {
+      const double ratio = overlap / r_small;
+      if (ratio > worst_overlap) {
+        worst_overlap = ratio;
+        worst_i = a;
+        worst_j = b;
+      }
+    };
+    // Grain pairs (half list).
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const VecD xi = p.position[i], vi = p.velocity[i];
+      const double ri = p.radius[i], inv_mi = p.inv_mass[i];
+      VecD fi = VecD::Zero();
+      for (std::uint32_t e = rr_start_[i]; e < rr_start_[i + 1]; ++e) {
+        const std::uint32_t j = rr_partner_[e];
+        const VecD d = xi - p.position[j];
+        const double r2 = d.squaredNorm();
+        const double rsum = ri + p.radius[j];
+        if (r2 >= rsum * rsum) {
+          rr_history_[e].setZero();
+          continue;
+        }
+        const double dist = std::sqrt(r2);
+        if (dist <= 0.0) fail<NumericalError>("grains {} and {} coincide at step {}", p.id[i], p.id[j], steps_);
+        const VecD normal = d / dist;
+        const double overlap = rsum - dist;
+        if (overlap > limit * std::min(ri, p.radius[j])) track(overlap, std::min(ri, p.radius[j]), i, j);
+        const double m_eff = 1.0 / (inv_mi + p.inv_mass[j]);
+        const auto c = law_.evaluate(normal, overlap, vi - p.velocity[j], ri, p.radius[j], m_eff, rr_history_[e],
+                                     history_dt);
+        fi += c.force;
+        p.force[j] -= c.force;
+        damping_power += c.damping_power;
+        friction_loss += c.friction_loss;
+      }
+      p.force[i] += fi;
+    }
+    // Grain-image pairs.
+    const auto& table = symmetry_.transforms();
+    for (std::uint32_t i = 0; i < n; ++i) {
+      for (std::uint32_t e = rg_start_[i]; e < rg_start_[i + 1]; ++e) {
+        const std::uint32_t g = rg_ghost_[e];
+        const std::uint32_t o = ghost_owner_[g];
+        const VecD d = p.position[i] - ghost_pos_[g];
+        const double r2 = d.squaredNorm();
+        const double rsum = p.radius[i] + p.radius[o];
+        if (r2 >= rsum * rsum) {
+          rg_history_[e].setZero();
+          continue;
+        }
+        const double dist = std::sqrt(r2);
+        const VecD normal = d / dist;
+        const double overlap = rsum - dist;
+        if (overlap > limit * std::min(p.radius[i], p.radius[o]))
+          track(overlap, std::min(p.radius[i], p.radius[o]), i, o);
+        const bool self_mirror = (o == i) && symmetry_.is_involution(ghost_transform_[g]);
+        const double m_eff = 1.0 / (p.inv_mass[i] + p.inv_mass[o]);
+        const auto& linear = table[std::size_t(ghost_transform_[g])].linear;
+        const auto c = law_.evaluate(normal, overlap, p.velocity[i] - ghost_vel_[g], p.radius[i], p.radius[o], m_eff,
+                                     rg_history_[e], history_dt);
+        p.force[i] += c.force;
+        if (!self_mirror) p.force[o] -= linear.transpose() * c.force;
+        const double weight = self_mirror ? 0.5 : 1.0;
+        damping_power += weight * c.damping_power;
+        friction_loss += weight * c.friction_loss;
+      }
+    }
+    // Walls.
+    double wall_power = 0.0;
+    for (std::uint32_t i = 0; i < n; ++i) {
+      for (std::uint32_t e = wall_start_[i]; e < wall_start_[i + 1]; ++e) {
+        const auto& wall = walls_[wall_index_[e]];
+        const double overlap = p.radius[i] - wall.distance(p.position[i]);
+        if (overlap <= 0.0) {
+          wall_history_[e].setZero();
+          continue;
+        }
+        if (overlap > limit * p.radius[i]) track(overlap, p.radius[i], i, -1 - std::int64_t(wall_index_[e]));
+        const auto c = law_.evaluate(wall.normal, overlap, p.velocity[i] - wall.velocity, p.radius[i],
+                                     Wall<D>::radius_m, p.mass[i], wall_history_[e], history_dt);
+        p.force[i] += c.force;
+        wall_power += c.force.dot(wall.velocity);  // the wall pushes the grain along its motion
+        damping_power += c.damping_power;
+        friction_loss += c.friction_loss;
+      }
+    }
+    if (worst_i >= 0) report_overlap(worst_overlap, worst_i, worst_j);
+    double external_power = 0.0;
+    if (external_) external_power = external_(p, time_);
+    // Dissipation during the step just taken (power at the half-step velocities).
+    budget_.dissipated_damping += damping_power * history_dt;
+    budget_.dissipated_friction += friction_loss;
+    budget_.external_work += (wall_power + external_power) * history_dt;
+  }
+
+  [[noreturn]] void report_overlap(double ratio, std::int64_t i, std::int64_t j) const {
+    const auto& p = particles_;
+    const VecD x = p.position[std::size_t(i)];
+    std::string partner = j >= 0 ? fmt::format("grain {}", p.id[std::size_t(j)]) : fmt::format("wall {}", -1 - j);
+    fail<NumericalError>(
+        "overlap of grain {} with {} is {:.3g} of the smaller radius, above the limit {:.3g} "
+        "(at x = {:.6g} m, step {}, t = {:.6g} s): the time step is too large or the grains too soft",
+        p.id[std::size_t(i)], partner, ratio, settings_.max_overlap_fraction, x[0], steps_, time_);
+  }
+
+  ParticleSet<D> particles_;
+  Law law_;
+  EngineSettings settings_;
+  Symmetry<D> symmetry_;
+  std::vector<Wall<D>> walls_;
+  VecD gravity_ = VecD::Zero();
+  std::function<double(ParticleSet<D>&, double)> external_;
+
+  double dt_ = 0.0, time_ = 0.0;
+  std::int64_t steps_ = 0, builds_ = 0;
+  bool force_rebuild_ = false;
+  EnergyBudget budget_;
+
+  CellGrid<D> grid_;
+  std::vector<VecD> build_position_;
+  // Grain-grain half list (CSR by row i), history and last force per entry.
+  std::vector<std::uint32_t> rr_start_, rr_partner_;
+  std::vector<VecD> rr_history_;
+  // Grain-image list.
+  std::vector<std::uint32_t> rg_start_, rg_ghost_;
+  std::vector<VecD> rg_history_;
+  // Ghost images: owner grain, transform, current position and velocity.
+  std::vector<std::uint32_t> ghost_owner_;
+  std::vector<int> ghost_transform_;
+  std::vector<VecD> ghost_pos_, ghost_vel_;
+  // Wall candidates.
+  std::vector<std::uint32_t> wall_start_, wall_index_;
+  std::vector<VecD> wall_history_;
+};
+
+}  // namespace blastgran::dem

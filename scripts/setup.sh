@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs blastgran's build dependencies from Debian packages (idempotent and quiet):
+# only packages that are missing are installed.
+set -euo pipefail
+packages=(build-essential cmake libeigen3-dev libboost-dev libboost-program-options-dev libnanoflann-dev
+          catch2 libfmt-dev libbenchmark-dev python3-matplotlib)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi

@@ -1,0 +1,221 @@
+// Conservation laws, Coulomb friction, history across rebuilds, reproducibility, and the
+// time-step guard of the DEM engine.
+#include <blastgran/dem/engine.hpp>
+
+#include <catch2/catch.hpp>
+
+#include "dem_fixtures.hpp"
+
+using namespace blastgran;
+using namespace blastgran::dem;
+using blastgran::test::dense_lattice;
+using blastgran::test::paper_law;
+
+namespace {
+
+template <int D>
+Symmetry<D> periodic_cube(double length_m) {
+  std::array<bool, D> all{};
+  all.fill(true);
+  return Symmetry<D>::periodic_box(Vec<D>::Zero(), Vec<D>::Constant(length_m), all);
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("elastic frictionless assembly conserves energy", "[dem][energy]", ((int D), D), 2, 3) {
+  const int n = D == 2 ? 16 : 7;
+  const double r = 250e-6;
+  // A compressed, polydisperse (+-5 %) lattice, shaken: contacts open and close all the time.
+  auto grains = dense_lattice<D>(n, r, 0.99, 0.5, 7, 0.05, 0.01);
+  EngineSettings settings;
+  settings.skin_m = 0.1 * r;
+  // Velocity Verlet's energy error is bounded and O(dt^2) for springs, but every contact that
+  // opens or closes inside a step adds a little: at t_c/50 the 2D case reaches 1.4e-4, at
+  // t_c/100 both stay below 1e-4 (measured 9e-5 / 6e-5).
+  settings.time_step_fraction = 1.0 / 100.0;
+  Engine<D> engine(grains, paper_law<D>(0.0, 0.0), settings, periodic_cube<D>(n * 2.0 * r * 0.99));
+  const double e0 = engine.energy().total();
+  double worst = 0.0;
+  for (int k = 0; k < 10000; ++k) {
+    engine.step();
+    worst = std::max(worst, std::abs(engine.energy().total() - e0) / e0);
+  }
+  INFO("relative energy error over 1e4 steps: " << worst << ", list builds " << engine.list_builds());
+  CHECK(engine.list_builds() > 2);             // grains moved: lists were rebuilt with history
+  CHECK(engine.coordination_number() > 1.0);   // dense: many contacts open and close
+  CHECK(worst < 1e-4);                         // issue 2: drift < 1e-4 over 1e4 steps
+}
+
+TEMPLATE_TEST_CASE_SIG("energy budget closes with damping and friction", "[dem][energy]", ((int D), D), 2, 3) {
+  const int n = D == 2 ? 16 : 7;
+  const double r = 250e-6;
+  auto grains = dense_lattice<D>(n, r, 0.995, 2.0, 11);
+  EngineSettings settings;
+  settings.skin_m = 0.1 * r;
+  settings.time_step_fraction = 1.0 / 50.0;
+  Engine<D> engine(grains, paper_law<D>(0.2, 0.7), settings, periodic_cube<D>(n * 2.0 * r * 0.995));
+  const auto start = engine.energy();
+  engine.run(4000);
+  const auto end = engine.energy();
+  INFO("kinetic " << start.kinetic << " -> " << end.kinetic << ", dissipated " << end.dissipated());
+  CHECK(end.dissipated_damping > 0.1 * start.kinetic);
+  CHECK(end.dissipated_friction > 0.0);
+  // Balance within 1 % of the energy that was dissipated (time-discretisation error of the
+  // dissipation integrals, O(dt^2) at 50 steps per contact).
+  CHECK(std::abs(end.total() - start.total()) < 0.01 * end.dissipated());
+}
+
+TEMPLATE_TEST_CASE_SIG("momentum is conserved to round-off in a periodic box with friction", "[dem][momentum]",
+                       ((int D), D), 2, 3) {
+  const int n = D == 2 ? 14 : 6;
+  const double r = 250e-6;
+  auto grains = dense_lattice<D>(n, r, 0.99, 3.0, 5);
+  Engine<D> engine(grains, paper_law<D>(0.2, 0.7), {}, periodic_cube<D>(n * 2.0 * r * 0.99));
+  const Vec<D> p0 = engine.particles().momentum();
+  double scale = 0.0;
+  for (std::size_t i = 0; i < engine.particles().size(); ++i)
+    scale += engine.particles().mass[i] * engine.particles().velocity[i].norm();
+  engine.run(3000);
+  const Vec<D> p1 = engine.particles().momentum();
+  INFO("momentum change " << (p1 - p0).norm() << " of sum |m v| " << scale);
+  CHECK(engine.list_builds() > 1);
+  CHECK((p1 - p0).norm() < 1e-12 * scale);
+}
+
+TEMPLATE_TEST_CASE_SIG("a grain sliding on a wall decelerates at mu g", "[dem][friction]", ((int D), D), 2, 3) {
+  const double r = 300e-6, g = 9.81, mu = 0.3;
+  const auto law = paper_law<D>(0.2, mu);
+  ParticleSet<D> grain;
+  const double m = grain_mass<D>(r, 2700.0);
+  const double k = law.normal_stiffness(r, Wall<D>::radius_m);
+  Vec<D> x = Vec<D>::Zero(), v = Vec<D>::Zero();
+  x[1] = r - m * g / k;  // resting at its equilibrium overlap
+  v[0] = 0.5;            // m/s along the wall
+  grain.add(x, v, r, m);
+  Vec<D> normal = Vec<D>::Zero();
+  normal[1] = 1.0;
+  Engine<D> engine(grain, law, {}, Symmetry<D>::none(), {Wall<D>(Vec<D>::Zero(), normal)});
+  Vec<D> gravity = Vec<D>::Zero();
+  gravity[1] = -g;
+  engine.set_gravity(gravity);
+  // Let the tangential spring load up (a few contact periods), then measure the deceleration.
+  engine.run(2000);
+  const double t0 = engine.time(), v0 = engine.particles().velocity[0][0];
+  engine.run(20000);
+  const double t1 = engine.time(), v1 = engine.particles().velocity[0][0];
+  REQUIRE(v1 > 0.0);  // still sliding
+  const double deceleration = (v0 - v1) / (t1 - t0);
+  CHECK(deceleration == Approx(mu * g).epsilon(5e-3));
+}
+
+TEMPLATE_TEST_CASE_SIG("below the sliding threshold the tangential spring holds", "[dem][friction]", ((int D), D),
+                       2, 3) {
+  // Gravity tilted by 10 deg on a wall with mu = 0.7 > tan(10 deg) = 0.18: the grain must stick,
+  // held by a tangential spring stretched by m g sin(theta) / k_t.
+  const double r = 300e-6, g = 9.81, theta = 10.0 * std::numbers::pi / 180.0;
+  const auto law = paper_law<D>(0.3, 0.7);
+  ParticleSet<D> grain;
+  const double m = grain_mass<D>(r, 2700.0);
+  Vec<D> x = Vec<D>::Zero();
+  x[1] = r - m * g * std::cos(theta) / law.normal_stiffness(r, Wall<D>::radius_m);
+  grain.add(x, Vec<D>::Zero(), r, m);
+  Vec<D> normal = Vec<D>::Zero();
+  normal[1] = 1.0;
+  Engine<D> engine(grain, law, {}, Symmetry<D>::none(), {Wall<D>(Vec<D>::Zero(), normal)});
+  Vec<D> gravity = Vec<D>::Zero();
+  gravity[0] = g * std::sin(theta);
+  gravity[1] = -g * std::cos(theta);
+  engine.set_gravity(gravity);
+  // There is no tangential dashpot, so the grain rocks about the stretched position: average
+  // over many rocking periods (2 pi sqrt(m / k_t), about 300 steps). Released from rest, the
+  // spring swings to twice its mean stretch: 2 sin(10 deg) = 0.35 stays below mu cos = 0.69.
+  double mean_shift = 0.0, peak_speed = 0.0;
+  const int steps = 30000;
+  for (int k = 0; k < steps; ++k) {
+    engine.step();
+    mean_shift += engine.particles().position[0][0] / steps;
+    peak_speed = std::max(peak_speed, std::abs(engine.particles().velocity[0][0]));
+  }
+  const double expected_shift = m * g * std::sin(theta) / law.tangential_stiffness(r, Wall<D>::radius_m);
+  INFO("mean shift " << mean_shift << " m, expected " << expected_shift << " m, peak speed " << peak_speed);
+  // Sliding at g (sin - mu cos) would have moved it by 0.5 a t^2, many orders above the spring's shift.
+  CHECK(peak_speed < 1e-5);
+  CHECK(mean_shift == Approx(expected_shift).epsilon(0.03));
+}
+
+TEMPLATE_TEST_CASE_SIG("contact history survives list rebuilds and reordering", "[dem][history]", ((int D), D), 2,
+                       3) {
+  const int n = D == 2 ? 12 : 5;
+  const double r = 250e-6;
+  auto grains = dense_lattice<D>(n, r, 0.99, 1.0, 3);
+  const auto box = periodic_cube<D>(n * 2.0 * r * 0.99);
+  EngineSettings plain;
+  plain.reorder_every = 0;
+  Engine<D> reference(grains, paper_law<D>(0.2, 0.7), plain, box);
+  Engine<D> rebuilt(grains, paper_law<D>(0.2, 0.7), plain, box);
+  EngineSettings shuffled = plain;
+  shuffled.reorder_every = 1;
+  Engine<D> reordered(grains, paper_law<D>(0.2, 0.7), shuffled, box);
+  for (int k = 0; k < 600; ++k) {
+    reference.step();
+    rebuilt.invalidate();
+    rebuilt.step();
+    reordered.invalidate();
+    reordered.step();
+  }
+  REQUIRE(rebuilt.list_builds() > 500);
+  // Without reordering the same pairs are summed in the same order: identical bits.
+  bool identical = true;
+  for (std::size_t i = 0; i < grains.size(); ++i)
+    identical = identical && reference.particles().position[i] == rebuilt.particles().position[i] &&
+                reference.particles().velocity[i] == rebuilt.particles().velocity[i];
+  CHECK(identical);
+  // Reordered: the same physics up to the summation order (round-off).
+  std::vector<std::size_t> slot(grains.size());
+  for (std::size_t i = 0; i < grains.size(); ++i) slot[std::size_t(reordered.particles().id[i])] = i;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < grains.size(); ++i)
+    worst = std::max(worst, (reference.particles().velocity[i] -
+                             reordered.particles().velocity[slot[std::size_t(reference.particles().id[i])]])
+                                .norm());
+  CHECK(worst < 1e-9);  // m/s, against speeds of order 1 m/s
+}
+
+TEST_CASE("same inputs give bit-identical results", "[dem][reproducible]") {
+  auto run = [] {
+    auto grains = dense_lattice<3>(5, 250e-6, 0.99, 1.0, 42);
+    Engine<3> engine(grains, paper_law<3>(), {}, periodic_cube<3>(5 * 2.0 * 250e-6 * 0.99));
+    engine.run(500);
+    return engine.particles();
+  };
+  const auto a = run(), b = run();
+  CHECK(a.position == b.position);
+  CHECK(a.velocity == b.velocity);
+}
+
+TEST_CASE("a time step above the stable limit is refused with both numbers", "[dem][timestep]") {
+  auto grains = dense_lattice<2>(4, 200e-6, 1.0, 0.0, 1);
+  EngineSettings settings;
+  settings.dt_s = 1e-6;  // far above the ~76 ns limit of two 400 um discs (dem_timestep.md)
+  try {
+    Engine<2> engine(grains, paper_law<2>(), settings);
+    FAIL("no error");
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    CHECK_THAT(message, Catch::Contains("1e-06 s exceeds the stable limit"));
+    CHECK_THAT(message, Catch::Contains("allow_unstable_dt"));
+  }
+  settings.allow_unstable_dt = true;
+  CHECK_NOTHROW(Engine<2>(grains, paper_law<2>(), settings));
+}
+
+TEST_CASE("the stable limit is the closed form for the stiffest pair", "[dem][timestep]") {
+  // Two 400 um discs, k = Y per unit depth, xi = 0.2: dt_crit = 76.47 ns, t_c = 149.53 ns
+  // (shared/reference/dem_timestep.md, class A).
+  ParticleSet<2> grains;
+  grains.add(Vec<2>(0, 0), Vec<2>::Zero(), 200e-6, grain_mass<2>(200e-6, 2700.0));
+  grains.add(Vec<2>(1e-3, 0), Vec<2>::Zero(), 400e-6, grain_mass<2>(400e-6, 2700.0));
+  Engine<2> engine(grains, paper_law<2>());
+  CHECK(engine.critical_time_step() == Approx(76.47e-9).epsilon(1e-3));
+  CHECK(engine.shortest_contact_time() == Approx(149.53e-9).epsilon(1e-3));
+}
