@@ -105,12 +105,22 @@ class LinearSpringDashpot {
   /// v_n(t + dt)) / m_eff, solved here in closed form; the binary collision then reproduces
   /// e = exp(-pi xi / sqrt(1 - xi^2)) to second order in dt.
   ContactForce<D> evaluate(const Vec<D>& normal, double overlap, const Vec<D>& v_rel, double r_i, double r_j,
-                           double m_eff, Vec<D>& history, double dt) const {
+                           double inv_mass_sum, Vec<D>& history, double dt) const {
+    // inv_mass_sum = 1/m_i + 1/m_j = 1/m_eff; written so that a contact costs one division.
     const double k_n = normal_stiffness(r_i, r_j);
-    const double c_n = damping_coefficient(k_n, m_eff);
+    const double h = 0.5 * dt * inv_mass_sum;  // (dt/2) / m_eff [s/kg]
+    const double m_eff = 1.0 / inv_mass_sum;   // kg
+    double c_n, h_c;                           // N s/m, and (dt/2) c_n / m_eff
+    if (p_.damping == Params::Damping::per_unit_mass) {
+      c_n = p_.gamma_n * m_eff;
+      h_c = 0.5 * dt * p_.gamma_n;
+    } else {
+      const double root = std::sqrt(k_n * inv_mass_sum);  // omega0 = sqrt(k_n / m_eff), 1/s
+      c_n = 2.0 * p_.damping_ratio * root * m_eff;
+      h_c = dt * p_.damping_ratio * root;
+    }
     const double v_half = v_rel.dot(normal);
-    const double h = 0.5 * dt / m_eff;
-    const double v_n = (v_half + h * k_n * overlap) / (1.0 + h * c_n);
+    const double v_n = (v_half + h * k_n * overlap) / (1.0 + h_c);
     const double f_n = k_n * overlap - c_n * v_n;  // signed magnitude along `normal`
     ContactForce<D> out;
     // Work of the dashpot over the step: velocity Verlet applies the mean of the forces at the
@@ -134,8 +144,7 @@ class LinearSpringDashpot {
     }
     // Energy lost in the step: work done on the spring over the slip (trapezoidal in the
     // elongation) minus the change of its stored energy; exactly 0 while it sticks.
-    if (dt > 0.0)
-      out.friction_loss = 0.5 * k_t * ((start + history).dot(slip) - (history.squaredNorm() - start.squaredNorm()));
+    out.friction_loss = 0.5 * k_t * ((start + history).dot(slip) - (history.squaredNorm() - start.squaredNorm()));
     out.force += f_t;
     return out;
   }

@@ -185,7 +185,8 @@ class Engine {
         VecD history = wall_history_[e];
         const VecD v_rel = p.velocity[i] - wall.velocity;
         const VecD force =
-            law_.evaluate(wall.normal, overlap, v_rel, p.radius[i], Wall<D>::radius_m, p.mass[i], history, 0.0).force;
+            law_.evaluate(wall.normal, overlap, v_rel, p.radius[i], Wall<D>::radius_m, p.inv_mass[i], history, 0.0)
+                .force;
         visit(ContactView<D>{i, -1 - std::int64_t(wall_index_[e]), 0, wall.normal, overlap, force,
                              VecD(p.position[i] - (p.radius[i] - overlap) * wall.normal), 1.0},
               wall_history_[e]);
@@ -492,9 +493,9 @@ class Engine {
     const VecD normal = d / dist;
     const VecD point = p.position[i] - (p.radius[i] - 0.5 * overlap) * normal;
     VecD scratch = history;
-    const double m_eff = 1.0 / (p.inv_mass[i] + inv_m_j);
     const VecD v_rel = p.velocity[i] - v_j;
-    const VecD force = law_.evaluate(normal, overlap, v_rel, p.radius[i], r_j, m_eff, scratch, 0.0).force;
+    const VecD force =
+        law_.evaluate(normal, overlap, v_rel, p.radius[i], r_j, p.inv_mass[i] + inv_m_j, scratch, 0.0).force;
     visit(ContactView<D>{i, partner, transform, normal, overlap, force, point, weight}, history);
   }
 
@@ -532,12 +533,11 @@ class Engine {
         }
         const double dist = std::sqrt(r2);
         if (dist <= 0.0) fail<NumericalError>("grains {} and {} coincide at step {}", p.id[i], p.id[j], steps_);
-        const VecD normal = d / dist;
+        const VecD normal = d * (1.0 / dist);
         const double overlap = rsum - dist;
         if (overlap > limit * std::min(ri, p.radius[j])) track(overlap, std::min(ri, p.radius[j]), i, j);
-        const double m_eff = 1.0 / (inv_mi + p.inv_mass[j]);
-        const auto c = law_.evaluate(normal, overlap, vi - p.velocity[j], ri, p.radius[j], m_eff, rr_history_[e],
-                                     history_dt);
+        const auto c = law_.evaluate(normal, overlap, vi - p.velocity[j], ri, p.radius[j], inv_mi + p.inv_mass[j],
+                                     rr_history_[e], history_dt);
         fi += c.force;
         p.force[j] -= c.force;
         damping_power += c.damping_power;
@@ -559,15 +559,14 @@ class Engine {
           continue;
         }
         const double dist = std::sqrt(r2);
-        const VecD normal = d / dist;
+        const VecD normal = d * (1.0 / dist);
         const double overlap = rsum - dist;
         if (overlap > limit * std::min(p.radius[i], p.radius[o]))
           track(overlap, std::min(p.radius[i], p.radius[o]), i, o);
         const bool self_mirror = (o == i) && symmetry_.is_involution(ghost_transform_[g]);
-        const double m_eff = 1.0 / (p.inv_mass[i] + p.inv_mass[o]);
         const auto& linear = table[std::size_t(ghost_transform_[g])].linear;
-        const auto c = law_.evaluate(normal, overlap, p.velocity[i] - ghost_vel_[g], p.radius[i], p.radius[o], m_eff,
-                                     rg_history_[e], history_dt);
+        const auto c = law_.evaluate(normal, overlap, p.velocity[i] - ghost_vel_[g], p.radius[i], p.radius[o],
+                                     p.inv_mass[i] + p.inv_mass[o], rg_history_[e], history_dt);
         p.force[i] += c.force;
         if (!self_mirror) p.force[o] -= linear.transpose() * c.force;
         const double weight = self_mirror ? 0.5 : 1.0;
@@ -587,7 +586,7 @@ class Engine {
         }
         if (overlap > limit * p.radius[i]) track(overlap, p.radius[i], i, -1 - std::int64_t(wall_index_[e]));
         const auto c = law_.evaluate(wall.normal, overlap, p.velocity[i] - wall.velocity, p.radius[i],
-                                     Wall<D>::radius_m, p.mass[i], wall_history_[e], history_dt);
+                                     Wall<D>::radius_m, p.inv_mass[i], wall_history_[e], history_dt);
         p.force[i] += c.force;
         wall_power += c.force.dot(wall.velocity);  // the wall pushes the grain along its motion
         damping_power += c.damping_power;
