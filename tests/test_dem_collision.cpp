@@ -63,13 +63,14 @@ CollisionResult<D> head_on(double r_a, double r_b, double xi, double steps_per_c
     previous = now;
   }
   REQUIRE(t_end > t_start);
-  return {-relative_speed() / v_before, t_end - t_start, std::exp(-std::numbers::pi * xi / std::sqrt(1 - xi * xi)),
-          t_c};
+  return {-relative_speed() / v_before, t_end - t_start,
+          std::exp(-std::numbers::pi * xi / std::sqrt(1 - xi * xi)), t_c};
 }
 
 }  // namespace
 
-TEMPLATE_TEST_CASE_SIG("head-on collision matches the damped oscillator", "[dem][collision]", ((int D), D), 2, 3) {
+TEMPLATE_TEST_CASE_SIG("head-on collision matches the damped oscillator", "[dem][collision]", ((int D), D), 2,
+                       3) {
   for (double xi : {0.0, 0.1, 0.2, 0.3, 0.4}) {
     for (auto [r_a, r_b] : {std::pair{200e-6, 200e-6}, std::pair{200e-6, 400e-6}}) {
       const auto r = head_on<D>(r_a, r_b, xi, 50.0, 1.0);

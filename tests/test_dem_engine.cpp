@@ -22,7 +22,8 @@ Symmetry<D> periodic_cube(double length_m) {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE_SIG("elastic frictionless assembly conserves energy", "[dem][energy]", ((int D), D), 2, 3) {
+TEMPLATE_TEST_CASE_SIG("elastic frictionless assembly conserves energy", "[dem][energy]", ((int D), D), 2,
+                       3) {
   const int n = D == 2 ? 16 : 7;
   const double r = 250e-6;
   // A compressed, polydisperse (+-5 %) lattice, shaken: contacts open and close all the time.
@@ -41,12 +42,13 @@ TEMPLATE_TEST_CASE_SIG("elastic frictionless assembly conserves energy", "[dem][
     worst = std::max(worst, std::abs(engine.energy().total() - e0) / e0);
   }
   INFO("relative energy error over 1e4 steps: " << worst << ", list builds " << engine.list_builds());
-  CHECK(engine.list_builds() > 2);             // grains moved: lists were rebuilt with history
-  CHECK(engine.coordination_number() > 1.0);   // dense: many contacts open and close
-  CHECK(worst < 1e-4);                         // issue 2: drift < 1e-4 over 1e4 steps
+  CHECK(engine.list_builds() > 2);            // grains moved: lists were rebuilt with history
+  CHECK(engine.coordination_number() > 1.0);  // dense: many contacts open and close
+  CHECK(worst < 1e-4);                        // issue 2: drift < 1e-4 over 1e4 steps
 }
 
-TEMPLATE_TEST_CASE_SIG("energy budget closes with damping and friction", "[dem][energy]", ((int D), D), 2, 3) {
+TEMPLATE_TEST_CASE_SIG("energy budget closes with damping and friction", "[dem][energy]", ((int D), D), 2,
+                       3) {
   const int n = D == 2 ? 16 : 7;
   const double r = 250e-6;
   auto grains = dense_lattice<D>(n, r, 0.995, 2.0, 11);
@@ -65,8 +67,8 @@ TEMPLATE_TEST_CASE_SIG("energy budget closes with damping and friction", "[dem][
   CHECK(std::abs(end.total() - start.total()) < 0.01 * end.dissipated());
 }
 
-TEMPLATE_TEST_CASE_SIG("momentum is conserved to round-off in a periodic box with friction", "[dem][momentum]",
-                       ((int D), D), 2, 3) {
+TEMPLATE_TEST_CASE_SIG("momentum is conserved to round-off in a periodic box with friction",
+                       "[dem][momentum]", ((int D), D), 2, 3) {
   const int n = D == 2 ? 14 : 6;
   const double r = 250e-6;
   auto grains = dense_lattice<D>(n, r, 0.99, 3.0, 5);
@@ -82,7 +84,8 @@ TEMPLATE_TEST_CASE_SIG("momentum is conserved to round-off in a periodic box wit
   CHECK((p1 - p0).norm() < 1e-12 * scale);
 }
 
-TEMPLATE_TEST_CASE_SIG("a grain sliding on a wall decelerates at mu g", "[dem][friction]", ((int D), D), 2, 3) {
+TEMPLATE_TEST_CASE_SIG("a grain sliding on a wall decelerates at mu g", "[dem][friction]", ((int D), D), 2,
+                       3) {
   const double r = 300e-6, g = 9.81, mu = 0.3;
   const auto law = paper_law<D>(0.2, mu);
   ParticleSet<D> grain;
@@ -108,8 +111,8 @@ TEMPLATE_TEST_CASE_SIG("a grain sliding on a wall decelerates at mu g", "[dem][f
   CHECK(deceleration == Approx(mu * g).epsilon(5e-3));
 }
 
-TEMPLATE_TEST_CASE_SIG("below the sliding threshold the tangential spring holds", "[dem][friction]", ((int D), D),
-                       2, 3) {
+TEMPLATE_TEST_CASE_SIG("below the sliding threshold the tangential spring holds", "[dem][friction]",
+                       ((int D), D), 2, 3) {
   // Gravity tilted by 10 deg on a wall with mu = 0.7 > tan(10 deg) = 0.18: the grain must stick,
   // held by a tangential spring stretched by m g sin(theta) / k_t.
   const double r = 300e-6, g = 9.81, theta = 10.0 * std::numbers::pi / 180.0;
@@ -143,8 +146,8 @@ TEMPLATE_TEST_CASE_SIG("below the sliding threshold the tangential spring holds"
   CHECK(mean_shift == Approx(expected_shift).epsilon(0.03));
 }
 
-TEMPLATE_TEST_CASE_SIG("contact history survives list rebuilds and reordering", "[dem][history]", ((int D), D), 2,
-                       3) {
+TEMPLATE_TEST_CASE_SIG("contact history survives list rebuilds and reordering", "[dem][history]",
+                       ((int D), D), 2, 3) {
   const int n = D == 2 ? 12 : 5;
   const double r = 250e-6;
   auto grains = dense_lattice<D>(n, r, 0.99, 1.0, 3);

@@ -17,8 +17,9 @@ namespace {
 /// Grains placed at random in the reduced domain (between radii r_lo and r_hi, within the
 /// box |x_d| <= r_hi), rejected when they overlap another grain or any image of any grain.
 template <int D>
-ParticleSet<D> random_grains(const Symmetry<D>& symmetry, int count, double radius_m, double r_lo, double r_hi,
-                             double speed_m_s, std::uint64_t seed, double gap = 1.02, double box_m = 0.0) {
+ParticleSet<D> random_grains(const Symmetry<D>& symmetry, int count, double radius_m, double r_lo,
+                             double r_hi, double speed_m_s, std::uint64_t seed, double gap = 1.02,
+                             double box_m = 0.0) {
   Rng rng(seed);
   ParticleSet<D> p;
   int attempts = 0;
@@ -71,8 +72,8 @@ ParticleSet<D> full_body(const ParticleSet<D>& reduced, const std::vector<Transf
   ParticleSet<D> full;
   for (std::size_t a = 0; a < reduced.size(); ++a)
     for (std::size_t t = 0; t < copies.size(); ++t)
-      full.add(copies[t].apply(reduced.position[a]), copies[t].linear * reduced.velocity[a], reduced.radius[a],
-               reduced.mass[a], std::int64_t(a * copies.size() + t));
+      full.add(copies[t].apply(reduced.position[a]), copies[t].linear * reduced.velocity[a],
+               reduced.radius[a], reduced.mass[a], std::int64_t(a * copies.size() + t));
   return full;
 }
 

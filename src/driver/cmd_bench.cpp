@@ -53,7 +53,8 @@ int run_problem(const io::LammpsSphereData& data, const BenchOptions& options) {
     }
     const double r = 0.5 * data.diameter[k];
     // Sphere masses in 2D too (PROBLEMS.md section 1).
-    const double mass = data.density[k] * std::numbers::pi * data.diameter[k] * data.diameter[k] * data.diameter[k] / 6.0;
+    const double mass =
+        data.density[k] * std::numbers::pi * data.diameter[k] * data.diameter[k] * data.diameter[k] / 6.0;
     grains.add(x, v, r, mass, data.id[k] - 1);
   }
   Vec<D> lo, hi;
@@ -63,6 +64,7 @@ int run_problem(const io::LammpsSphereData& data, const BenchOptions& options) {
   dem::EngineSettings settings;
   settings.dt_s = 5.0e-9;
   settings.skin_m = 1.0e-4;
+  settings.threads = options.threads;
   const dem::LinearSpringDashpot<D> law(peer_contact_law());
   WallTimer setup;
   dem::Engine<D> engine(std::move(grains), law, settings, dem::Symmetry<D>::periodic_box(lo, hi, periodic));
@@ -78,11 +80,12 @@ int run_problem(const io::LammpsSphereData& data, const BenchOptions& options) {
   fmt::print(
       "{{\"code\": \"blastgran\", \"dimension\": {}, \"particles\": {}, \"steps\": {}, \"warmup_steps\": {}, "
       "\"threads\": {}, \"velocity_scale\": {}, \"wall_s\": {:.6g}, \"cpu_s\": {:.6g}, \"setup_s\": {:.6g}, "
-      "\"particle_steps_per_s\": {:.6g}, \"ns_per_particle_step\": {:.6g}, \"contacts_per_particle\": {:.6g}, "
+      "\"particle_steps_per_s\": {:.6g}, \"ns_per_particle_step\": {:.6g}, \"contacts_per_particle\": "
+      "{:.6g}, "
       "\"rebuilds\": {}, \"neighbour_pairs_per_particle\": {:.6g}, \"bytes_per_particle\": {:.1f}, "
       "\"peak_rss_mb\": {:.1f}, \"kinetic_energy_J\": {:.8g}}}\n",
-      D, engine.particles().size(), options.steps, options.warmup, options.threads, options.velocity_scale, wall,
-      cpu, setup_s, n * double(options.steps) / wall, 1e9 * wall / (n * double(options.steps)),
+      D, engine.particles().size(), options.steps, options.warmup, options.threads, options.velocity_scale,
+      wall, cpu, setup_s, n * double(options.steps) / wall, 1e9 * wall / (n * double(options.steps)),
       engine.coordination_number(), engine.list_builds() - builds_before,
       double(engine.neighbour_pairs()) / n, engine.bytes_per_particle(), peak_rss_mib(),
       engine.energy().kinetic);
@@ -102,7 +105,8 @@ int bench_dem(const std::vector<std::string>& args) {
       "multiply the file's velocities (fast grains: frequent list rebuilds)")(
       "dimension", po::value(&options.dimension)->default_value(0), "2 or 3 (0: 2 if the z slab is thin)");
   po::variables_map values;
-  if (!cli::parse_options("bench dem", "--lammps-data FILE [--steps N] [--threads T]", described, args, values))
+  if (!cli::parse_options("bench dem", "--lammps-data FILE [--steps N] [--threads T]", described, args,
+                          values))
     return 0;
   require(options.steps > 0, "--steps {} must be positive", options.steps);
   require(options.warmup >= 0, "--warmup {} must be >= 0", options.warmup);
@@ -119,15 +123,18 @@ int bench_dem(const std::vector<std::string>& args) {
 }
 
 int bench(const std::vector<std::string>& args) {
-  if (!args.empty() && args[0] == "dem") return bench_dem(std::vector<std::string>(args.begin() + 1, args.end()));
+  if (!args.empty() && args[0] == "dem")
+    return bench_dem(std::vector<std::string>(args.begin() + 1, args.end()));
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    fmt::print("usage: blastgran bench dem --lammps-data FILE [--steps N] [--threads T]\n"
-               "  times the DEM engine on the peers' benchmark problem and prints one JSON object\n");
+    fmt::print(
+        "usage: blastgran bench dem --lammps-data FILE [--steps N] [--threads T]\n"
+        "  times the DEM engine on the peers' benchmark problem and prints one JSON object\n");
     return args.empty() ? 2 : 0;
   }
   fail("bench: unknown benchmark '{}' (known: dem)", args[0]);
 }
 
-const bool registered = cli::register_command({"bench", "speed benchmarks (bench dem: the peers' DEM problem)", bench});
+const bool registered =
+    cli::register_command({"bench", "speed benchmarks (bench dem: the peers' DEM problem)", bench});
 
 }  // namespace

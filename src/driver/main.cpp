@@ -58,8 +58,10 @@ bool parse_options(const std::string& command, const std::string& usage, po::opt
 namespace {
 
 void print_usage() {
-  fmt::print("blastgran {} - coupled FEM-DEM simulation of buried blasts in granular media\n\n", blastgran::version_string);
-  fmt::print("usage: blastgran <command> [options]    (blastgran <command> --help for its options)\n\ncommands:\n");
+  fmt::print("blastgran {} - coupled FEM-DEM simulation of buried blasts in granular media\n\n",
+             blastgran::version_string);
+  fmt::print(
+      "usage: blastgran <command> [options]    (blastgran <command> --help for its options)\n\ncommands:\n");
   for (const auto& [name, command] : blastgran::cli::command_table())
     fmt::print("  {:<10} {}\n", name, command.summary);
   fmt::print("\n  --help     show this help\n  --version  print the version\n");

@@ -93,6 +93,9 @@ class CellGrid {
   std::span<const std::uint32_t> order() const { return order_; }
   std::span<const std::uint32_t> cell_of() const { return cell_of_; }
   double cell_size() const { return cell_; }
+  std::size_t bytes() const {
+    return (start_.capacity() + order_.capacity() + cell_of_.capacity()) * sizeof(std::uint32_t);
+  }
   std::size_t cells() const { return start_.size() - 1; }
 
  private:

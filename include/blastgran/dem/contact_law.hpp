@@ -30,14 +30,14 @@ struct LinearContactParams {
   enum class Damping { ratio_to_critical, per_unit_mass };
 
   Stiffness stiffness = Stiffness::from_moduli;
-  double k_n = 0.0;          // N/m (3D) or N/m/m (2D), when stiffness == given
-  double k_t = 0.0;          // N/m, when stiffness == given
-  double youngs_modulus = 78e9;  // Pa (paper: glass beads)
-  double shear_modulus = 32.5e9; // Pa
+  double k_n = 0.0;               // N/m (3D) or N/m/m (2D), when stiffness == given
+  double k_t = 0.0;               // N/m, when stiffness == given
+  double youngs_modulus = 78e9;   // Pa (paper: glass beads)
+  double shear_modulus = 32.5e9;  // Pa
   Damping damping = Damping::ratio_to_critical;
-  double damping_ratio = 0.2;    // xi, dimensionless, in [0, 1)
-  double gamma_n = 0.0;          // 1/s, when damping == per_unit_mass
-  double friction = 0.7;         // mu, Coulomb coefficient
+  double damping_ratio = 0.2;  // xi, dimensionless, in [0, 1)
+  double gamma_n = 0.0;        // 1/s, when damping == per_unit_mass
+  double friction = 0.7;       // mu, Coulomb coefficient
 
   void validate() const {
     if (stiffness == Stiffness::given) {
@@ -52,16 +52,17 @@ struct LinearContactParams {
               damping_ratio);
     else
       require(gamma_n >= 0.0, "damping gamma_n = {} 1/s must be >= 0", gamma_n);
-    require(friction >= 0.0 && std::isfinite(friction), "friction coefficient mu = {} must be >= 0", friction);
+    require(friction >= 0.0 && std::isfinite(friction), "friction coefficient mu = {} must be >= 0",
+            friction);
   }
 };
 
 /// What one contact evaluation returns besides the force.
 template <int D>
 struct ContactForce {
-  Vec<D> force;               // on grain i, N
-  double damping_power = 0.0; // W dissipated by the normal dashpot (>= 0)
-  double friction_loss = 0.0; // J released by Coulomb slip during this step (>= 0)
+  Vec<D> force;                // on grain i, N
+  double damping_power = 0.0;  // W dissipated by the normal dashpot (>= 0)
+  double friction_loss = 0.0;  // J released by Coulomb slip during this step (>= 0)
 };
 
 /// The contact-law concept the engine is templated on: stiffness per pair, damping per pair,
@@ -78,13 +79,17 @@ class LinearSpringDashpot {
 
   double normal_stiffness(double r_i, double r_j) const {
     if (p_.stiffness == Params::Stiffness::given) return p_.k_n;
-    if constexpr (D == 3) return 4.0 * p_.youngs_modulus * r_i * r_j / (r_i + r_j);
-    else return p_.youngs_modulus;
+    if constexpr (D == 3)
+      return 4.0 * p_.youngs_modulus * r_i * r_j / (r_i + r_j);
+    else
+      return p_.youngs_modulus;
   }
   double tangential_stiffness(double r_i, double r_j) const {
     if (p_.stiffness == Params::Stiffness::given) return p_.k_t;
-    if constexpr (D == 3) return 4.0 * p_.shear_modulus * r_i * r_j / (r_i + r_j);
-    else return p_.shear_modulus;
+    if constexpr (D == 3)
+      return 4.0 * p_.shear_modulus * r_i * r_j / (r_i + r_j);
+    else
+      return p_.shear_modulus;
   }
   double damping_coefficient(double k_n, double m_eff) const {
     if (p_.damping == Params::Damping::per_unit_mass) return p_.gamma_n * m_eff;
@@ -144,7 +149,8 @@ class LinearSpringDashpot {
     }
     // Energy lost in the step: work done on the spring over the slip (trapezoidal in the
     // elongation) minus the change of its stored energy; exactly 0 while it sticks.
-    out.friction_loss = 0.5 * k_t * ((start + history).dot(slip) - (history.squaredNorm() - start.squaredNorm()));
+    out.friction_loss =
+        0.5 * k_t * ((start + history).dot(slip) - (history.squaredNorm() - start.squaredNorm()));
     out.force += f_t;
     return out;
   }

@@ -27,6 +27,10 @@
 #include <span>
 #include <vector>
 
+#ifdef BLASTGRAN_HAVE_OPENMP
+#include <omp.h>
+#endif
+
 namespace blastgran::dem {
 
 struct EngineSettings {
@@ -36,7 +40,8 @@ struct EngineSettings {
   bool allow_unstable_dt = false;     // permit dt above the stable limit (stability studies)
   double max_overlap_fraction = 0.5;  // stop when an overlap exceeds this fraction of the smaller radius
   int reorder_every = 1;              // reorder grains along the cell grid every N list builds (0 = never)
-  bool sphere_mass_in_2d = false;     // only for bookkeeping of masses made elsewhere
+  int threads = 0;                    // OpenMP threads for the force loop (0 = OMP_NUM_THREADS / all cores)
+  int min_grains_per_thread = 5000;   // below this a scene runs on one thread (threading costs more)
 };
 
 /// Energy bookkeeping [J] (2D: J per metre of depth). total() is conserved when all sources
@@ -60,12 +65,12 @@ template <int D>
 struct ContactView {
   std::uint32_t i;
   std::int64_t partner;
-  int transform;      // symmetry transform of the partner image (0 = none)
-  Vec<D> normal;      // unit, from partner to i
+  int transform;  // symmetry transform of the partner image (0 = none)
+  Vec<D> normal;  // unit, from partner to i
   double overlap_m;
   Vec<D> force_on_i;  // N
   Vec<D> contact_point;
-  double weight;      // 1, or 1/2 for a grain against its own mirror image
+  double weight;  // 1, or 1/2 for a grain against its own mirror image
 };
 
 template <int D, class Law = LinearSpringDashpot<D>>
@@ -105,6 +110,8 @@ class Engine {
   }
   /// Forces the neighbour list to be rebuilt before the next force evaluation.
   void invalidate() { force_rebuild_ = true; }
+  /// Rebuilds the neighbour list now (wrap, reorder, ghosts, lists with history carried over).
+  void rebuild_neighbours() { rebuild(); }
 
   /// Extra forces (e.g. from a coupled solver), called after contact forces each step with
   /// the half-step velocities. It adds to particles().force and returns the power [W] it put in.
@@ -130,6 +137,7 @@ class Engine {
     const double half = 0.5 * dt_;
     auto& p = particles_;
     const std::size_t n = p.size();
+#pragma omp parallel for schedule(static) if (n > 20000)
     for (std::size_t i = 0; i < n; ++i) {
       p.velocity[i] += half * p.inv_mass[i] * p.force[i];
       p.position[i] += dt_ * p.velocity[i];
@@ -137,9 +145,12 @@ class Engine {
     for (auto& wall : walls_) wall.advance(dt_);
     time_ += dt_;
     ++steps_;
-    if (force_rebuild_ || needs_rebuild()) rebuild();
-    else update_ghosts();
+    if (force_rebuild_ || needs_rebuild())
+      rebuild();
+    else
+      update_ghosts();
     compute_forces(dt_);
+#pragma omp parallel for schedule(static) if (n > 20000)
     for (std::size_t i = 0; i < n; ++i) p.velocity[i] += half * p.inv_mass[i] * p.force[i];
   }
 
@@ -153,7 +164,8 @@ class Engine {
     e.kinetic = particles_.kinetic_energy();
     e.potential = 0.0;
     for (std::size_t i = 0; i < particles_.size(); ++i)
-      if (particles_.inv_mass[i] > 0.0) e.potential -= particles_.mass[i] * gravity_.dot(particles_.position[i]);
+      if (particles_.inv_mass[i] > 0.0)
+        e.potential -= particles_.mass[i] * gravity_.dot(particles_.position[i]);
     for_each_contact([&](const ContactView<D>& c, const VecD& history) {
       const double r_j = c.partner >= 0 ? partner_radius(c) : Wall<D>::radius_m;
       const double r_i = particles_.radius[c.i];
@@ -170,8 +182,8 @@ class Engine {
     for (std::uint32_t i = 0; i < p.size(); ++i) {
       for (std::uint32_t e = rr_start_[i]; e < rr_start_[i + 1]; ++e) {
         const std::uint32_t j = rr_partner_[e];
-        emit(i, p.position[j], p.velocity[j], p.radius[j], p.inv_mass[j], std::int64_t(j), 0, 1.0, rr_history_[e],
-             visit);
+        emit(i, p.position[j], p.velocity[j], p.radius[j], p.inv_mass[j], std::int64_t(j), 0, 1.0,
+             rr_history_[e], visit);
       }
       for (std::uint32_t e = rg_start_[i]; e < rg_start_[i + 1]; ++e) {
         const std::uint32_t g = rg_ghost_[e];
@@ -184,9 +196,9 @@ class Engine {
         if (overlap <= 0.0) continue;
         VecD history = wall_history_[e];
         const VecD v_rel = p.velocity[i] - wall.velocity;
-        const VecD force =
-            law_.evaluate(wall.normal, overlap, v_rel, p.radius[i], Wall<D>::radius_m, p.inv_mass[i], history, 0.0)
-                .force;
+        const VecD force = law_.evaluate(wall.normal, overlap, v_rel, p.radius[i], Wall<D>::radius_m,
+                                         p.inv_mass[i], history, 0.0)
+                               .force;
         visit(ContactView<D>{i, -1 - std::int64_t(wall_index_[e]), 0, wall.normal, overlap, force,
                              VecD(p.position[i] - (p.radius[i] - overlap) * wall.normal), 1.0},
               wall_history_[e]);
@@ -197,21 +209,28 @@ class Engine {
   /// Contacts (with positive overlap) per grain, counting both partners of a grain-grain pair.
   double coordination_number() const {
     double count = 0.0;
-    for_each_contact([&](const ContactView<D>& c, const VecD&) { count += c.partner >= 0 ? 2.0 * c.weight : 1.0; });
+    for_each_contact(
+        [&](const ContactView<D>& c, const VecD&) { count += c.partner >= 0 ? 2.0 * c.weight : 1.0; });
     return particles_.empty() ? 0.0 : count / double(particles_.size());
   }
 
-  std::size_t neighbour_pairs() const { return rr_partner_.size() + rg_ghost_.size(); }
-  std::size_t ghosts() const { return ghost_owner_.size(); }
+  std::size_t neighbour_pairs() const {
+    return rr_partner_.size() + rg_ghost_.size();
+  }
+  std::size_t ghosts() const {
+    return ghost_owner_.size();
+  }
   /// Bytes held per grain by the engine's arrays (particles, lists, history, ghosts).
   double bytes_per_particle() const {
     const double n = std::max<double>(1.0, double(particles_.size()));
-    double bytes = double(particles_.size()) * (4 * sizeof(VecD) + 3 * sizeof(double) + sizeof(std::int64_t));
+    double bytes = double(particles_.size()) * (3 * sizeof(VecD) + 3 * sizeof(double) + sizeof(std::int64_t));
     bytes += double(rr_partner_.capacity()) * (sizeof(std::uint32_t) + sizeof(VecD));
     bytes += double(rg_ghost_.capacity()) * (sizeof(std::uint32_t) + sizeof(VecD));
-    bytes += double(build_position_.capacity()) * sizeof(VecD);
-    bytes += double(rr_start_.capacity() + rg_start_.capacity() + wall_start_.capacity()) * sizeof(std::uint32_t);
+    bytes += double(build_position_.capacity()) * sizeof(build_position_[0]);
+    bytes +=
+        double(rr_start_.capacity() + rg_start_.capacity() + wall_start_.capacity()) * sizeof(std::uint32_t);
     bytes += double(ghost_owner_.capacity()) * (2 * sizeof(VecD) + sizeof(std::uint32_t) + sizeof(int));
+    bytes += double(grid_.bytes());
     return bytes / n;
   }
 
@@ -265,7 +284,8 @@ class Engine {
     };
     for (auto a : pick) {
       for (auto b : pick) consider(p.radius[a], p.mass[a], p.radius[b], p.mass[b]);
-      if (!walls_.empty()) consider(p.radius[a], p.mass[a], Wall<D>::radius_m, std::numeric_limits<double>::infinity());
+      if (!walls_.empty())
+        consider(p.radius[a], p.mass[a], Wall<D>::radius_m, std::numeric_limits<double>::infinity());
     }
     return worst;
   }
@@ -274,18 +294,21 @@ class Engine {
     require(dt_s > 0.0 && std::isfinite(dt_s), "time step {} s must be positive and finite", dt_s);
     const auto limit = stiffest_pair();
     if (dt_s > limit.dt_crit && !settings_.allow_unstable_dt)
-      fail("time step {:.4g} s exceeds the stable limit {:.4g} s of the stiffest contact (k_n = {:.4g} N/m, "
-           "m_eff = {:.4g} kg); lower it, or allow_unstable_dt for a stability study",
-           dt_s, limit.dt_crit, limit.k_n, limit.m_eff);
+      fail(
+          "time step {:.4g} s exceeds the stable limit {:.4g} s of the stiffest contact (k_n = {:.4g} N/m, "
+          "m_eff = {:.4g} kg); lower it, or allow_unstable_dt for a stability study",
+          dt_s, limit.dt_crit, limit.k_n, limit.m_eff);
   }
 
   // ---- neighbour list -----------------------------------------------------------------
   bool needs_rebuild() const {
     const auto& p = particles_;
-    const double limit2 = 0.25 * settings_.skin_m * settings_.skin_m;
+    // Half the skin, less a margin for the single-precision copy of the build positions.
+    const double half_skin = 0.5 * settings_.skin_m * (1.0 - 1e-3);
+    const double limit2 = half_skin * half_skin;
     bool rebuild = false;
     for (std::size_t i = 0; i < p.size(); ++i) {
-      const double moved2 = (p.position[i] - build_position_[i]).squaredNorm();
+      const double moved2 = (p.position[i] - build_position_[i].template cast<double>()).squaredNorm();
       if (!(moved2 <= limit2)) {
         if (!std::isfinite(moved2)) report_non_finite(i);
         rebuild = true;
@@ -368,7 +391,8 @@ class Engine {
           const std::uint32_t o = ghost_owner_[g];
           const int t = ghost_transform_[g];
           if (o < i) return;
-          if (o == i && !symmetry_.is_involution(t) && t > symmetry_.transforms()[std::size_t(t)].inverse) return;
+          if (o == i && !symmetry_.is_involution(t) && t > symmetry_.transforms()[std::size_t(t)].inverse)
+            return;
           const double cut = ri + p.radius[o] + skin;
           if ((xi - ghost_pos_[g]).squaredNorm() >= cut * cut) return;
           rg_ghost_.push_back(g);
@@ -389,9 +413,21 @@ class Engine {
       }
       wall_start_[i + 1] = std::uint32_t(wall_index_.size());
     }
-    build_position_ = p.position;
+    trim(rr_partner_, rr_history_);
+    trim(rg_ghost_, rg_history_);
+    trim(wall_index_, wall_history_);
+    build_position_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) build_position_[i] = p.position[i].template cast<float>();
     force_rebuild_ = false;
     ++builds_;
+  }
+
+  // Lists grow by doubling while they are built; give back slack above 10 % (memory per grain
+  // is a budget: 300 bytes in 3D).
+  template <class A, class B>
+  static void trim(A& a, B& b) {
+    if (a.capacity() > a.size() + a.size() / 10 + 64) a.shrink_to_fit();
+    if (b.capacity() > b.size() + b.size() / 10 + 64) b.shrink_to_fit();
   }
 
   void collect_history(std::vector<std::uint32_t>& start, std::vector<Carry>& carry) const {
@@ -426,8 +462,8 @@ class Engine {
 
   /// History of the contact (id_i, partner T(id_o)) as seen from i: stored on i's side, or on
   /// the partner's side as (id_o, T^-1(id_i)) and then seen from i as -A_T xi_o.
-  VecD find_history(const std::vector<std::uint32_t>& start, const std::vector<Carry>& carry, std::int64_t id_i,
-                    std::int64_t partner, int t) const {
+  VecD find_history(const std::vector<std::uint32_t>& start, const std::vector<Carry>& carry,
+                    std::int64_t id_i, std::int64_t partner, int t) const {
     if (carry.empty()) return VecD::Zero();
     for (auto k = start[std::size_t(id_i)]; k < start[std::size_t(id_i) + 1]; ++k)
       if (carry[k].partner_id == partner && carry[k].transform == t) return carry[k].history;
@@ -478,13 +514,15 @@ class Engine {
     // Row of entry e in the ghost list (binary search over rg_start_).
     return std::uint32_t(std::upper_bound(rg_start_.begin(), rg_start_.end(), e) - rg_start_.begin() - 1);
   }
-  double partner_radius(const ContactView<D>& c) const { return particles_.radius[std::size_t(c.partner)]; }
+  double partner_radius(const ContactView<D>& c) const {
+    return particles_.radius[std::size_t(c.partner)];
+  }
 
   // Reports one grain contact; the force is re-evaluated (elastic + damping, with the current
   // velocities) without advancing the history, so no per-contact force array is kept.
   template <class Visit>
-  void emit(std::uint32_t i, const VecD& x_j, const VecD& v_j, double r_j, double inv_m_j, std::int64_t partner,
-            int transform, double weight, const VecD& history, Visit& visit) const {
+  void emit(std::uint32_t i, const VecD& x_j, const VecD& v_j, double r_j, double inv_m_j,
+            std::int64_t partner, int transform, double weight, const VecD& history, Visit& visit) const {
     const auto& p = particles_;
     const VecD d = p.position[i] - x_j;
     const double dist = d.norm();
@@ -500,25 +538,79 @@ class Engine {
   }
 
   // ---- forces -----------------------------------------------------------------------
+  /// What one thread's share of the contacts adds up to besides forces.
+  struct Tally {
+    double damping_power = 0.0, friction_loss = 0.0, wall_power = 0.0;
+    double worst_overlap = 0.0;  // largest overlap / smaller radius above the limit
+    std::int64_t worst_i = -1, worst_j = -1;
+    void track(double overlap, double r_small, std::int64_t a, std::int64_t b) {
+      const double ratio = overlap / r_small;
+      if (ratio > worst_overlap) worst_overlap = ratio, worst_i = a, worst_j = b;
+    }
+  };
+
   void compute_forces(double history_dt) {
     auto& p = particles_;
     const std::size_t n = p.size();
+    require(std::isfinite(gravity_.squaredNorm()), "gravity must be finite");
     for (std::size_t i = 0; i < n; ++i) p.force[i] = p.mass[i] * gravity_;
-    if (std::isinf(gravity_.squaredNorm())) fail("gravity must be finite");
-    double damping_power = 0.0, friction_loss = 0.0;
-    double worst_overlap = 0.0;
-    std::int64_t worst_i = -1, worst_j = -1;
-    const double limit = settings_.max_overlap_fraction;
-    auto track = [&](double overlap, double r_small, std::int64_t a, std::int64_t b) {
-      const double ratio = overlap / r_small;
-      if (ratio > worst_overlap) {
-        worst_overlap = ratio;
-        worst_i = a;
-        worst_j = b;
+    // Rows are split into contiguous blocks, one per thread; a thread's reactions on grains of
+    // other blocks go to its own buffer, summed in thread order afterwards (deterministic for a
+    // given thread count).
+    const int threads = n >= std::size_t(settings_.min_grains_per_thread) * 2 ? thread_count() : 1;
+    std::vector<Tally> tallies(static_cast<std::size_t>(threads));
+    if (threads == 1) {
+      force_rows(0, std::uint32_t(n), p.force.data(), tallies[0], history_dt);
+    } else {
+      buffers_.resize(std::size_t(threads - 1));
+      for (auto& b : buffers_) b.assign(n, VecD::Zero());
+#ifdef BLASTGRAN_HAVE_OPENMP
+#pragma omp parallel num_threads(threads)
+      {
+        const int t = omp_get_thread_num();
+        const auto begin = std::uint32_t(n * std::size_t(t) / std::size_t(threads));
+        const auto end = std::uint32_t(n * std::size_t(t + 1) / std::size_t(threads));
+        VecD* target = t == 0 ? p.force.data() : buffers_[std::size_t(t - 1)].data();
+        force_rows(begin, end, target, tallies[std::size_t(t)], history_dt);
       }
-    };
-    // Grain pairs (half list).
-    for (std::uint32_t i = 0; i < n; ++i) {
+#endif
+      for (const auto& b : buffers_)
+        for (std::size_t i = 0; i < n; ++i) p.force[i] += b[i];
+    }
+    Tally total;
+    for (const auto& t : tallies) {
+      total.damping_power += t.damping_power;
+      total.friction_loss += t.friction_loss;
+      total.wall_power += t.wall_power;
+      if (t.worst_overlap > total.worst_overlap)
+        total = Tally{total.damping_power, total.friction_loss, total.wall_power,
+                      t.worst_overlap,     t.worst_i,           t.worst_j};
+    }
+    if (total.worst_i >= 0) report_overlap(total.worst_overlap, total.worst_i, total.worst_j);
+    double external_power = 0.0;
+    if (external_) external_power = external_(p, time_);
+    // Dissipation during the step just taken (power at the half-step velocities).
+    budget_.dissipated_damping += total.damping_power * history_dt;
+    budget_.dissipated_friction += total.friction_loss;
+    budget_.external_work += (total.wall_power + external_power) * history_dt;
+  }
+
+  int thread_count() const {
+#ifdef BLASTGRAN_HAVE_OPENMP
+    return settings_.threads > 0 ? settings_.threads : std::max(1, omp_get_max_threads());
+#else
+    return 1;
+#endif
+  }
+
+  /// Contact forces of rows [begin, end): grain pairs, grain-image pairs and walls. Forces on
+  /// grains of these rows and reactions on partners go to `force` (the particle force array or
+  /// a thread buffer).
+  void force_rows(std::uint32_t begin, std::uint32_t end, VecD* force, Tally& tally, double history_dt) {
+    auto& p = particles_;
+    const double limit = settings_.max_overlap_fraction;
+    // Grain pairs (half list): the hot loop.
+    for (std::uint32_t i = begin; i < end; ++i) {
       const VecD xi = p.position[i], vi = p.velocity[i];
       const double ri = p.radius[i], inv_mi = p.inv_mass[i];
       VecD fi = VecD::Zero();
@@ -532,22 +624,26 @@ class Engine {
           continue;
         }
         const double dist = std::sqrt(r2);
-        if (dist <= 0.0) fail<NumericalError>("grains {} and {} coincide at step {}", p.id[i], p.id[j], steps_);
+        if (dist <= 0.0) {  // coincident centres: no normal; reported after the loop
+          tally.track(std::numeric_limits<double>::infinity(), 1.0, i, j);
+          continue;
+        }
         const VecD normal = d * (1.0 / dist);
         const double overlap = rsum - dist;
-        if (overlap > limit * std::min(ri, p.radius[j])) track(overlap, std::min(ri, p.radius[j]), i, j);
-        const auto c = law_.evaluate(normal, overlap, vi - p.velocity[j], ri, p.radius[j], inv_mi + p.inv_mass[j],
-                                     rr_history_[e], history_dt);
+        if (overlap > limit * std::min(ri, p.radius[j]))
+          tally.track(overlap, std::min(ri, p.radius[j]), i, j);
+        const auto c = law_.evaluate(normal, overlap, vi - p.velocity[j], ri, p.radius[j],
+                                     inv_mi + p.inv_mass[j], rr_history_[e], history_dt);
         fi += c.force;
-        p.force[j] -= c.force;
-        damping_power += c.damping_power;
-        friction_loss += c.friction_loss;
+        force[j] -= c.force;
+        tally.damping_power += c.damping_power;
+        tally.friction_loss += c.friction_loss;
       }
-      p.force[i] += fi;
+      force[i] += fi;
     }
     // Grain-image pairs.
     const auto& table = symmetry_.transforms();
-    for (std::uint32_t i = 0; i < n; ++i) {
+    for (std::uint32_t i = begin; i < end; ++i) {
       for (std::uint32_t e = rg_start_[i]; e < rg_start_[i + 1]; ++e) {
         const std::uint32_t g = rg_ghost_[e];
         const std::uint32_t o = ghost_owner_[g];
@@ -562,21 +658,20 @@ class Engine {
         const VecD normal = d * (1.0 / dist);
         const double overlap = rsum - dist;
         if (overlap > limit * std::min(p.radius[i], p.radius[o]))
-          track(overlap, std::min(p.radius[i], p.radius[o]), i, o);
+          tally.track(overlap, std::min(p.radius[i], p.radius[o]), i, o);
         const bool self_mirror = (o == i) && symmetry_.is_involution(ghost_transform_[g]);
         const auto& linear = table[std::size_t(ghost_transform_[g])].linear;
         const auto c = law_.evaluate(normal, overlap, p.velocity[i] - ghost_vel_[g], p.radius[i], p.radius[o],
                                      p.inv_mass[i] + p.inv_mass[o], rg_history_[e], history_dt);
-        p.force[i] += c.force;
-        if (!self_mirror) p.force[o] -= linear.transpose() * c.force;
+        force[i] += c.force;
+        if (!self_mirror) force[o] -= linear.transpose() * c.force;
         const double weight = self_mirror ? 0.5 : 1.0;
-        damping_power += weight * c.damping_power;
-        friction_loss += weight * c.friction_loss;
+        tally.damping_power += weight * c.damping_power;
+        tally.friction_loss += weight * c.friction_loss;
       }
     }
     // Walls.
-    double wall_power = 0.0;
-    for (std::uint32_t i = 0; i < n; ++i) {
+    for (std::uint32_t i = begin; i < end; ++i) {
       for (std::uint32_t e = wall_start_[i]; e < wall_start_[i + 1]; ++e) {
         const auto& wall = walls_[wall_index_[e]];
         const double overlap = p.radius[i] - wall.distance(p.position[i]);
@@ -584,28 +679,23 @@ class Engine {
           wall_history_[e].setZero();
           continue;
         }
-        if (overlap > limit * p.radius[i]) track(overlap, p.radius[i], i, -1 - std::int64_t(wall_index_[e]));
+        if (overlap > limit * p.radius[i])
+          tally.track(overlap, p.radius[i], i, -1 - std::int64_t(wall_index_[e]));
         const auto c = law_.evaluate(wall.normal, overlap, p.velocity[i] - wall.velocity, p.radius[i],
                                      Wall<D>::radius_m, p.inv_mass[i], wall_history_[e], history_dt);
-        p.force[i] += c.force;
-        wall_power += c.force.dot(wall.velocity);  // the wall pushes the grain along its motion
-        damping_power += c.damping_power;
-        friction_loss += c.friction_loss;
+        force[i] += c.force;
+        tally.wall_power += c.force.dot(wall.velocity);  // the wall pushes the grain along its motion
+        tally.damping_power += c.damping_power;
+        tally.friction_loss += c.friction_loss;
       }
     }
-    if (worst_i >= 0) report_overlap(worst_overlap, worst_i, worst_j);
-    double external_power = 0.0;
-    if (external_) external_power = external_(p, time_);
-    // Dissipation during the step just taken (power at the half-step velocities).
-    budget_.dissipated_damping += damping_power * history_dt;
-    budget_.dissipated_friction += friction_loss;
-    budget_.external_work += (wall_power + external_power) * history_dt;
   }
 
   [[noreturn]] void report_overlap(double ratio, std::int64_t i, std::int64_t j) const {
     const auto& p = particles_;
     const VecD x = p.position[std::size_t(i)];
-    std::string partner = j >= 0 ? fmt::format("grain {}", p.id[std::size_t(j)]) : fmt::format("wall {}", -1 - j);
+    std::string partner =
+        j >= 0 ? fmt::format("grain {}", p.id[std::size_t(j)]) : fmt::format("wall {}", -1 - j);
     fail<NumericalError>(
         "overlap of grain {} with {} is {:.3g} of the smaller radius, above the limit {:.3g} "
         "(at x = {:.6g} m, step {}, t = {:.6g} s): the time step is too large or the grains too soft",
@@ -619,6 +709,7 @@ class Engine {
   std::vector<Wall<D>> walls_;
   VecD gravity_ = VecD::Zero();
   std::function<double(ParticleSet<D>&, double)> external_;
+  std::vector<std::vector<VecD>> buffers_;  // per-thread force buffers (threads 1..T-1)
 
   double dt_ = 0.0, time_ = 0.0;
   std::int64_t steps_ = 0, builds_ = 0;
@@ -626,7 +717,9 @@ class Engine {
   EnergyBudget budget_;
 
   CellGrid<D> grid_;
-  std::vector<VecD> build_position_;
+  // Positions at the last list build, in single precision (only compared with skin/2 = 50 um;
+  // float resolves 1e-8 m at 0.1 m): 12 bytes a grain saved.
+  std::vector<Eigen::Matrix<float, D, 1>> build_position_;
   // Grain-grain half list (CSR by row i), history and last force per entry.
   std::vector<std::uint32_t> rr_start_, rr_partner_;
   std::vector<VecD> rr_history_;

@@ -20,7 +20,8 @@ double grain_mass(double radius_m, double density_kg_m3, bool sphere_mass_in_2d 
   if constexpr (D == 3) {
     return density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * radius_m * radius_m * radius_m;
   } else {
-    if (sphere_mass_in_2d) return density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * radius_m * radius_m * radius_m;
+    if (sphere_mass_in_2d)
+      return density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * radius_m * radius_m * radius_m;
     return density_kg_m3 * std::numbers::pi * radius_m * radius_m;
   }
 }
@@ -28,8 +29,10 @@ double grain_mass(double radius_m, double density_kg_m3, bool sphere_mass_in_2d 
 /// Grain "volume" in D dimensions: disc area (per unit depth) or sphere volume.
 template <int D>
 double grain_volume(double radius_m) {
-  if constexpr (D == 3) return 4.0 / 3.0 * std::numbers::pi * radius_m * radius_m * radius_m;
-  else return std::numbers::pi * radius_m * radius_m;
+  if constexpr (D == 3)
+    return 4.0 / 3.0 * std::numbers::pi * radius_m * radius_m * radius_m;
+  else
+    return std::numbers::pi * radius_m * radius_m;
 }
 
 template <int D>
@@ -37,13 +40,13 @@ struct ParticleSet {
   static_assert(D == 2 || D == 3, "ParticleSet<D>: D must be 2 (discs) or 3 (spheres)");
   using VecD = Vec<D>;
 
-  std::vector<VecD> position;   // m
-  std::vector<VecD> velocity;   // m/s
-  std::vector<VecD> force;      // N (2D: N per metre of depth unless sphere masses are used)
-  std::vector<double> radius;   // m
-  std::vector<double> mass;     // kg (2D: kg per metre of depth, see grain_mass)
-  std::vector<double> inv_mass; // 1/kg; 0 for a fixed grain
-  std::vector<std::int64_t> id; // permanent identity, unique
+  std::vector<VecD> position;    // m
+  std::vector<VecD> velocity;    // m/s
+  std::vector<VecD> force;       // N (2D: N per metre of depth unless sphere masses are used)
+  std::vector<double> radius;    // m
+  std::vector<double> mass;      // kg (2D: kg per metre of depth, see grain_mass)
+  std::vector<double> inv_mass;  // 1/kg; 0 for a fixed grain
+  std::vector<std::int64_t> id;  // permanent identity, unique
 
   std::size_t size() const { return position.size(); }
   bool empty() const { return position.empty(); }

@@ -198,8 +198,10 @@ class Symmetry {
     if (kind_ == Kind::rotational_sector) {
       const double angle = std::atan2(x[1], x[0]);
       int index = 0;
-      if (angle < 0.0) index = 1;              // rotate by +theta
-      else if (angle > theta_) index = 2;      // rotate by -theta
+      if (angle < 0.0)
+        index = 1;  // rotate by +theta
+      else if (angle > theta_)
+        index = 2;  // rotate by -theta
       if (index == 0) return 0;
       const auto& t = table_[index];
       x = t.apply(x);

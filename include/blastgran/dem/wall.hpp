@@ -11,9 +11,9 @@ namespace blastgran::dem {
 
 template <int D>
 struct Wall {
-  Vec<D> point;                       // m, a point on the wall plane
-  Vec<D> normal;                      // unit, pointing into the granular domain
-  Vec<D> velocity = Vec<D>::Zero();   // m/s, translation of the wall
+  Vec<D> point;                      // m, a point on the wall plane
+  Vec<D> normal;                     // unit, pointing into the granular domain
+  Vec<D> velocity = Vec<D>::Zero();  // m/s, translation of the wall
 
   /// Effective radius of a wall in the stiffness formulas (a grain of infinite size).
   static constexpr double radius_m = 1e30;

@@ -17,8 +17,8 @@ namespace blastgran::io {
 struct LammpsSphereData {
   std::array<double, 3> lo{}, hi{};  // box bounds [m]
   std::vector<std::int64_t> id;
-  std::vector<double> diameter;      // m
-  std::vector<double> density;       // kg/m^3
+  std::vector<double> diameter;                           // m
+  std::vector<double> density;                            // kg/m^3
   std::vector<std::array<double, 3>> position, velocity;  // m, m/s
 };
 
@@ -95,7 +95,8 @@ inline LammpsSphereData read_lammps_sphere_data(const std::string& path) {
       }
     }
     if (content.rfind("Atoms", 0) == 0) {
-      if (atoms <= 0 || bounds < 3) fail("{}:{}: 'Atoms' before the atom count and box bounds", path, line_no);
+      if (atoms <= 0 || bounds < 3)
+        fail("{}:{}: 'Atoms' before the atom count and box bounds", path, line_no);
       data.id.resize(std::size_t(atoms));
       data.diameter.resize(std::size_t(atoms));
       data.density.resize(std::size_t(atoms));
@@ -103,13 +104,12 @@ inline LammpsSphereData read_lammps_sphere_data(const std::string& path) {
       data.velocity.assign(std::size_t(atoms), {0.0, 0.0, 0.0});
       slot_of_id.assign(std::size_t(atoms) + 1, -1);
       for (long k = 0; k < atoms; ++k) {
-        if (!next_content(content))
-          fail("{}: truncated: {} of {} atoms read", path, k, atoms);
+        if (!next_content(content)) fail("{}: truncated: {} of {} atoms read", path, k, atoms);
         std::istringstream row(content);
         long type;
         auto& x = data.position[std::size_t(k)];
-        row >> data.id[std::size_t(k)] >> type >> data.diameter[std::size_t(k)] >> data.density[std::size_t(k)] >>
-            x[0] >> x[1] >> x[2];
+        row >> data.id[std::size_t(k)] >> type >> data.diameter[std::size_t(k)] >>
+            data.density[std::size_t(k)] >> x[0] >> x[1] >> x[2];
         if (!row) fail("{}:{}: expected 'id type diameter density x y z', got '{}'", path, line_no, content);
         const auto id = data.id[std::size_t(k)];
         if (id < 1 || id > atoms || slot_of_id[std::size_t(id)] >= 0)

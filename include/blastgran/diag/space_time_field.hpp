@@ -1,0 +1,220 @@
+#pragma once
+// Space-time fields <P>(r~, t~), <P_d>, <u_p>, <phi_p> of the band averages sampled at a fixed
+// interval, with the inner and outer surface trajectories and the gas pressure on the inner
+// surface (the R-t diagrams of Fig. 7 and the histories of Fig. 13), in scaled coordinates
+// r~ = (R - R_in,0)/(R_out,0 - R_in,0) and t~ = t/tau (Eq. 5). CSV in and out.
+#include <blastgran/core/error.hpp>
+#include <blastgran/diag/radial_bands.hpp>
+#include <blastgran/model/scaling.hpp>
+
+#include <fmt/core.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace blastgran::diag {
+
+/// Decides when a fixed-interval observer samples: due(t) is true at t0, t0 + dt, t0 + 2 dt, ...
+/// (the first step at or after each mark), so sampling does not drift with the time step.
+class SamplingClock {
+ public:
+  explicit SamplingClock(double interval_s, double start_s = 0.0) : interval_(interval_s), next_(start_s) {
+    require(interval_s > 0.0, "sampling interval {} s must be positive", interval_s);
+  }
+  bool due(double t_s) {
+    if (t_s + 1e-12 * interval_ < next_) return false;
+    while (next_ <= t_s + 1e-12 * interval_) next_ += interval_;
+    return true;
+  }
+  double interval_s() const { return interval_; }
+
+ private:
+  double interval_;
+  double next_;
+};
+
+struct SpaceTimeField {
+  model::ScaledCoordinates coordinates;
+  std::vector<double> r;  // r~ of the band centres
+  std::vector<double> t;  // t~ of the samples
+  // Row-major [time][band]; NaN where a band holds no grains.
+  std::vector<double> pressure_Pa, dynamic_pressure_Pa, velocity_m_s, volume_fraction;
+  // Per sample.
+  std::vector<double> r_inner, r_outer;  // scaled surface positions
+  std::vector<double> gas_pressure_Pa;   // gas pressure on the inner surface (NaN if unknown)
+
+  SpaceTimeField() = default;
+  SpaceTimeField(const model::ScaledCoordinates& xy, std::vector<double> r_scaled)
+      : coordinates(xy), r(std::move(r_scaled)) {}
+  /// Bands in metres converted to r~.
+  SpaceTimeField(const model::ScaledCoordinates& xy, const RadialBands& bands) : coordinates(xy) {
+    for (std::size_t k = 0; k < bands.count; ++k) r.push_back(xy.r_scaled(bands.centre(k)));
+  }
+
+  std::size_t bands() const { return r.size(); }
+  std::size_t samples() const { return t.size(); }
+  std::size_t index(std::size_t it, std::size_t ir) const { return it * bands() + ir; }
+
+  /// Appends one sample at physical time t_s [s] from band averages in SI units.
+  void append(double t_s, const BandAverages& a, double R_inner_m, double R_outer_m,
+              double gas_pressure = std::numeric_limits<double>::quiet_NaN()) {
+    require(a.size() == bands(), "space-time field: {} band values for {} bands", a.size(), bands());
+    append_scaled(coordinates.t_scaled(t_s), a.pressure_Pa, a.dynamic_pressure_Pa, a.radial_velocity_m_s,
+                  a.volume_fraction, coordinates.r_scaled(R_inner_m), coordinates.r_scaled(R_outer_m),
+                  gas_pressure);
+  }
+
+  /// Appends one sample at scaled time t~ (for synthetic and saved data).
+  void append_scaled(double t_scaled, std::span<const double> P, std::span<const double> Pd,
+                     std::span<const double> u, std::span<const double> phi, double r_in, double r_out,
+                     double gas_pressure = std::numeric_limits<double>::quiet_NaN()) {
+    require(P.size() == bands() && Pd.size() == bands() && u.size() == bands() && phi.size() == bands(),
+            "space-time field: sample sizes {}, {}, {}, {} must equal the {} bands", P.size(), Pd.size(),
+            u.size(), phi.size(), bands());
+    require(t.empty() || t_scaled > t.back(), "space-time field: sample time {} must follow {}", t_scaled,
+            t.empty() ? 0.0 : t.back());
+    t.push_back(t_scaled);
+    pressure_Pa.insert(pressure_Pa.end(), P.begin(), P.end());
+    dynamic_pressure_Pa.insert(dynamic_pressure_Pa.end(), Pd.begin(), Pd.end());
+    velocity_m_s.insert(velocity_m_s.end(), u.begin(), u.end());
+    volume_fraction.insert(volume_fraction.end(), phi.begin(), phi.end());
+    r_inner.push_back(r_in);
+    r_outer.push_back(r_out);
+    gas_pressure_Pa.push_back(gas_pressure);
+  }
+
+  /// Time history of one band.
+  std::vector<double> history(const std::vector<double>& quantity, std::size_t band) const {
+    require(band < bands(), "space-time field: band {} outside 0..{}", band, bands() - 1);
+    std::vector<double> out(samples());
+    for (std::size_t it = 0; it < samples(); ++it) out[it] = quantity[index(it, band)];
+    return out;
+  }
+  /// Radial profile at one sample.
+  std::span<const double> profile(const std::vector<double>& quantity, std::size_t sample) const {
+    require(sample < samples(), "space-time field: sample {} outside 0..{}", sample, samples() - 1);
+    return std::span<const double>(quantity).subspan(sample * bands(), bands());
+  }
+  /// Index of the sample nearest to t~.
+  std::size_t nearest_sample(double t_scaled) const {
+    require(!t.empty(), "space-time field: no samples");
+    std::size_t best = 0;
+    for (std::size_t it = 1; it < t.size(); ++it)
+      if (std::abs(t[it] - t_scaled) < std::abs(t[best] - t_scaled)) best = it;
+    return best;
+  }
+};
+
+namespace detail {
+
+inline double parse_csv_number(std::string_view text, const std::string& path, std::size_t line) {
+  if (text == "nan" || text == "-nan") return std::numeric_limits<double>::quiet_NaN();
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  require(error == std::errc() && end == text.data() + text.size(), "{}:{}: \"{}\" is not a number", path,
+          line, text);
+  return value;
+}
+
+inline std::vector<double> parse_csv_row(const std::string& row, const std::string& path, std::size_t line) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = row.find(',', start);
+    out.push_back(parse_csv_number(std::string_view(row).substr(start, comma - start), path, line));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+inline constexpr const char* field_columns =
+    "t_scaled,r_scaled,P_Pa,Pd_Pa,u_m_s,phi,r_inner_scaled,r_outer_scaled,P_gas_Pa";
+
+}  // namespace detail
+
+/// Long format: one row per (sample, band); a comment line carries R_in0, R_out0 and tau.
+inline void write_field_csv(const SpaceTimeField& field, const std::string& path) {
+  std::ofstream out(path);
+  require(out.good(), "space-time field: cannot write {}", path);
+  out << "# blastgran space-time field; scaled coordinates r~ = (R - R_in0)/(R_out0 - R_in0), t~ = t/tau\n";
+  out << fmt::format("# R_in0_m={:.17g},R_out0_m={:.17g},tau_s={:.17g}\n", field.coordinates.R_in0_m,
+                     field.coordinates.R_out0_m, field.coordinates.tau_s);
+  out << detail::field_columns << '\n';
+  for (std::size_t it = 0; it < field.samples(); ++it) {
+    for (std::size_t ir = 0; ir < field.bands(); ++ir) {
+      const std::size_t k = field.index(it, ir);
+      out << fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
+                         field.t[it], field.r[ir], field.pressure_Pa[k], field.dynamic_pressure_Pa[k],
+                         field.velocity_m_s[k], field.volume_fraction[k], field.r_inner[it],
+                         field.r_outer[it], field.gas_pressure_Pa[it]);
+    }
+  }
+  require(out.good(), "space-time field: writing {} failed", path);
+}
+
+inline SpaceTimeField read_field_csv(const std::string& path) {
+  std::ifstream in(path);
+  require(in.good(), "space-time field: cannot read {}", path);
+  std::string row;
+  std::size_t line = 0;
+  model::ScaledCoordinates xy;
+  bool have_geometry = false, have_header = false;
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, row)) {
+    ++line;
+    if (row.empty()) continue;
+    if (row[0] == '#') {
+      double R_in = 0, R_out = 0, tau = 0;
+      if (std::sscanf(row.c_str(), "# R_in0_m=%lf,R_out0_m=%lf,tau_s=%lf", &R_in, &R_out, &tau) == 3) {
+        xy = model::ScaledCoordinates(R_in, R_out, tau);
+        have_geometry = true;
+      }
+      continue;
+    }
+    if (!have_header) {
+      require(row == detail::field_columns, "{}:{}: expected the header \"{}\"", path, line,
+              detail::field_columns);
+      have_header = true;
+      continue;
+    }
+    rows.push_back(detail::parse_csv_row(row, path, line));
+    require(rows.back().size() == 9, "{}:{}: expected 9 columns, found {}", path, line, rows.back().size());
+  }
+  require(have_geometry && have_header, "space-time field: {} lacks the geometry comment or the header",
+          path);
+  // Bands: the r~ values of the first sample.
+  std::vector<double> r;
+  for (const auto& v : rows) {
+    if (v[0] != rows.front()[0]) break;
+    r.push_back(v[1]);
+  }
+  require(!r.empty() && rows.size() % r.size() == 0, "space-time field: {} rows are not samples x {} bands",
+          rows.size(), r.size());
+  SpaceTimeField field(xy, r);
+  const std::size_t m = r.size();
+  for (std::size_t it = 0; it < rows.size() / m; ++it) {
+    std::vector<double> P(m), Pd(m), u(m), phi(m);
+    for (std::size_t ir = 0; ir < m; ++ir) {
+      const auto& v = rows[it * m + ir];
+      require(v[1] == r[ir] && v[0] == rows[it * m][0],
+              "space-time field: {} row {} breaks the sample/band order", path, it * m + ir + 1);
+      P[ir] = v[2];
+      Pd[ir] = v[3];
+      u[ir] = v[4];
+      phi[ir] = v[5];
+    }
+    const auto& first = rows[it * m];
+    field.append_scaled(first[0], P, Pd, u, phi, first[6], first[7], first[8]);
+  }
+  return field;
+}
+
+}  // namespace blastgran::diag

@@ -1,0 +1,494 @@
+#pragma once
+// Wave tracking on the space-time pressure field <P>(r~, t~) (paper section 5.1, Fig. 8,
+// Table 2; Appendix II, Eqs. 34-37).
+//
+// Criteria, applied to each band's pressure history after a centred moving average over
+// `smoothing_samples` samples (grain-scale noise):
+//  * BW arrival t~_BW(r~): the last upward crossing of `arrival_fraction` (default 1/2) of the
+//    band's peak before the peak (a half-maximum crossing; earlier noise blips do not count).
+//  * RW arrival t~_RW(r~): the first crossing after the peak below `release_fraction` (default
+//    0.1) of the peak that stays below for `release_persistence` samples, while the band still
+//    holds grains (a band emptied by the inner surface sweeping past is not a release).
+//  * TEW_t arrival (the kink at the end of the post-peak decline, Fig. 16): the plateau level
+//    P_TEW_t is the median of the history after the decline; the straight line fitted to the
+//    decline between its 75 % and 25 % crossings (between peak and plateau) is extended to the
+//    plateau (exact for a linear decline, and insensitive to noise at the corner).
+//    A kink counts only if the plateau is flat: |plateau slope| <= kink_slope_ratio x |decline
+//    slope|; otherwise the band has a single peak (regime III, Fig. 16c). If the peak stands
+//    above the plateau by less than `distinct_peak_fraction` of the peak, the TEW_t has caught
+//    the BW there (Dt~_I = 0).
+//  * Bands whose peak is below min_peak_Pa or min_peak_fraction of the largest band peak carry
+//    no wave (noise only) and are skipped.
+// From the per-band arrivals:
+//  * t~_DW,in: the line fitted to the innermost `surface_fit_fraction` of the BW arrivals at
+//    r~ = 0 (the inner surface is at rest until the DW arrives); t~_BW,out likewise at r~ = 1.
+//    Each only if the tracked BW comes within `surface_reach_bands` band widths of that surface
+//    (a record that ends before the BW reaches the outer surface has no t~_BW,out and no V~_BW).
+//    V~_BW = 1/(t~_BW,out - t~_DW,in) (Eq. 36, R~_out,0 = 1); V~_BW_fit is the slope of the
+//    least-squares line through all BW arrivals.
+//  * Trajectories are fitted by least squares of the arrival time on the band position, with
+//    outlier rejection (fit_line_robust); the fits are reported as lines r~(t~).
+//  * TEW_t: the chain of bands with a distinct kink, from the innermost one outward (ended by
+//    more than two bands in a row without a kink); V~_TEW_t is the slope of its line;
+//    t~_REWh,in and r~_in,REWh where the inner part of that line meets the inner surface
+//    trajectory r~_in(t~).
+//  * r~_cr: where the TEW_t line meets the measured BW trajectory; +inf if not inside the ring.
+//    Bands flagged "caught up" inside r~_cr are single peaks cut short by the RW (regime III).
+//  * RW: followed band by band inward from the outer surface while its arrival times keep
+//    increasing (2 samples of slack). It reaches the inner surface if the innermost tracked band
+//    lies within `surface_reach_bands` band widths of r~_in at that time; then t~_SSW,in and
+//    r~_SSW,in are where the inner part of the RW line meets r~_in(t~), and
+//    V~_RW = (1 - r~_SSW,in)/(t~_SSW,in - t~_BW,out) (Eq. 37). Otherwise the RW died at
+//    r~_RW,died and V~_RW, t~_SSW,in are absent (JSON null).
+#include <blastgran/core/error.hpp>
+#include <blastgran/diag/fits.hpp>
+#include <blastgran/diag/space_time_field.hpp>
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace blastgran::diag {
+
+struct WaveTrackingOptions {
+  int smoothing_samples = 3;
+  double arrival_fraction = 0.5;
+  double release_fraction = 0.1;
+  int release_persistence = 3;
+  double distinct_peak_fraction = 0.15;
+  double decline_upper = 0.75;
+  double decline_lower = 0.25;
+  double kink_slope_ratio = 0.25;
+  double min_peak_Pa = 0.0;         // bands whose peak is below this are ignored...
+  double min_peak_fraction = 0.02;  // ...or below this fraction of the largest band peak (noise only)
+  double surface_fit_fraction = 0.25;
+  double surface_reach_bands = 2.0;
+
+  void validate() const {
+    require(smoothing_samples >= 1 && smoothing_samples % 2 == 1,
+            "wave tracking: smoothing window {} must be odd and >= 1", smoothing_samples);
+    require(arrival_fraction > 0.0 && arrival_fraction < 1.0,
+            "wave tracking: arrival fraction {} must lie in (0, 1)", arrival_fraction);
+    require(release_fraction > 0.0 && release_fraction < arrival_fraction,
+            "wave tracking: release fraction {} must lie in (0, arrival fraction {})", release_fraction,
+            arrival_fraction);
+    require(decline_lower > 0.0 && decline_upper > decline_lower && decline_upper < 1.0,
+            "wave tracking: decline levels {} and {} need 0 < lower < upper < 1", decline_lower,
+            decline_upper);
+    require(surface_fit_fraction > 0.0 && surface_fit_fraction <= 1.0,
+            "wave tracking: surface fit fraction {} must lie in (0, 1]", surface_fit_fraction);
+    require(min_peak_fraction >= 0.0 && min_peak_fraction < 1.0,
+            "wave tracking: minimum peak fraction {} must lie in [0, 1)", min_peak_fraction);
+    require(release_persistence >= 1, "wave tracking: release persistence {} must be >= 1",
+            release_persistence);
+  }
+};
+
+/// What one band's pressure history shows (scaled times).
+struct BandWaveTimes {
+  double r = 0.0;
+  bool valid = false;  // a BW peak was found
+  double t_BW = std::numeric_limits<double>::quiet_NaN();
+  double t_peak = std::numeric_limits<double>::quiet_NaN();
+  double P_peak_Pa = std::numeric_limits<double>::quiet_NaN();
+  bool caught_up = false;              // no distinct peak: TEW_t has caught the BW
+  std::optional<double> t_TEW_t;       // end of the post-peak decline (= t_BW when caught up)
+  std::optional<double> P_plateau_Pa;  // <P_TEW_t>
+  std::optional<double> t_RW;
+};
+
+struct Trajectory {
+  std::vector<double> t;  // t~
+  std::vector<double> r;  // r~
+  LineFit fit;            // r~ = fit.at(t~) (from t~ regressed on r~; rms_residual in t~)
+  std::size_t size() const { return t.size(); }
+};
+
+struct WaveTracking {
+  std::vector<BandWaveTimes> bands;
+  Trajectory BW, TEW_t, RW;
+  std::optional<double> t_DW_in, t_BW_out, t_REW_h_in, r_in_REW_h, t_SSW_in, r_SSW_in;
+  std::optional<double> V_BW, V_BW_fit, V_TEW_t, V_RW, V_RW_fit;  // scaled; V_RW inward speed
+  double r_cr = std::numeric_limits<double>::infinity();
+  double r_cr_extrapolated = std::numeric_limits<double>::infinity();  // of the two fitted lines
+  bool rw_reaches_inner_surface = false;
+  std::optional<double> r_RW_died;  // innermost r~ the RW was followed to, when it dies
+};
+
+namespace detail {
+
+inline std::vector<double> moving_average(std::span<const double> x, int window) {
+  const int n = static_cast<int>(x.size()), half = window / 2;
+  std::vector<double> out(x.size());
+  for (int i = 0; i < n; ++i) {
+    double sum = 0.0;
+    int count = 0;
+    for (int k = std::max(0, i - half); k <= std::min(n - 1, i + half); ++k) {
+      sum += x[k];
+      ++count;
+    }
+    out[i] = sum / count;
+  }
+  return out;
+}
+
+/// Time at which the straight line between samples i and i + 1 reaches `level`.
+inline double crossing(std::span<const double> t, std::span<const double> h, std::size_t i, double level) {
+  const double a = h[i], b = h[i + 1];
+  if (a == b) return t[i];
+  return t[i] + (level - a) / (b - a) * (t[i + 1] - t[i]);
+}
+
+inline double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// First downward crossing of `level` at or after index `from`, before `end`; returns the index
+/// of the sample after the crossing.
+inline std::optional<std::size_t> first_below(std::span<const double> h, std::size_t from, std::size_t end,
+                                              double level) {
+  for (std::size_t k = std::max<std::size_t>(from, 1); k < end; ++k)
+    if (h[k] < level && h[k - 1] >= level) return k;
+  return std::nullopt;
+}
+
+inline BandWaveTimes analyse_band(double r, std::span<const double> t, std::span<const double> raw,
+                                  const WaveTrackingOptions& o) {
+  BandWaveTimes out;
+  out.r = r;
+  const std::size_t n = t.size();
+  if (n < 3) return out;
+  std::vector<double> filled(raw.begin(), raw.end());
+  for (double& v : filled)
+    if (!std::isfinite(v)) v = 0.0;  // an empty band carries no stress
+  const auto h = moving_average(filled, o.smoothing_samples);
+  const std::size_t ip = static_cast<std::size_t>(std::max_element(h.begin(), h.end()) - h.begin());
+  const double peak = h[ip];
+  if (!(peak > 0.0) || !(peak > o.min_peak_Pa)) return out;
+
+  // BW: last upward crossing of the arrival level before the peak.
+  const double arrival = o.arrival_fraction * peak;
+  std::size_t i = ip;
+  while (i > 0 && h[i - 1] >= arrival) --i;
+  if (i == 0) return out;  // already loaded when the record starts
+  out.valid = true;
+  out.t_BW = crossing(t, h, i - 1, arrival);
+  out.t_peak = t[ip];
+  out.P_peak_Pa = peak;
+
+  // The band's record ends when it empties (the inner surface has swept past it).
+  std::size_t end = n;
+  for (std::size_t k = ip + 1; k < n; ++k)
+    if (!std::isfinite(raw[k])) {
+      end = k;
+      break;
+    }
+
+  // RW: persistent fall below the release level.
+  const double release = o.release_fraction * peak;
+  std::size_t window_end = end;
+  for (std::size_t k = ip + 1; k < end; ++k) {
+    if (!(h[k] < release && h[k - 1] >= release)) continue;
+    if (k + o.release_persistence > end) break;  // too close to the end of the band's record
+    bool stays = true;
+    for (std::size_t q = k; q < k + o.release_persistence; ++q) stays = stays && h[q] < release;
+    if (!stays) continue;
+    out.t_RW = crossing(t, h, k - 1, release);
+    window_end = k;
+    break;
+  }
+
+  // TEW_t: kink at the end of the post-peak decline.
+  const std::size_t length = window_end - ip;
+  if (length < 6) return out;
+  auto plateau_median = [&](double from_t, double to_t) -> std::optional<double> {
+    std::vector<double> values;
+    for (std::size_t k = ip; k < window_end; ++k)
+      if (t[k] >= from_t && t[k] <= to_t) values.push_back(h[k]);
+    if (values.size() < 3) return std::nullopt;
+    return median(values);
+  };
+  const double t_end = t[window_end - 1];
+  std::optional<double> plateau = plateau_median(t[ip + length * 2 / 5], t[ip + length * 9 / 10]);
+  std::optional<double> kink;
+  double decline_slope = 0.0;
+  for (int pass = 0; pass < 3 && plateau; ++pass) {
+    const double amplitude = peak - *plateau;
+    if (amplitude < o.distinct_peak_fraction * peak) {
+      out.caught_up = true;
+      out.t_TEW_t = out.t_BW;
+      out.P_plateau_Pa = plateau_median(out.t_BW, t_end);
+      return out;
+    }
+    const auto ka = first_below(h, ip, window_end, *plateau + o.decline_upper * amplitude);
+    if (!ka) return out;
+    const auto kb = first_below(h, *ka, window_end, *plateau + o.decline_lower * amplitude);
+    if (!kb) return out;
+    const double ta = crossing(t, h, *ka - 1, *plateau + o.decline_upper * amplitude);
+    const double tb = crossing(t, h, *kb - 1, *plateau + o.decline_lower * amplitude);
+    // The decline's line: least squares through its samples between the two crossings (noise
+    // averages out), or through the two crossings when the decline spans too few samples.
+    std::vector<double> dt_decline, dh_decline;
+    for (std::size_t k = *ka; k < *kb; ++k) {
+      dt_decline.push_back(t[k]);
+      dh_decline.push_back(h[k]);
+    }
+    const LineFit decline = fit_line(dt_decline, dh_decline);
+    if (dt_decline.size() >= 4 && decline.valid() && decline.slope < 0.0) {
+      kink = decline.solve(*plateau);
+      decline_slope = -decline.slope;
+    } else {
+      kink = tb + (tb - ta) * o.decline_lower / (o.decline_upper - o.decline_lower);
+      decline_slope = (o.decline_upper - o.decline_lower) * amplitude / std::max(tb - ta, 1e-300);
+    }
+    const auto refined = plateau_median(*kink, *kink + 0.9 * (t_end - *kink));
+    if (!refined) break;
+    plateau = refined;
+  }
+  if (!kink || !plateau) return out;
+  // Flat plateau test: the kink is real only if the pressure after it changes much more slowly.
+  std::vector<double> pt, ph;
+  for (std::size_t k = ip; k < window_end; ++k)
+    if (t[k] >= *kink && t[k] <= *kink + 0.9 * (t_end - *kink)) {
+      pt.push_back(t[k]);
+      ph.push_back(h[k]);
+    }
+  const LineFit after = fit_line(pt, ph);
+  if (!after.valid() || std::abs(after.slope) > o.kink_slope_ratio * decline_slope)
+    return out;  // single peak
+  out.t_TEW_t = kink;
+  out.P_plateau_Pa = plateau;
+  return out;
+}
+
+/// Scaled inner-surface position at t~ (linear in the samples; 0 where unknown).
+inline double inner_surface_at(const SpaceTimeField& f, double t) {
+  auto at = [&](std::size_t k) { return std::isfinite(f.r_inner[k]) ? f.r_inner[k] : 0.0; };
+  if (f.t.empty()) return 0.0;
+  if (t <= f.t.front()) return at(0);
+  for (std::size_t k = 1; k < f.t.size(); ++k)
+    if (t <= f.t[k]) return at(k - 1) + (t - f.t[k - 1]) / (f.t[k] - f.t[k - 1]) * (at(k) - at(k - 1));
+  return at(f.t.size() - 1);
+}
+
+/// First t~ >= t_from at which line(t~) - r~_in(t~) changes sign; scanned at the field samples.
+inline std::optional<double> meets_inner_surface(const SpaceTimeField& f, const LineFit& line,
+                                                 double t_from) {
+  if (!line.valid() || f.t.empty()) return std::nullopt;
+  std::vector<double> times{t_from};
+  for (double tk : f.t)
+    if (tk > t_from) times.push_back(tk);
+  auto gap = [&](double t) { return line.at(t) - inner_surface_at(f, t); };
+  for (std::size_t k = 1; k < times.size(); ++k) {
+    const double a = gap(times[k - 1]), b = gap(times[k]);
+    if (a == 0.0) return times[k - 1];
+    if ((a < 0.0) != (b < 0.0)) return times[k - 1] + a / (a - b) * (times[k] - times[k - 1]);
+  }
+  return std::nullopt;
+}
+
+/// The line r~ = fit.at(t~) from a regression of the arrival times on the band positions: the
+/// positions are exact and the times carry the noise, so t~ is the dependent variable (this
+/// also keeps a late outlier from levering the slope).
+inline LineFit line_from_arrivals(const LineFit& t_of_r) {
+  LineFit out = t_of_r;
+  if (!t_of_r.valid() || t_of_r.slope == 0.0) {
+    out.slope = out.intercept = std::numeric_limits<double>::quiet_NaN();
+    return out;
+  }
+  out.slope = 1.0 / t_of_r.slope;
+  out.intercept = -t_of_r.intercept / t_of_r.slope;
+  out.rms_residual = t_of_r.rms_residual;  // in t~
+  return out;
+}
+
+/// Fits the trajectory robustly and drops the rejected arrivals from it.
+inline void fit_trajectory(Trajectory& traj) {
+  const auto robust = fit_line_robust(traj.r, traj.t);
+  Trajectory kept;
+  for (std::size_t i = 0; i < traj.size(); ++i)
+    if (robust.kept[i]) {
+      kept.t.push_back(traj.t[i]);
+      kept.r.push_back(traj.r[i]);
+    }
+  kept.fit = line_from_arrivals(robust.fit);
+  traj = std::move(kept);
+}
+
+inline LineFit fit_part(const Trajectory& traj, std::size_t first, std::size_t count) {
+  return line_from_arrivals(fit_line(std::span<const double>(traj.r).subspan(first, count),
+                                     std::span<const double>(traj.t).subspan(first, count)));
+}
+
+inline std::size_t surface_points(std::size_t n, double fraction) {
+  return std::min(n, std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(fraction * double(n)))));
+}
+
+}  // namespace detail
+
+inline WaveTracking track_waves(const SpaceTimeField& field, const WaveTrackingOptions& options = {}) {
+  options.validate();
+  require(field.bands() >= 2 && field.samples() >= 3,
+          "wave tracking: need >= 2 bands and >= 3 samples, have {} and {}", field.bands(), field.samples());
+  WaveTracking out;
+  double largest = 0.0;
+  for (double p : field.pressure_Pa)
+    if (std::isfinite(p)) largest = std::max(largest, p);
+  WaveTrackingOptions band_options = options;
+  band_options.min_peak_Pa = std::max(options.min_peak_Pa, options.min_peak_fraction * largest);
+  for (std::size_t ir = 0; ir < field.bands(); ++ir)
+    out.bands.push_back(
+        detail::analyse_band(field.r[ir], field.t, field.history(field.pressure_Pa, ir), band_options));
+  const double band_width = std::abs(field.r[1] - field.r[0]);
+  const double dt = field.t[1] - field.t[0];
+
+  // BW.
+  for (const auto& b : out.bands)
+    if (b.valid) {
+      out.BW.t.push_back(b.t_BW);
+      out.BW.r.push_back(b.r);
+    }
+  detail::fit_trajectory(out.BW);
+  const std::size_t nbw = out.BW.size();
+  if (out.BW.fit.valid() && out.BW.fit.slope > 0.0) out.V_BW_fit = out.BW.fit.slope;
+  if (nbw >= 2) {
+    const std::size_t m = detail::surface_points(nbw, options.surface_fit_fraction);
+    const LineFit inner = detail::fit_part(out.BW, 0, m), outer = detail::fit_part(out.BW, nbw - m, m);
+    const double reach = options.surface_reach_bands * band_width;
+    if (inner.valid() && inner.slope > 0.0 && out.BW.r.front() <= reach) out.t_DW_in = inner.solve(0.0);
+    if (outer.valid() && outer.slope > 0.0 && out.BW.r.back() >= 1.0 - reach) out.t_BW_out = outer.solve(1.0);
+    if (out.t_DW_in && out.t_BW_out && *out.t_BW_out > *out.t_DW_in)
+      out.V_BW = 1.0 / (*out.t_BW_out - *out.t_DW_in);
+  }
+
+  // TEW_t.
+  // The TEW_t starts at the inner surface: a chain of distinct kinks from the innermost one,
+  // ended by more than two consecutive bands without one.
+  int misses = 0;
+  for (const auto& b : out.bands) {
+    if (!b.valid) continue;
+    if (b.t_TEW_t && !b.caught_up) {
+      out.TEW_t.t.push_back(*b.t_TEW_t);
+      out.TEW_t.r.push_back(b.r);
+      misses = 0;
+    } else if (!out.TEW_t.t.empty() && ++misses > 2) {
+      break;
+    }
+  }
+  detail::fit_trajectory(out.TEW_t);
+  const bool tew_ok = out.TEW_t.fit.valid() && out.TEW_t.fit.slope > 0.0;
+  if (tew_ok) {
+    out.V_TEW_t = out.TEW_t.fit.slope;
+    const std::size_t m = detail::surface_points(out.TEW_t.size(), options.surface_fit_fraction);
+    const LineFit inner = detail::fit_part(out.TEW_t, 0, m);
+    if (inner.valid() && inner.slope > 0.0) {
+      const double t0 = out.t_DW_in.value_or(field.t.front());
+      out.t_REW_h_in = detail::meets_inner_surface(field, inner, t0);
+      if (out.t_REW_h_in) out.r_in_REW_h = detail::inner_surface_at(field, *out.t_REW_h_in);
+    }
+    // Catch-up: the TEW_t line against the measured BW arrivals.
+    std::optional<double> previous_gap, previous_r;
+    for (const auto& b : out.bands) {
+      if (!b.valid) continue;
+      const double gap = out.TEW_t.fit.solve(b.r) - b.t_BW;  // > 0 while the TEW_t trails the BW
+      if (previous_gap && *previous_gap > 0.0 && gap <= 0.0) {
+        out.r_cr = *previous_r + *previous_gap / (*previous_gap - gap) * (b.r - *previous_r);
+        break;
+      }
+      previous_gap = gap;
+      previous_r = b.r;
+    }
+    if (out.BW.fit.valid() && out.TEW_t.fit.slope > out.BW.fit.slope) {
+      const double t_meet =
+          (out.BW.fit.intercept - out.TEW_t.fit.intercept) / (out.TEW_t.fit.slope - out.BW.fit.slope);
+      out.r_cr_extrapolated = out.BW.fit.at(t_meet);
+    }
+  }
+  if (out.r_cr > 1.0) out.r_cr = std::numeric_limits<double>::infinity();
+  // A flat-topped pulse inside r~_cr is not a caught-up history but a single peak cut short by
+  // the RW (regime III near the outer surface): locally the two look alike.
+  for (auto& b : out.bands)
+    if (b.caught_up && !(b.r > out.r_cr)) {
+      b.caught_up = false;
+      b.t_TEW_t.reset();
+      b.P_plateau_Pa.reset();
+    }
+
+  // RW: follow inward from the outermost band.
+  double previous_t = -std::numeric_limits<double>::infinity();
+  std::optional<std::size_t> innermost;
+  for (std::size_t k = out.bands.size(); k-- > 0;) {
+    const auto& b = out.bands[k];
+    if (!b.valid) {
+      if (out.RW.t.empty()) continue;
+      break;
+    }
+    if (!b.t_RW || *b.t_RW < previous_t - 2.0 * dt) break;
+    out.RW.t.push_back(*b.t_RW);
+    out.RW.r.push_back(b.r);
+    previous_t = *b.t_RW;
+    innermost = k;
+  }
+  // In time order: the outermost band (earliest arrival) first.
+  detail::fit_trajectory(out.RW);
+  if (out.RW.fit.valid() && out.RW.fit.slope < 0.0) out.V_RW_fit = -out.RW.fit.slope;
+  if (innermost) {
+    const auto& b = out.bands[*innermost];
+    const double distance = b.r - detail::inner_surface_at(field, *b.t_RW);
+    const std::size_t m = detail::surface_points(out.RW.size(), options.surface_fit_fraction);
+    if (distance <= options.surface_reach_bands * band_width && out.RW.size() >= 2) {
+      const LineFit inner = detail::fit_part(out.RW, out.RW.size() - m, m);
+      if (inner.valid() && inner.slope < 0.0)
+        out.t_SSW_in = detail::meets_inner_surface(field, inner, out.RW.t.back() - 2.0 * dt);
+    }
+    if (out.t_SSW_in) {
+      out.rw_reaches_inner_surface = true;
+      out.r_SSW_in = detail::inner_surface_at(field, *out.t_SSW_in);
+      if (out.t_BW_out && *out.t_SSW_in > *out.t_BW_out)
+        out.V_RW = (1.0 - *out.r_SSW_in) / (*out.t_SSW_in - *out.t_BW_out);  // Eq. 37
+    } else {
+      out.r_RW_died = b.r;
+    }
+  }
+  return out;
+}
+
+/// The tracked quantities under the summary.json keys of issue 6; absent values are nullopt.
+inline std::vector<std::pair<std::string, std::optional<double>>> summary_fields(const WaveTracking& w) {
+  auto finite = [](double x) { return std::isfinite(x) ? std::optional<double>(x) : std::nullopt; };
+  return {{"V_BW", w.V_BW},
+          {"V_BW_fit", w.V_BW_fit},
+          {"V_TEW_t", w.V_TEW_t},
+          {"V_RW", w.V_RW},
+          {"V_RW_fit", w.V_RW_fit},
+          {"t_DW_in", w.t_DW_in},
+          {"t_REW_h_in", w.t_REW_h_in},
+          {"r_in_REW_h", w.r_in_REW_h},
+          {"t_BW_out", w.t_BW_out},
+          {"t_SSW_in", w.t_SSW_in},
+          {"r_SSW_in", w.r_SSW_in},
+          {"r_cr", finite(w.r_cr)},
+          {"r_cr_extrapolated", finite(w.r_cr_extrapolated)},
+          {"r_RW_died", w.r_RW_died}};
+}
+
+/// A JSON object of summary_fields (null where absent or infinite) plus the booleans
+/// "TEW_t_catches_BW" and "RW_reaches_inner_surface".
+inline std::string summary_json(const WaveTracking& w) {
+  std::string out = "{";
+  for (const auto& [key, value] : summary_fields(w))
+    out += fmt::format("\"{}\": {}, ", key, value ? fmt::format("{:.17g}", *value) : std::string("null"));
+  out += fmt::format("\"TEW_t_catches_BW\": {}, \"RW_reaches_inner_surface\": {}}}", std::isfinite(w.r_cr),
+                     w.rw_reaches_inner_surface);
+  return out;
+}
+
+}  // namespace blastgran::diag
