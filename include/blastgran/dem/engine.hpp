@@ -112,6 +112,9 @@ class Engine {
   void invalidate() { force_rebuild_ = true; }
   /// Rebuilds the neighbour list now (wrap, reorder, ghosts, lists with history carried over).
   void rebuild_neighbours() { rebuild(); }
+  /// Re-evaluates the forces at the current state without advancing the tangential history
+  /// (after installing an external-force hook or changing grains by hand).
+  void refresh_forces() { compute_forces(0.0); }
 
   /// Extra forces (e.g. from a coupled solver), called after contact forces each step with
   /// the half-step velocities. It adds to particles().force and returns the power [W] it put in.

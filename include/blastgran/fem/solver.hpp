@@ -1,0 +1,466 @@
+#pragma once
+// Explicit Lagrangian FEM for the charge: 2D plane strain with 4-node quadrilaterals (D = 2) or 3D
+// with 8-node hexahedra (D = 3); one-point integration, Flanagan-Belytschko viscous hourglass
+// control, lumped masses, the JWL products / programmed burn / unreacted solid of
+// fem/charge_material.hpp, von Neumann-Richtmyer bulk viscosity and a CFL-limited step. The charge
+// carries pressure only (products; the unreacted solid is elastic in bulk, see UnreactedSolid).
+//
+// Time integration: the compatible predictor scheme of fem/radial_charge.hpp, one force
+// evaluation per cycle at the mid-step geometry x_h = x + dt/2 u:
+//   corner forces  f_a = sigma dV/dx_a + f_a^hourglass        (sigma = p + q, V element volume)
+//   u' = P (u + dt (f + f_ext) / m),   ubar = (u + u')/2,   x' = x + dt ubar
+//   E' = E - dt sum_a f_a . ubar_a / V0                         (V0 reference volume)
+// P projects out the normal velocity of symmetry (roller) nodes and zeroes fixed nodes. Because
+// the energy update uses the very forces and velocities of the momentum update, internal +
+// kinetic energy minus the work of the external forces is conserved to round-off; with no
+// external forces and no constraints the element forces sum to zero, so momentum is conserved to
+// round-off too.
+//
+// ---- Coupling API (for a grain-charge penalty contact) ----------------------------------------
+//   solver.outer_boundary()   facets on the outer surface (edges in 2D: node ids a -> b with the
+//                             outward normal n = (t_y, -t_x), t = x_b - x_a; quads in 3D: corners
+//                             counter-clockwise seen from outside) and the owning element
+//   solver.positions(), solver.velocities(), solver.node_masses()   current nodal state
+//   solver.external_force()   nodal forces [N per m of depth in 2D, N in 3D] added in the next
+//                             step(); consumed (reset to zero) by step(): set them every cycle
+//   solver.external_work()    accumulated work of the external forces [J per m, J]
+//   solver.stable_time_step() limit for the next step (CFL = 1); step(dt) throws above it
+// ------------------------------------------------------------------------------------------------
+#include <blastgran/core/error.hpp>
+#include <blastgran/core/vec.hpp>
+#include <blastgran/fem/charge_material.hpp>
+#include <blastgran/fem/element_geometry.hpp>
+#include <blastgran/fem/mesh.hpp>
+#include <blastgran/fem/radial_charge.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#if defined(BLASTGRAN_HAVE_OPENMP)
+#define BLASTGRAN_FEM_PARALLEL_FOR \
+  _Pragma("omp parallel for schedule(static) num_threads(threads) if (threads > 1)")
+#else
+#define BLASTGRAN_FEM_PARALLEL_FOR
+#endif
+
+namespace blastgran::fem {
+
+template <int D>
+struct SolverOptions {
+  double cfl = 0.5;        ///< fraction of the stable step used by advance_to()
+  double hourglass = 0.1;  ///< Flanagan-Belytschko viscous coefficient (LS-DYNA default 0.1)
+  OuterBoundary boundary = OuterBoundary::free;  ///< rigid: outer-boundary nodes are fixed
+  Vec<D> detonation_point = Vec<D>::Zero();      ///< lighting times t_b = |x_c - x_det| / D
+  bool detonate = true;  ///< false: the charge starts as burnt products at V = 1, E = E0
+  /// OpenMP threads for the element and node loops of meshes with >= 4096 elements (ignored without
+  /// OpenMP). Serial by default: on a shared or oversubscribed machine spinning threads cost more than
+  /// they give. Any count gives bitwise identical results.
+  int threads = 1;
+  JwlParameters jwl = JwlParameters::llnl_tnt();
+  UnreactedSolid solid{};
+  BurnParameters burn{};
+  ViscosityParameters viscosity{};
+
+  void validate() const {
+    require(cfl > 0.0 && cfl <= 1.0, "CFL = {} must lie in (0, 1]", cfl);
+    require(hourglass >= 0.0 && hourglass <= 1.0, "hourglass coefficient = {} must lie in [0, 1]", hourglass);
+    require(threads >= 1 && threads <= 1024, "threads = {} must lie in [1, 1024]", threads);
+    viscosity.validate();
+  }
+};
+
+/// Element-centred profile for comparisons: centroid distance from the detonation point, volume,
+/// EOS pressure, radial velocity (node average projected on the radius), density.
+struct ElementProfile {
+  std::vector<double> r_m, volume, p_Pa, u_m_s, rho_kg_m3;
+};
+
+template <int D>
+requires SpatialDimension<D>
+class Solver {
+ public:
+  using VD = Vec<D>;
+  static constexpr int kNodes = ElementShape<D>::nodes;
+  /// Meshes with at least this many elements run their loops on options.threads OpenMP threads
+  /// (when built with OpenMP); results are bitwise identical to the serial run (gather, no scatter).
+  static constexpr int kParallelElements = 4096;
+  using Corners = std::array<VD, kNodes>;
+
+  Solver(Mesh<D> mesh, const SolverOptions<D>& options)
+      : opt_((options.validate(), options)),
+        material_(opt_.jwl, opt_.solid, opt_.burn),
+        mesh_(std::move(mesh)) {
+    validate(mesh_);
+    const int nn = mesh_.node_count(), ne = mesh_.element_count();
+    x_ = mesh_.nodes;
+    u_.assign(nn, VD::Zero());
+    x_half_.assign(nn, VD::Zero());
+    u_bar_.assign(nn, VD::Zero());
+    external_.assign(nn, VD::Zero());
+    node_mass_.assign(nn, 0.0);
+    vol_.resize(ne);
+    vol0_.resize(ne);
+    mass_.resize(ne);
+    E_.assign(ne, material_.jwl().E0());
+    F_.assign(ne, opt_.detonate ? 0.0 : 1.0);
+    sigma_.assign(ne, 0.0);
+    t_light_.resize(ne);
+    l0_.resize(ne);
+    corner_.resize(ne);
+    dt_stable_ = std::numeric_limits<double>::infinity();
+    for (int e = 0; e < ne; ++e) {
+      const auto g = element_geometry(gather(x_, e));
+      vol_[e] = vol0_[e] = g.volume;
+      mass_[e] = material_.rho0() * vol0_[e];
+      for (int n : mesh_.elements[e]) node_mass_[n] += mass_[e] / kNodes;
+      t_light_[e] = (element_centroid(e) - opt_.detonation_point).norm() / material_.detonation_velocity();
+      l0_[e] = element_size(vol0_[e]);
+      const ZoneState s = material_.state(1.0, E_[e], F_[e]);
+      sigma_[e] = s.pressure_Pa;
+      const double dt_e = zone_stable_time_step(opt_.viscosity, g.length,
+                                                material_.signal_speed(s.sound_speed_m_s, F_[e]), 0.0);
+      if (dt_e < dt_stable_) {
+        dt_stable_ = dt_e;
+        dt_element_index_ = e;
+      }
+    }
+    build_constraints();
+    // node -> corner lists for the gather
+    node_offset_.assign(nn + 1, 0);
+    for (const auto& q : mesh_.elements)
+      for (int n : q) ++node_offset_[n + 1];
+    for (int i = 0; i < nn; ++i) node_offset_[i + 1] += node_offset_[i];
+    node_corner_.resize(node_offset_[nn]);
+    std::vector<int> fill(node_offset_.begin(), node_offset_.end() - 1);
+    for (int e = 0; e < ne; ++e)
+      for (int a = 0; a < kNodes; ++a) node_corner_[fill[mesh_.elements[e][a]]++] = e * kNodes + a;
+    dt_element_.assign(ne, dt_stable_);
+    threads_ = ne >= kParallelElements ? opt_.threads : 1;
+    initial_energy_ = total_energy();
+  }
+
+  // ---- mesh and coupling ------------------------------------------------------------------
+  const Mesh<D>& mesh() const { return mesh_; }
+  const SolverOptions<D>& options() const { return opt_; }
+  const ChargeMaterial& material() const { return material_; }
+  std::span<const typename Mesh<D>::Facet> outer_boundary() const { return mesh_.outer_boundary; }
+  std::span<const VD> positions() const { return x_; }
+  std::span<const VD> velocities() const { return u_; }
+  std::span<const double> node_masses() const { return node_mass_; }
+  std::span<VD> external_force() { return external_; }
+  double external_work() const { return external_work_; }
+
+  // ---- state --------------------------------------------------------------------------------
+  double time() const { return t_; }
+  long steps() const { return steps_; }
+  int element_count() const { return mesh_.element_count(); }
+  double element_volume(int e) const { return vol_[e]; }
+  double element_area(int e) const { return vol_[e]; }
+  double element_relative_volume(int e) const { return vol_[e] / vol0_[e]; }
+  double element_energy(int e) const { return E_[e]; }  ///< per unit initial volume [J/m^3]
+  double element_burn_fraction(int e) const { return F_[e]; }
+  double element_density(int e) const { return mass_[e] / vol_[e]; }
+  double element_pressure(int e) const {
+    return material_.state(element_relative_volume(e), E_[e], F_[e]).pressure_Pa;
+  }
+  VD element_centroid(int e) const {
+    VD c = VD::Zero();
+    for (int n : mesh_.elements[e]) c += x_[n];
+    return c / kNodes;
+  }
+  VD element_velocity(int e) const {
+    VD c = VD::Zero();
+    for (int n : mesh_.elements[e]) c += u_[n];
+    return c / kNodes;
+  }
+
+  ElementProfile profile() const {
+    ElementProfile p;
+    for (int e = 0; e < element_count(); ++e) {
+      const VD d = element_centroid(e) - opt_.detonation_point;
+      const double r = d.norm();
+      p.r_m.push_back(r);
+      p.volume.push_back(vol_[e]);
+      p.p_Pa.push_back(element_pressure(e));
+      p.u_m_s.push_back(r > 0 ? element_velocity(e).dot(d) / r : 0.0);
+      p.rho_kg_m3.push_back(element_density(e));
+    }
+    return p;
+  }
+
+  // ---- invariants [per m of depth in 2D] ----------------------------------------------------
+  double internal_energy() const {
+    double s = 0;
+    for (int e = 0; e < element_count(); ++e) s += E_[e] * vol0_[e];
+    return s;
+  }
+  double kinetic_energy() const {
+    double s = 0;
+    for (std::size_t i = 0; i < u_.size(); ++i) s += 0.5 * node_mass_[i] * u_[i].squaredNorm();
+    return s;
+  }
+  double total_energy() const { return internal_energy() + kinetic_energy(); }
+  double initial_energy() const { return initial_energy_; }
+  VD momentum() const {
+    VD s = VD::Zero();
+    for (std::size_t i = 0; i < u_.size(); ++i) s += node_mass_[i] * u_[i];
+    return s;
+  }
+  /// sum of m |u|, the scale against which momentum round-off is judged
+  double momentum_scale() const {
+    double s = 0;
+    for (std::size_t i = 0; i < u_.size(); ++i) s += node_mass_[i] * u_[i].norm();
+    return s;
+  }
+
+  // ---- time stepping ------------------------------------------------------------------------
+  double stable_time_step() const { return dt_stable_; }
+
+  /// One cycle; throws NumericalError on a step above the stable limit, an inverted or
+  /// zero-volume element, negative internal energy or a non-finite value. The state of a failed
+  /// cycle is kept for inspection.
+  void step(double dt) {
+    if (!(dt > 0.0)) fail<NumericalError>("FEM charge: time step {} s must be > 0 at t = {} s", dt, t_);
+    if (dt > dt_stable_ * (1.0 + 1e-12))
+      fail<NumericalError>(
+          "FEM charge: time step {:.6g} s exceeds the stable limit {:.6g} s set by element {} at {} m, "
+          "t = {:.6g} s",
+          dt, dt_stable_, dt_element_index_, where(element_centroid(dt_element_index_)), t_);
+    const int nn = static_cast<int>(x_.size()), ne = element_count();
+    const double t_mid = t_ + 0.5 * dt;
+    const int threads = threads_;
+    (void)threads;  // used by the OpenMP pragmas only
+    BLASTGRAN_FEM_PARALLEL_FOR
+    for (int i = 0; i < nn; ++i) x_half_[i] = x_[i] + 0.5 * dt * u_[i];
+    element_loop(t_mid);
+    // serial scan in element order: the same element is reported whatever the thread count
+    double dt_min = std::numeric_limits<double>::infinity();
+    int dt_element = 0;
+    for (int e = 0; e < ne; ++e) {
+      if (std::isnan(dt_element_[e]))
+        fail_inverted(e, element_geometry(gather(x_half_, e)).volume, t_mid, x_half_);
+      if (dt_element_[e] < dt_min) {
+        dt_min = dt_element_[e];
+        dt_element = e;
+      }
+    }
+    // nodes gather their corner forces (no scatter: thread-safe and bitwise reproducible)
+    BLASTGRAN_FEM_PARALLEL_FOR
+    for (int i = 0; i < nn; ++i) {
+      VD force = external_[i];
+      for (int k = node_offset_[i]; k < node_offset_[i + 1]; ++k)
+        force += corner_[node_corner_[k] / kNodes][node_corner_[k] % kNodes];
+      VD u_new = u_[i] + dt * force / node_mass_[i];
+      apply_constraint(i, u_new);
+      u_bar_[i] = 0.5 * (u_[i] + u_new);
+      x_[i] += dt * u_bar_[i];
+      u_[i] = u_new;
+    }
+    for (int i = 0; i < nn; ++i) external_work_ += dt * external_[i].dot(u_bar_[i]);
+    std::fill(external_.begin(), external_.end(), VD::Zero());
+    t_ += dt;
+    ++steps_;
+    dt_stable_ = dt_min;
+    dt_element_index_ = dt_element;
+    BLASTGRAN_FEM_PARALLEL_FOR
+    for (int e = 0; e < ne; ++e) {
+      const auto& q = mesh_.elements[e];
+      double work = 0;
+      for (int a = 0; a < kNodes; ++a) work += corner_[e][a].dot(u_bar_[q[a]]);
+      E_[e] -= dt * work / vol0_[e];
+      vol_[e] = element_geometry(gather(x_, e)).volume;
+    }
+    for (int e = 0; e < ne; ++e) {
+      if (!(vol_[e] > 0.0)) fail_inverted(e, vol_[e], t_, x_);
+      if (!(E_[e] >= 0.0))
+        fail<NumericalError>(
+            "FEM charge: element {} at {} m has negative internal energy E = {:.6g} J/m^3 (limit 0) at t = "
+            "{:.6g} s",
+            e, where(element_centroid(e)), E_[e], t_);
+    }
+  }
+
+  template <class Observer>
+  void advance_to(double t_end, Observer&& observer) {
+    while (t_ < t_end * (1.0 - 1e-14)) {
+      step(std::min(opt_.cfl * dt_stable_, t_end - t_));
+      observer(*this);
+    }
+  }
+  void advance_to(double t_end) {
+    advance_to(t_end, [](const Solver&) {});
+  }
+
+  /// The element force loop alone at the current state (for benchmarks; it updates the burn
+  /// fractions and stresses as a cycle would). Returns the stable step.
+  double evaluate_forces(double dt) {
+    const int nn = static_cast<int>(x_.size());
+    const int threads = threads_;
+    (void)threads;
+    BLASTGRAN_FEM_PARALLEL_FOR
+    for (int i = 0; i < nn; ++i) x_half_[i] = x_[i] + 0.5 * dt * u_[i];
+    element_loop(t_ + 0.5 * dt);
+    return *std::min_element(dt_element_.begin(), dt_element_.end());
+  }
+
+  /// Sets the internal energy per unit initial volume of one element (initial conditions, tests).
+  void set_element_energy(int e, double E_J_m3) {
+    require(e >= 0 && e < element_count(), "element {} out of range (have {})", e, element_count());
+    E_[e] = E_J_m3;
+    sigma_[e] = element_pressure(e);
+    initial_energy_ = total_energy();
+  }
+
+  /// Replaces the velocity of every node (for tests and initial conditions); constraints apply.
+  void set_velocities(std::span<const VD> u) {
+    require(u.size() == u_.size(), "velocity array has {} entries for {} nodes", u.size(), u_.size());
+    for (std::size_t i = 0; i < u_.size(); ++i) {
+      u_[i] = u[i];
+      apply_constraint(static_cast<int>(i), u_[i]);
+    }
+    initial_energy_ = total_energy();
+  }
+
+ private:
+  Corners gather(const std::vector<VD>& x, int e) const {
+    Corners c;
+    const auto& q = mesh_.elements[e];
+    for (int a = 0; a < kNodes; ++a) c[a] = x[q[a]];
+    return c;
+  }
+
+  /// Edge length of the square / cube of the same volume [m].
+  static double element_size(double volume) {
+    if constexpr (D == 2)
+      return std::sqrt(volume);
+    else
+      return std::cbrt(volume);
+  }
+
+  static std::string where(const VD& c) {
+    if constexpr (D == 2)
+      return fmt::format("({:.6g}, {:.6g})", c.x(), c.y());
+    else
+      return fmt::format("({:.6g}, {:.6g}, {:.6g})", c.x(), c.y(), c.z());
+  }
+
+  /// Runs element_forces over all elements (in parallel for large meshes); results in corner_
+  /// and dt_element_ (NaN marks an inverted element).
+  void element_loop(double t_mid) {
+    const int ne = element_count();
+    const int threads = threads_;
+    (void)threads;
+    BLASTGRAN_FEM_PARALLEL_FOR
+    for (int e = 0; e < ne; ++e) dt_element_[e] = element_forces(e, t_mid);
+  }
+
+  /// Corner forces of element e at the mid-step geometry, stored in corner_[e] for the nodal
+  /// gather and the energy update; returns the element's stable step, NaN if it is inverted.
+  double element_forces(int e, double t_mid) {
+    const Corners x = gather(x_half_, e);
+    const Corners u = gather(u_, e);
+    const ElementGeometry<D> g = element_geometry(x);
+    const double vol = g.volume;
+    if (!(vol > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+    const double V = vol / vol0_[e];
+    const double E = E_[e] - sigma_[e] * (vol - vol_[e]) / vol0_[e];
+    F_[e] = material_.burn_fraction(F_[e], t_mid - t_light_[e], l0_[e], V);
+    const ZoneState s = material_.state(V, E, F_[e]);
+    double dvol_dt = 0;
+    for (int a = 0; a < kNodes; ++a) dvol_dt += g.gradient[a].dot(u[a]);
+    const double strain_rate = dvol_dt / vol;
+    const double rho = mass_[e] / vol;
+    const double size = element_size(vol);
+    const double qv = artificial_viscosity(opt_.viscosity, rho, size, s.sound_speed_m_s, strain_rate);
+    const double sigma = s.pressure_Pa + qv;
+    sigma_[e] = sigma;
+    auto& corner = corner_[e];
+    for (int a = 0; a < kNodes; ++a) corner[a] = sigma * g.gradient[a];
+    // Flanagan-Belytschko hourglass shape vectors gamma_a = h_a - (h . x) . dV/dx_a / V, orthogonal
+    // to every linear velocity field (D. P. Flanagan and T. Belytschko, IJNME 17, 679 (1981));
+    // viscous force f_a = -(kappa / 2^D) rho c V^((D-1)/D) sum_modes (sum_b gamma_b u_b) gamma_a.
+    const double coefficient = opt_.hourglass * rho * s.sound_speed_m_s * vol / size / (1 << D);
+    for (const auto& h : ElementShape<D>::hourglass) {
+      VD hx = VD::Zero();
+      for (int a = 0; a < kNodes; ++a) hx += h[a] * x[a];
+      std::array<double, kNodes> gamma;
+      VD rate = VD::Zero();
+      for (int a = 0; a < kNodes; ++a) {
+        gamma[a] = h[a] - hx.dot(g.gradient[a]) / vol;
+        rate += gamma[a] * u[a];
+      }
+      const VD f = -coefficient * rate;
+      for (int a = 0; a < kNodes; ++a) corner[a] += gamma[a] * f;
+    }
+    return zone_stable_time_step(opt_.viscosity, g.length, material_.signal_speed(s.sound_speed_m_s, F_[e]),
+                                 strain_rate);
+  }
+
+  void build_constraints() {
+    const int nn = static_cast<int>(x_.size());
+    std::vector<std::vector<VD>> normals(nn);
+    for (const auto& s : mesh_.symmetry) normals[s.node].push_back(s.normal);
+    if (opt_.boundary == OuterBoundary::rigid)
+      for (const auto& f : mesh_.outer_boundary)
+        for (int n : f.nodes)
+          for (int d = 0; d < D; ++d) normals[n].push_back(VD::Unit(d));
+    projector_index_.assign(nn, -1);
+    for (int i = 0; i < nn; ++i) {
+      if (normals[i].empty()) continue;
+      // orthonormal basis of the constrained directions (Gram-Schmidt); P = I - sum n n^T
+      Mat<D> P = Mat<D>::Identity();
+      std::vector<VD> basis;
+      for (VD n : normals[i]) {
+        for (const VD& b : basis) n -= n.dot(b) * b;
+        if (n.norm() > 1e-8) {
+          n.normalize();
+          basis.push_back(n);
+          P -= n * n.transpose();
+        }
+      }
+      projector_index_[i] = static_cast<int>(projectors_.size());
+      projectors_.push_back(P);
+    }
+  }
+
+  void apply_constraint(int i, VD& u) const {
+    if (projector_index_[i] >= 0) u = projectors_[projector_index_[i]] * u;
+  }
+
+  [[noreturn]] void fail_inverted(int e, double volume, double t, const std::vector<VD>& x) const {
+    VD c = VD::Zero();
+    for (int n : mesh_.elements[e]) c += x[n];
+    fail<NumericalError>(
+        "FEM charge: element {} at {} m is inverted or has zero {} ({} {:.6g}, limit > 0) at t = {:.6g} s", e,
+        where(c / kNodes), D == 2 ? "area" : "volume", D == 2 ? "area" : "volume", volume, t);
+  }
+
+  SolverOptions<D> opt_;
+  ChargeMaterial material_;
+  Mesh<D> mesh_;
+  std::vector<VD> x_, u_, x_half_, u_bar_, external_;
+  std::vector<int> node_offset_, node_corner_;  // node -> (element * kNodes + corner), CSR
+  std::vector<double> dt_element_;              // per-element stable step of the last loop
+  std::vector<double> node_mass_;
+  std::vector<double> vol_, vol0_, mass_, E_, F_, sigma_, t_light_, l0_;
+  std::vector<Corners> corner_;
+  std::vector<int> projector_index_;
+  std::vector<Mat<D>> projectors_;
+  double t_ = 0.0;
+  long steps_ = 0;
+  double dt_stable_ = 0.0;
+  int dt_element_index_ = 0;
+  double initial_energy_ = 0.0;
+  double external_work_ = 0.0;
+  int threads_ = 1;  // OpenMP threads of the loops (1 below kParallelElements)
+};
+
+using Solver2 = Solver<2>;
+using Solver3 = Solver<3>;
+
+}  // namespace blastgran::fem

@@ -1,0 +1,507 @@
+#pragma once
+// The radius-expansion packer of the paper (Sec. 3, Fig. 3): "A population of particles, with
+// artificially small radii that ensure no particle overlap, is randomly created within the
+// specified domain. Then, all particles are expanded until the specified parcel size
+// distribution and desired packing fraction, phi_0, are both satisfied. After each incremental
+// expansion, we examine the overlap between adjacent particles. For the pairs with an overlap,
+// we either assign random small displacements to them or shrink their diameters."
+//
+// Pipeline (named stages):
+//  1. draw target diameters from the size distribution until their volume is phi_0 V (the
+//     count N is whatever the distribution gives; the last grain is kept only if that brings
+//     the total closer to the target, so |phi - phi_0| <= v_grain / (2 V));
+//  2. place the grains uniformly at random with every radius scaled by s0 so that the
+//     fraction is phi_start (default 0.25);
+//  3. expand: s -> s (1 + g), then remove the overlaps by displacements. Instead of random
+//     displacements we move the grains down the gradient of the overlap energy
+//     E = sum delta^2 / 2 with FIRE (Bitzek et al., PRL 97, 170201, 2006), a DEM-like relaxation
+//     (grains pushed apart along their contact normals, with inertia and adaptive damping): far
+//     fewer sweeps than random trial moves, the same random, isotropic outcome;
+//     the step g adapts to how hard the last relaxation was;
+//  4. at s = 1, relax until the largest overlap is below relax_tolerance d_mean, then shrink
+//     each grain by the largest overlap it still has (the paper's second remedy), which makes
+//     the packing overlap-free and moves sizes by at most relax_tolerance d_mean.
+// If the grains jam before s = 1 (the target is above the random close packing of this size
+// distribution in this domain) the packer throws InputError with the highest fraction reached.
+//
+// Contacts include symmetry images (cell_grid.hpp), so periodic and mirror boundaries are
+// exactly those of the DEM engine; periodic grains wrap. Everything is sequential and uses
+// blastgran::Rng, so one seed gives one packing, bit for bit.
+#include <blastgran/core/error.hpp>
+#include <blastgran/core/rng.hpp>
+#include <blastgran/core/timer.hpp>
+#include <blastgran/dem/particle_set.hpp>
+#include <blastgran/pack/cell_grid.hpp>
+#include <blastgran/pack/domain.hpp>
+#include <blastgran/pack/overlap.hpp>
+#include <blastgran/pack/size_distribution.hpp>
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace blastgran::pack {
+
+struct PackingOptions {
+  double phi_target = 0.6;            // grain volume / domain volume
+  std::uint64_t seed = 1;
+  double phi_start = 0.25;            // fraction of the initial small grains
+  double stage_tolerance = 5e-3;      // overlap left between expansion steps [d_mean]
+  double relax_tolerance = 1e-4;      // overlap left before the final shrink [d_mean]
+  double overlap_tolerance = 1e-6;    // max overlap accepted after packing [d_mean]
+  double phi_tolerance = 0.005;       // accepted shortfall of the achieved fraction (issue 3's bound)
+  double skin = 0.3;                  // neighbour-list skin [d_mean]
+  std::size_t max_iterations = 2'000'000;  // relaxation steps over the whole run
+  std::size_t stage_iterations = 3'000;    // relaxation steps without progress = jammed
+  int swap_sweeps = 1;                     // swap sweeps per expansion (each stops when none swap)
+  bool swap_every_expansion = true;        // size swaps after every expansion, not only when jammed
+  std::size_t max_shakes = 10;             // random-displacement rounds allowed when jammed
+  double shake_amplitude = 0.05;           // of the random displacements [d_mean]
+  std::size_t max_particles = 50'000'000;
+  double max_growth = 0.01;           // largest relative radius increase per expansion
+  std::size_t easy_steps = 50;        // a relaxation this short speeds the expansion up
+  std::size_t hard_steps = 500;       // one this long slows it down
+  /// Called after each expansion step with (phi reached, relaxation steps so far).
+  std::function<void(double, std::size_t)> progress;
+};
+
+template <int D>
+struct Packing {
+  std::vector<Vec<D>> position;  // m
+  std::vector<double> radius;    // m
+  double phi_target = 0.0;
+  double phi_achieved = 0.0;     // sum of grain volumes / domain volume
+  double max_overlap_m = 0.0;    // largest overlap (0 if none), images and walls included
+  double d_mean_m = 0.0, d_std_m = 0.0;
+  double wall_s = 0.0;
+  std::size_t iterations = 0, expansions = 0, neighbour_builds = 0;
+
+  std::size_t size() const { return position.size(); }
+
+  /// The grains as a ParticleSet at rest, with masses for material density rho [kg/m^3].
+  dem::ParticleSet<D> to_particles(double density_kg_m3, bool sphere_mass_in_2d = false) const {
+    dem::ParticleSet<D> set;
+    set.reserve(size());
+    for (std::size_t i = 0; i < size(); ++i)
+      set.add(position[i], Vec<D>::Zero(), radius[i], dem::grain_mass<D>(radius[i], density_kg_m3, sphere_mass_in_2d),
+              std::int64_t(i));
+    return set;
+  }
+};
+
+/// Sum of grain volumes over the domain volume.
+template <int D>
+double packing_fraction(const Domain<D>& domain, std::span<const double> radius) {
+  double volume = 0.0;
+  for (double r : radius) volume += dem::grain_volume<D>(r);
+  return volume / domain.volume();
+}
+
+namespace detail {
+
+template <int D>
+class RadiusExpansion {
+ public:
+  RadiusExpansion(const Domain<D>& domain, const SizeDistribution& sizes, const PackingOptions& options)
+      : domain_(domain), options_(options), rng_(options.seed) {
+    draw_sizes(sizes);
+    place();
+  }
+
+  Packing<D> run() {
+    WallTimer timer;
+    double growth = 0.01;  // relative radius increase per expansion
+    while (true) {
+      const bool last = scale_ >= 1.0;
+      const auto [converged, steps] = relax(last ? options_.relax_tolerance : options_.stage_tolerance);
+      if (options_.progress) options_.progress(phi_at_scale(), iterations_);
+      if (!converged) {
+        // Jammed. At full size with small overlaps left, shrinking finishes the packing.
+        if (last && finish_acceptable()) break;
+        // Otherwise the paper's remedies: trade sizes between neighbours (swap_sizes) or, when
+        // no trade helps, random small displacements; then relax again.
+        if (shakes_ < options_.max_shakes && iterations_ < options_.max_iterations) {
+          if (swap_sizes() == 0) shake();
+          ++shakes_;
+          continue;
+        }
+        // Out of remedies: accept if within phi_tolerance of the target, else report.
+        if (finish_acceptable()) break;
+        jammed();
+      }
+      if (last) break;
+      growth = steps < options_.easy_steps     ? std::min(options_.max_growth, growth * 1.3)
+               : steps > options_.hard_steps ? std::max(1e-6, growth * 0.5)
+                                             : growth;
+      set_scale(std::min(1.0, scale_ * (1.0 + growth)));
+      if (options_.swap_every_expansion)
+        for (int sweep = 0; sweep < options_.swap_sweeps && swap_sizes() > 0; ++sweep) {
+        }
+      ++expansions_;
+    }
+    shrink_overlapping();
+    wrap_all();
+    Packing<D> result;
+    result.position = x_;
+    result.radius = radius_;
+    result.phi_target = options_.phi_target;
+    result.phi_achieved = packing_fraction<D>(domain_, radius_);
+    result.max_overlap_m = std::max(0.0, max_overlap<D>(domain_, result.position, result.radius));
+    double sum = 0.0, sum2 = 0.0;
+    for (double r : radius_) {
+      sum += 2.0 * r;
+      sum2 += 4.0 * r * r;
+    }
+    const double n = double(radius_.size());
+    result.d_mean_m = sum / n;
+    result.d_std_m = std::sqrt(std::max(0.0, sum2 / n - result.d_mean_m * result.d_mean_m) * n / std::max(1.0, n - 1));
+    result.iterations = iterations_;
+    result.expansions = expansions_;
+    result.neighbour_builds = builds_;
+    require(result.phi_achieved >= options_.phi_target - options_.phi_tolerance,
+            "packing: phi0 = {} reached only {:.5f} in {} (tolerance {})", options_.phi_target, result.phi_achieved,
+            domain_.describe(), options_.phi_tolerance);
+    if (result.max_overlap_m > options_.overlap_tolerance * d_mean_)
+      fail<NumericalError>("packing: overlap {:.3e} m left after packing exceeds {} d_mean (internal error)",
+                           result.max_overlap_m, options_.overlap_tolerance);
+    result.wall_s = timer.seconds();
+    return result;
+  }
+
+ private:
+  struct Pair {
+    std::uint32_t i, j, transform;  // transform 0: real pair i < j; else grain i with image of j
+  };
+
+  // ---- stage 1 and 2 ----------------------------------------------------------------------
+  void draw_sizes(const SizeDistribution& sizes) {
+    require(options_.phi_target > 0.0 && options_.phi_target < (D == 2 ? 0.9069 : 0.7405),
+            "packing fraction phi0 = {} must lie in (0, {}) (the densest {} packing)", options_.phi_target,
+            D == 2 ? 0.9069 : 0.7405, D == 2 ? "disc" : "sphere");
+    require(options_.phi_start > 0.0 && options_.phi_start <= options_.phi_target,
+            "packing: phi_start = {} must lie in (0, phi0 = {}]", options_.phi_start, options_.phi_target);
+    const double target_volume = options_.phi_target * domain_.volume();
+    const double expected = target_volume / sizes.mean_grain_volume<D>();
+    require(expected <= double(options_.max_particles),
+            "packing: about {:.0f} grains needed in {}, above the limit of {}", expected, domain_.describe(),
+            options_.max_particles);
+    target_radius_.reserve(std::size_t(expected * 1.01) + 8);
+    double volume = 0.0;
+    while (true) {
+      const double d = sizes.sample(rng_);
+      const double v = dem::grain_volume<D>(0.5 * d);
+      if (volume + 0.5 * v > target_volume) break;
+      volume += v;
+      target_radius_.push_back(0.5 * d);
+    }
+    require(target_radius_.size() >= 2, "packing: {} holds fewer than two grains at phi0 = {}", domain_.describe(),
+            options_.phi_target);
+    double sum = 0.0;
+    for (double r : target_radius_) {
+      sum += 2.0 * r;
+      r_max_target_ = std::max(r_max_target_, r);
+    }
+    d_mean_ = sum / double(target_radius_.size());
+    nominal_phi_ = volume / domain_.volume();
+  }
+
+  void place() {
+    const std::size_t n = target_radius_.size();
+    x_.resize(n);
+    for (auto& x : x_) x = domain_.sample_point(rng_);
+    v_.assign(n, Vec<D>::Zero());
+    force_.assign(n, Vec<D>::Zero());
+    radius_.resize(n);
+    set_scale(std::pow(options_.phi_start / nominal_phi_, 1.0 / D));
+  }
+
+  void set_scale(double s) {
+    scale_ = std::min(1.0, s);
+    for (std::size_t i = 0; i < radius_.size(); ++i) radius_[i] = scale_ * target_radius_[i];
+  }
+  double phi_at_scale() const { return nominal_phi_ * std::pow(scale_, D); }
+
+  // ---- neighbour list with symmetry images ------------------------------------------------
+  void wrap_all() {
+    if (domain_.symmetry().kind() == dem::Symmetry<D>::Kind::none) return;
+    for (std::size_t i = 0; i < x_.size(); ++i) domain_.symmetry().wrap(x_[i], v_[i]);
+  }
+
+  void rebuild() {
+    wrap_all();
+    const double skin = options_.skin * d_mean_;
+    const double r_max = scale_ * r_max_target_;
+    const double cutoff = 2.0 * r_max + skin;
+    // Reorder the grains by cell so that neighbours sit close in memory.
+    CellGrid<D> real_grid;
+    real_grid.build(x_, cutoff);
+    std::vector<std::uint32_t> order(real_grid.cell_order().begin(), real_grid.cell_order().end());
+    permute(order);
+
+    images_ = symmetry_images(domain_.symmetry(), std::span<const Vec<D>>(x_), cutoff);
+    std::vector<Vec<D>> points(x_);
+    for (const auto& image : images_) points.push_back(image.position);
+    grid_.build(points, cutoff);
+    pairs_.clear();
+    const std::size_t n = x_.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      grid_.for_each_near(x_[i], [&](std::uint32_t p) {
+        if (p < n && p <= i) return;
+        const std::uint32_t j = p < n ? p : images_[p - n].source;
+        const double reach = radius_[i] + radius_[j] + skin;
+        if ((points[p] - x_[i]).squaredNorm() < reach * reach)
+          pairs_.push_back({std::uint32_t(i), j, p < n ? 0u : images_[p - n].transform});
+      });
+    }
+    x_built_ = x_;
+    scale_built_ = scale_;
+    ++builds_;
+  }
+
+  template <class T>
+  static void apply_order(std::vector<T>& values, std::span<const std::uint32_t> order) {
+    std::vector<T> sorted(values.size());
+    for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = values[order[k]];
+    values.swap(sorted);
+  }
+  void permute(std::span<const std::uint32_t> order) {
+    apply_order(x_, order);
+    apply_order(v_, order);
+    apply_order(radius_, order);
+    apply_order(target_radius_, order);
+  }
+
+  bool needs_rebuild() const {
+    if (x_built_.size() != x_.size()) return true;
+    double moved2 = 0.0;
+    for (std::size_t i = 0; i < x_.size(); ++i) moved2 = std::max(moved2, (x_[i] - x_built_[i]).squaredNorm());
+    const double grown = (scale_ - scale_built_) * r_max_target_;
+    return 2.0 * std::sqrt(moved2) + 2.0 * grown >= options_.skin * d_mean_;
+  }
+
+  // ---- forces of the overlap energy -------------------------------------------------------
+  /// Fills force_ = -grad E (unit stiffness) and returns the largest overlap [m].
+  double compute_forces() {
+    for (auto& f : force_) f.setZero();
+    double worst = 0.0;
+    const auto& table = domain_.symmetry().transforms();
+    for (const auto& pair : pairs_) {
+      const Vec<D>& xi = x_[pair.i];
+      const Vec<D> xj = pair.transform == 0 ? x_[pair.j] : table[pair.transform].apply(x_[pair.j]);
+      const Vec<D> d = xj - xi;
+      const double dist2 = d.squaredNorm();
+      const double contact = radius_[pair.i] + radius_[pair.j];
+      if (dist2 >= contact * contact || dist2 == 0.0) continue;
+      const double dist = std::sqrt(dist2);
+      const double overlap = contact - dist;
+      worst = std::max(worst, overlap);
+      const Vec<D> f = (overlap / dist) * d;
+      force_[pair.i] -= f;
+      if (pair.transform == 0) force_[pair.j] += f;  // an image pair is also listed from j's side
+    }
+    for (std::size_t i = 0; i < x_.size(); ++i) {
+      domain_.for_each_wall(x_[i], [&](double distance, const Vec<D>& inward) {
+        const double overlap = radius_[i] - distance;
+        if (overlap <= 0.0) return;
+        worst = std::max(worst, overlap);
+        force_[i] += overlap * inward;
+      });
+    }
+    return worst;
+  }
+
+  // ---- FIRE relaxation --------------------------------------------------------------------
+  struct RelaxResult {
+    bool converged;
+    std::size_t steps;
+  };
+
+  /// Minimises the overlap energy until the largest overlap is below tolerance x d_mean.
+  RelaxResult relax(double tolerance) {
+    // FIRE parameters of Bitzek et al. (2006); unit masses and stiffness, so times are in
+    // units of sqrt(m/k) and dt_max = 0.2 is well inside the stability limit of ~2/sqrt(2 z).
+    const double dt_max = 0.2, f_inc = 1.1, f_dec = 0.5, alpha_start = 0.1, f_alpha = 0.99;
+    const std::size_t n_min = 5;
+    double dt = 0.05, alpha = alpha_start;
+    std::size_t since_negative = 0;
+    for (auto& v : v_) v.setZero();
+    const double goal = tolerance * d_mean_;
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t best_step = 0;
+    for (std::size_t step = 0;; ++step) {
+      if (needs_rebuild()) rebuild();
+      const double worst = compute_forces();
+      if (worst <= goal) return {true, step};
+      if (worst < 0.98 * best) {
+        best = worst;
+        best_step = step;
+      }
+      // Jammed: no real progress for a long stretch, or the run's budget is spent.
+      if (step - best_step > options_.stage_iterations || iterations_ >= options_.max_iterations)
+        return {false, step};
+      ++iterations_;
+      double power = 0.0, f2 = 0.0, v2 = 0.0;
+      for (std::size_t i = 0; i < x_.size(); ++i) {
+        power += force_[i].dot(v_[i]);
+        f2 += force_[i].squaredNorm();
+        v2 += v_[i].squaredNorm();
+      }
+      if (power > 0.0) {
+        const double mix = f2 > 0.0 ? alpha * std::sqrt(v2 / f2) : 0.0;
+        for (std::size_t i = 0; i < x_.size(); ++i) v_[i] = (1.0 - alpha) * v_[i] + mix * force_[i];
+        if (++since_negative > n_min) {
+          dt = std::min(dt * f_inc, dt_max);
+          alpha *= f_alpha;
+        }
+      } else {
+        for (auto& v : v_) v.setZero();
+        dt *= f_dec;
+        alpha = alpha_start;
+        since_negative = 0;
+      }
+      for (std::size_t i = 0; i < x_.size(); ++i) {  // semi-implicit Euler, unit mass
+        v_[i] += dt * force_[i];
+        x_[i] += dt * v_[i];
+      }
+    }
+  }
+
+  // ---- finishing --------------------------------------------------------------------------
+  /// At s = 1 the relaxation stalled: accept if shrinking the overlapping grains still keeps
+  /// phi within tolerance of the target.
+  bool finish_acceptable() {
+    const double phi = phi_after_shrink();
+    return phi >= options_.phi_target - options_.phi_tolerance;
+  }
+
+  double phi_after_shrink() {
+    rebuild();  // reorders the grains: save the radii after it
+    const std::vector<double> saved = radius_;
+    shrink_overlapping(false);
+    const double phi = packing_fraction<D>(domain_, radius_);
+    radius_ = saved;
+    return phi;
+  }
+
+  /// Shrinks each grain by the largest overlap it has (half of a pair overlap, all of a wall
+  /// overlap), which leaves every pair, image pair and wall contact just apart.
+  void shrink_overlapping(bool fresh_list = true) {
+    if (fresh_list) rebuild();
+    std::vector<double> cut(x_.size(), 0.0);
+    const auto& table = domain_.symmetry().transforms();
+    for (const auto& pair : pairs_) {
+      const Vec<D> xj = pair.transform == 0 ? x_[pair.j] : table[pair.transform].apply(x_[pair.j]);
+      const double overlap = radius_[pair.i] + radius_[pair.j] - (xj - x_[pair.i]).norm();
+      if (overlap <= 0.0) continue;
+      cut[pair.i] = std::max(cut[pair.i], 0.5 * overlap);
+      cut[pair.j] = std::max(cut[pair.j], 0.5 * overlap);
+    }
+    for (std::size_t i = 0; i < x_.size(); ++i)
+      domain_.for_each_wall(x_[i], [&](double distance, const Vec<D>&) {
+        cut[i] = std::max(cut[i], radius_[i] - distance);
+      });
+    // A margin of 1e-12 d_mean absorbs the round-off of recomputing distances.
+    for (std::size_t i = 0; i < x_.size(); ++i)
+      if (cut[i] > 0.0) radius_[i] -= cut[i] + 1e-12 * d_mean_;
+  }
+
+  /// Exchanges the sizes of touching grains where that lowers the overlap energy: a large
+  /// grain in a tight spot trades places with a smaller neighbour in a looser one. The size
+  /// distribution is untouched (the paper shrinks grains instead, which biases it). Returns
+  /// the number of swaps made.
+  std::size_t swap_sizes() {
+    if (needs_rebuild()) rebuild();
+    // Adjacency: each physical contact of grain i (image pairs are listed from both sides).
+    std::vector<std::uint32_t> start(x_.size() + 1, 0), items;
+    for (const auto& pair : pairs_) {
+      ++start[pair.i + 1];
+      if (pair.transform == 0) ++start[pair.j + 1];
+    }
+    for (std::size_t i = 0; i < x_.size(); ++i) start[i + 1] += start[i];
+    items.resize(start.back());
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::uint32_t p = 0; p < pairs_.size(); ++p) {
+      items[fill[pairs_[p].i]++] = p;
+      if (pairs_[p].transform == 0) items[fill[pairs_[p].j]++] = p;
+    }
+    const auto& table = domain_.symmetry().transforms();
+    // Overlap energy of grain i with radius ri, its partner `other` taking radius r_other.
+    const auto energy = [&](std::uint32_t i, double ri, std::uint32_t other, double r_other) {
+      double e = 0.0;
+      for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
+        const Pair& pair = pairs_[items[k]];
+        const std::uint32_t m = pair.i == i ? pair.j : pair.i;
+        if (pair.transform == 0 && m == other) continue;  // the swapped pair's own contact is unchanged
+        const Vec<D> xm = pair.transform == 0 ? x_[m] : table[pair.transform].apply(x_[pair.j]);
+        const Vec<D> xi = pair.transform == 0 ? x_[i] : x_[pair.i];
+        const double rm = m == i ? ri : m == other ? r_other : radius_[m];
+        const double overlap = ri + rm - (xm - xi).norm();
+        if (overlap > 0.0) e += 0.5 * overlap * overlap;
+      }
+      domain_.for_each_wall(x_[i], [&](double distance, const Vec<D>&) {
+        const double overlap = ri - distance;
+        if (overlap > 0.0) e += 0.5 * overlap * overlap;
+      });
+      return e;
+    };
+    std::size_t swaps = 0;
+    for (const auto& pair : pairs_) {
+      if (pair.transform != 0) continue;
+      const std::uint32_t i = pair.i, j = pair.j;
+      const double ri = radius_[i], rj = radius_[j];
+      if (ri == rj) continue;
+      const double before = energy(i, ri, j, rj) + energy(j, rj, i, ri);
+      const double after = energy(i, rj, j, ri) + energy(j, ri, i, rj);
+      if (after < before * (1.0 - 1e-9)) {
+        std::swap(radius_[i], radius_[j]);
+        std::swap(target_radius_[i], target_radius_[j]);
+        ++swaps;
+      }
+    }
+    return swaps;
+  }
+
+  /// Random displacements of up to shake_amplitude d_mean along each axis.
+  void shake() {
+    const double amplitude = options_.shake_amplitude * d_mean_;
+    for (auto& x : x_)
+      for (int d = 0; d < D; ++d) x[d] += rng_.uniform(-amplitude, amplitude);
+  }
+
+  [[noreturn]] void jammed() {
+    fail("packing: phi0 = {} is not reachable in {} by radius expansion: the grains jammed; highest fraction "
+         "reached {:.4f}",
+         options_.phi_target, domain_.describe(), phi_after_shrink());
+  }
+
+  const Domain<D>& domain_;
+  PackingOptions options_;
+  Rng rng_;
+  std::vector<double> target_radius_, radius_;
+  std::vector<Vec<D>> x_, v_, force_, x_built_;
+  std::vector<ImagePoint<D>> images_;
+  std::vector<Pair> pairs_;
+  CellGrid<D> grid_;
+  double scale_ = 1.0, scale_built_ = 0.0;
+  double d_mean_ = 0.0, r_max_target_ = 0.0, nominal_phi_ = 0.0;
+  std::size_t iterations_ = 0, expansions_ = 0, builds_ = 0, shakes_ = 0;
+};
+
+}  // namespace detail
+
+/// Fills `domain` with grains drawn from `sizes` at packing fraction options.phi_target.
+template <int D>
+Packing<D> pack_radius_expansion(const Domain<D>& domain, const SizeDistribution& sizes,
+                                 const PackingOptions& options) {
+  WallTimer timer;
+  detail::RadiusExpansion<D> packer(domain, sizes, options);
+  auto packing = packer.run();
+  packing.wall_s = timer.seconds();
+  return packing;
+}
+
+}  // namespace blastgran::pack

@@ -1,0 +1,271 @@
+#pragma once
+// BuriedBlast<D>: the paper's system (section 3, Fig. 3): a TNT charge of radius R_in (FEM,
+// JWL products, programmed burn from the centre) inside a ring (2D) or shell (3D) of grains
+// packed to phi0 between R_in and R_out, coupled by penalty contact. A system label
+// "C-12-50-0.84" fixes the geometry; every other parameter has the paper's value by default.
+//
+// Reductions (model no more than the scene needs): in 2D a rotationally periodic sector of the
+// ring with the matching FEM wedge (rollers on its straight edges); in 3D the octant with mirror
+// planes for the grains and rollers for the charge.
+//
+// Time stepping: one step size for both (the DEM's, t_c/50, far below the FEM's CFL limit).
+// The FEM advances first with the penalty forces of the current time level, then the DEM,
+// whose force evaluation at the new level computes the penalty forces for both sides.
+#include <blastgran/core/error.hpp>
+#include <blastgran/core/timer.hpp>
+#include <blastgran/couple/penalty_contact.hpp>
+#include <blastgran/dem/engine.hpp>
+#include <blastgran/fem/mesh_generators.hpp>
+#include <blastgran/fem/solver.hpp>
+#include <blastgran/model/system_model.hpp>
+#include <blastgran/pack/radius_expansion.hpp>
+#include <blastgran/scene/label.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace blastgran::scene {
+
+struct SceneOptions {
+  std::string label = "C-12-50-0.84";
+  std::uint64_t seed = 1;
+  double sector_deg = 45.0;       // 2D: rotationally periodic sector of the ring (360 = full)
+  std::string domain = "octant";  // 3D: octant (mirror planes) or full
+  double grain_density = 2700.0;  // kg/m^3 (paper)
+  double youngs_modulus = 78e9;   // Pa (paper, section 2)
+  double shear_modulus = 32.5e9;  // Pa
+  double damping_ratio = 0.2;     // xi (paper, section 4)
+  double friction = 0.7;          // mu
+  double psd_sigma_m = 50e-6;     // width of the truncated Gaussian (reference README)
+  int charge_cells = 5;           // FEM cells per charge radius (boundary facets ~3 grain diameters)
+  double dt_fraction = 0.02;      // DEM step as a fraction of the shortest contact time
+  double t_end_tau = 5.0;         // run length in units of tau (Eq. 5)
+  double penalty_factor = 1.0;    // k_n,p-e as a multiple of the grain-wall stiffness
+  double skin_m = 1e-4;           // neighbour skin [m]
+  // The blast loads the inner layers to overlaps of tens of percent of the radius with the
+  // paper's linear law (P_CJ d / k_n = 0.15 mm for 550 um discs); stop only where a centre would
+  // reach its neighbour's surface.
+  double max_overlap_fraction = 1.0;
+
+  void validate() const {
+    require(grain_density > 0.0, "grain density {} kg/m^3 must be positive", grain_density);
+    require(damping_ratio >= 0.0 && damping_ratio < 1.0, "damping ratio xi = {} must lie in [0, 1)",
+            damping_ratio);
+    require(friction >= 0.0, "friction mu = {} must be >= 0", friction);
+    require(charge_cells >= 2 && charge_cells <= 2000, "charge cells per radius {} must lie in [2, 2000]",
+            charge_cells);
+    require(dt_fraction > 0.0 && dt_fraction <= 0.2,
+            "dt fraction {} of the contact time must lie in (0, 0.2]", dt_fraction);
+    require(t_end_tau > 0.0 && t_end_tau <= 100.0, "t_end = {} tau must lie in (0, 100]", t_end_tau);
+    require(penalty_factor > 0.0, "penalty factor {} must be positive", penalty_factor);
+    require(skin_m > 0.0, "skin {} m must be positive", skin_m);
+  }
+};
+
+/// One sample of the run's time series (SI; 2D extensive values per metre of depth).
+struct Sample {
+  double t_s, t_over_tau;
+  double mean_ring_velocity_m_s;  // mass-weighted mean radial grain velocity
+  double inner_radius_m;          // mean radius of the charge's outer boundary nodes
+  double inner_velocity_m_s;      // their mean radial velocity
+  double gas_pressure_Pa;         // volume-weighted pressure of the elements on the boundary
+  double energy_balance_error;    // |E(t) - E(0)| / E_chemical
+  double grain_kinetic_J, products_internal_J, products_kinetic_J, dissipated_J, elastic_J;
+  std::size_t charge_contacts;
+};
+
+template <int D>
+class BuriedBlast {
+ public:
+  explicit BuriedBlast(const SceneOptions& options)
+      : options_(options),
+        label_(parse_label(options.label)),
+        numbers_(model::system_numbers(label_, options.grain_density)),
+        packing_(make_packing(options, label_)),
+        dem_(make_dem(options, packing_)),
+        fem_(make_fem(options, label_)),
+        contact_(penalty_stiffness(), options.skin_m) {
+    require(label_.dimension == D, "system {} is {}D but this scene is {}D", options.label, label_.dimension,
+            D);
+    for (const auto& f : fem_.outer_boundary()) facets_.push_back({f.nodes});
+    dem_.set_external_forces([this](dem::ParticleSet<D>& grains, double) {
+      const auto r = contact_.apply(facets_, fem_.positions(), grains, grains.force, fem_.external_force(),
+                                    dem_.list_builds());
+      last_contact_ = r;
+      return r.power_into_grains_W;
+    });
+    dem_.refresh_forces();
+    initial_energy_ = total_energy();
+    chemical_energy_ = fem_.initial_energy();
+  }
+
+  // The DEM's force hook points at this object: it stays where it was made.
+  BuriedBlast(const BuriedBlast&) = delete;
+  BuriedBlast& operator=(const BuriedBlast&) = delete;
+
+  const SceneOptions& options() const { return options_; }
+  const SystemLabel& label() const { return label_; }
+  const model::SystemNumbers& numbers() const { return numbers_; }
+  const pack::Packing<D>& packing() const { return packing_; }
+  const dem::Engine<D>& dem() const { return dem_; }
+  const fem::Solver<D>& charge() const { return fem_; }
+  double time() const { return dem_.time(); }
+  double dt() const { return dem_.dt(); }
+  double tau() const { return numbers_.tau_s; }
+  double end_time() const { return options_.t_end_tau * numbers_.tau_s; }
+  std::int64_t steps() const { return dem_.steps(); }
+
+  void step() {
+    fem_.step(dem_.dt());
+    dem_.step();
+  }
+
+  /// Boundary facet size over the mean grain diameter (the paper's converged range is 3-10).
+  double facet_to_grain_ratio() const {
+    double sum = 0.0;
+    const auto x = fem_.positions();
+    for (const auto& f : facets_) {
+      if constexpr (D == 2)
+        sum += (x[std::size_t(f.nodes[1])] - x[std::size_t(f.nodes[0])]).norm();
+      else
+        sum += std::sqrt(couple::facet_normal<3>(f, x).norm() * 0.5);
+    }
+    return facets_.empty() ? 0.0 : sum / double(facets_.size()) / packing_.d_mean_m;
+  }
+
+  double total_energy() const {
+    const auto e = dem_.energy();
+    return fem_.total_energy() + e.kinetic + e.elastic() + e.dissipated() + last_contact_.stored_energy_J;
+  }
+
+  Sample sample() const {
+    Sample s{};
+    s.t_s = time();
+    s.t_over_tau = time() / tau();
+    const auto& g = dem_.particles();
+    double mass = 0.0, momentum = 0.0;
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      const double r = g.position[i].norm();
+      if (r <= 0.0) continue;
+      mass += g.mass[i];
+      momentum += g.mass[i] * g.velocity[i].dot(g.position[i]) / r;
+    }
+    s.mean_ring_velocity_m_s = mass > 0.0 ? momentum / mass : 0.0;
+    // Inner surface: the charge's outer boundary nodes.
+    const auto x = fem_.positions();
+    const auto u = fem_.velocities();
+    std::vector<char> seen(x.size(), 0);
+    double radius = 0.0, speed = 0.0;
+    int count = 0;
+    for (const auto& f : facets_)
+      for (int n : f.nodes) {
+        if (seen[std::size_t(n)]) continue;
+        seen[std::size_t(n)] = 1;
+        const double r = x[std::size_t(n)].norm();
+        radius += r;
+        speed += r > 0.0 ? u[std::size_t(n)].dot(x[std::size_t(n)]) / r : 0.0;
+        ++count;
+      }
+    s.inner_radius_m = count ? radius / count : 0.0;
+    s.inner_velocity_m_s = count ? speed / count : 0.0;
+    double pv = 0.0, v = 0.0;
+    for (const auto& f : fem_.outer_boundary()) {
+      pv += fem_.element_pressure(f.element) * fem_.element_volume(f.element);
+      v += fem_.element_volume(f.element);
+    }
+    s.gas_pressure_Pa = v > 0.0 ? pv / v : 0.0;
+    const auto e = dem_.energy();
+    s.grain_kinetic_J = e.kinetic;
+    s.elastic_J = e.elastic() + last_contact_.stored_energy_J;
+    s.dissipated_J = e.dissipated();
+    s.products_internal_J = fem_.internal_energy();
+    s.products_kinetic_J = fem_.kinetic_energy();
+    s.energy_balance_error = std::abs(total_energy() - initial_energy_) / chemical_energy_;
+    s.charge_contacts = last_contact_.contacts;
+    return s;
+  }
+
+ private:
+  static pack::Packing<D> make_packing(const SceneOptions& o, const SystemLabel& label) {
+    o.validate();
+    const auto sizes = pack::SizeDistribution::paper(o.psd_sigma_m);
+    pack::PackingOptions p;
+    p.phi_target = label.phi0;
+    p.seed = o.seed;
+    return pack::pack_radius_expansion(
+        pack::Domain<D>::annulus(label.R_in_m, label.R_out_m, grain_symmetry(o)), sizes, p);
+  }
+
+  static dem::Symmetry<D> grain_symmetry(const SceneOptions& o) {
+    if constexpr (D == 2) {
+      if (o.sector_deg >= 360.0) return dem::Symmetry<D>::none();
+      require(o.sector_deg >= 45.0 && o.sector_deg <= 90.0,
+              "sector angle {} deg must be 360 or lie in [45, 90] (the charge wedge mesh's range)",
+              o.sector_deg);
+      const double copies = 360.0 / o.sector_deg;
+      require(std::abs(copies - std::round(copies)) < 1e-9, "sector angle {} deg must divide 360",
+              o.sector_deg);
+      return dem::Symmetry<D>::rotational_sector(o.sector_deg * std::numbers::pi / 180.0);
+    } else {
+      if (o.domain == "full") return dem::Symmetry<D>::none();
+      require(o.domain == "octant", "3D domain '{}' must be octant or full", o.domain);
+      return dem::Symmetry<D>::octant();
+    }
+  }
+
+  static dem::LinearContactParams contact_params(const SceneOptions& o) {
+    dem::LinearContactParams p;
+    p.youngs_modulus = o.youngs_modulus;
+    p.shear_modulus = o.shear_modulus;
+    p.damping_ratio = o.damping_ratio;
+    p.friction = o.friction;
+    return p;
+  }
+
+  static dem::Engine<D> make_dem(const SceneOptions& o, const pack::Packing<D>& packing) {
+    dem::EngineSettings s;
+    s.time_step_fraction = o.dt_fraction;
+    s.skin_m = o.skin_m;
+    s.max_overlap_fraction = o.max_overlap_fraction;
+    return dem::Engine<D>(packing.to_particles(o.grain_density),
+                          dem::LinearSpringDashpot<D>(contact_params(o)), s, grain_symmetry(o));
+  }
+
+  static fem::Solver<D> make_fem(const SceneOptions& o, const SystemLabel& label) {
+    fem::SolverOptions<D> s;
+    if constexpr (D == 2) {
+      fem::DiscMeshOptions m;
+      m.radius_m = label.R_in_m;
+      m.cells_per_radius = o.charge_cells;
+      m.sector_angle_deg = o.sector_deg >= 360.0 ? 360.0 : o.sector_deg;
+      return fem::Solver<D>(fem::disc_mesh(m), s);
+    } else {
+      fem::BallMeshOptions m;
+      m.radius_m = label.R_in_m;
+      m.cells_per_radius = o.charge_cells;
+      m.octant = o.domain == "octant";
+      return fem::Solver<D>(fem::ball_mesh(m), s);
+    }
+  }
+
+  /// Penalty stiffness: that of a grain of the mean size against a wall (dem/contact_law.hpp).
+  double penalty_stiffness() const {
+    const dem::LinearSpringDashpot<D> law(contact_params(options_));
+    return options_.penalty_factor * law.normal_stiffness(0.5 * packing_.d_mean_m, dem::Wall<D>::radius_m);
+  }
+
+  SceneOptions options_;
+  SystemLabel label_;
+  model::SystemNumbers numbers_;
+  pack::Packing<D> packing_;
+  dem::Engine<D> dem_;
+  fem::Solver<D> fem_;
+  couple::PenaltyContact<D> contact_;
+  std::vector<couple::BoundaryFacet<D>> facets_;
+  couple::PenaltyResult last_contact_;
+  double initial_energy_ = 0.0, chemical_energy_ = 1.0;
+};
+
+}  // namespace blastgran::scene

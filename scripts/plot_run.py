@@ -1,0 +1,35 @@
+#!/usr/bin/env python3
+"""Plots a `blastgran run` folder: mean ring velocity over V_G,phi and the gas pressure on the
+inner surface against t/tau. Usage: plot_run.py OUTDIR (writes OUTDIR/run.png)."""
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main(folder):
+    rows = list(csv.DictReader(open(os.path.join(folder, "timeseries.csv"))))
+    summary = json.load(open(os.path.join(folder, "summary.json")))
+    t = [float(r["t_over_tau"]) for r in rows]
+    v = [float(r["V_mean_over_V_G_phi"]) for r in rows]
+    p = [float(r["P_gas_in_Pa"]) / 1e9 for r in rows]
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+    a.plot(t, v, "k-")
+    a.axhline(1.0, color="grey", ls="--", lw=0.8)
+    a.set_xlabel("t / tau")
+    a.set_ylabel("V_mean / V_G,phi")
+    a.set_title("%s: mean ring velocity (V_G,phi = %.0f m/s)" % (summary["label"], summary["V_G_phi_m_s"]))
+    b.semilogy(t, [max(x, 1e-6) for x in p], "r-")
+    b.set_xlabel("t / tau")
+    b.set_ylabel("gas pressure on the inner surface [GPa]")
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "run.png"), dpi=110)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The main job on a short default scene: it finishes, writes its results, and the summary
+# holds the keys the README and issue promise with physically sane values.
+set -euo pipefail
+exe="$1"; out="$2"
+rm -rf "$out"
+"$exe" run --t-end 1.0 --vtk-every 0.5 --no-plot --out "$out" > "$out.log" 2>&1 || { cat "$out.log"; exit 1; }
+for f in summary.json timeseries.csv grains.pvd charge.pvd grains_0000.vtp charge_0000.vtu; do
+  [ -s "$out/$f" ] || { echo "missing $f"; exit 1; }
+done
+/usr/bin/python3 - "$out/summary.json" <<'PY'
+import json, math, sys
+s = json.load(open(sys.argv[1]))
+for key in ["label", "M_over_C", "tau_s", "V_G_phi_m_s", "V_mean_con_m_s", "particles", "elements", "steps",
+            "wall_s", "energy_balance_error"]:
+    assert key in s, key
+# Eq. 1 and Eq. 5 for C-12-50-0.84 with rho_p = 2700 (shared/reference/systems.csv): 22.77, 3.288 us.
+assert abs(s["M_over_C"] - 22.765) < 0.01, s["M_over_C"]
+assert abs(s["tau_s"] - 3.2878e-6) < 1e-9, s["tau_s"]
+# By t = tau the ring has started to move outwards but is still far below the Gurney velocity.
+assert 0.0 < s["V_mean_con_m_s"] < s["V_G_phi_m_s"], s["V_mean_con_m_s"]
+# Coupled energy budget (chemical = products + grains + elastic + dissipated) within 1 %.
+assert s["energy_balance_error"] < 0.01, s["energy_balance_error"]
+# 1/8 of the 25 957 discs of the full ring (systems.csv), within 5 %.
+assert abs(s["particles"] / (25957 / 8) - 1) < 0.05, s["particles"]
+print("run_default: ok")
+PY
