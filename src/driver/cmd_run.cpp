@@ -1,6 +1,6 @@
 // blastgran run: one of the paper's systems end to end (packing, charge, coupled run), with a
 // time series, ParaView output and a summary. With no options it runs the built-in default
-// scene, a 45-degree sector of C-12-50-0.84, in well under a minute.
+// scene, a 90-degree wedge of C-12-50-0.84 (mirror lines), in well under a minute.
 #include <blastgran/core/timer.hpp>
 #include <blastgran/io/atomic_file.hpp>
 #include <blastgran/io/csv.hpp>
@@ -232,7 +232,7 @@ int run(const std::vector<std::string>& args) {
   return label.dimension == 2 ? run_scene<2>(o) : run_scene<3>(o);
 }
 
-const bool registered =
-    cli::register_command({"run", "run a system end to end (default: a sector of C-12-50-0.84)", run});
+const bool registered = cli::register_command(
+    {"run", "run a system end to end (default: a 90-degree wedge of C-12-50-0.84)", run});
 
 }  // namespace

@@ -21,7 +21,7 @@ assert abs(s["tau_s"] - 3.2878e-6) < 1e-9, s["tau_s"]
 assert 0.0 < s["V_mean_con_m_s"] < s["V_G_phi_m_s"], s["V_mean_con_m_s"]
 # Coupled energy budget (chemical = products + grains + elastic + dissipated) within 1 %.
 assert s["energy_balance_error"] < 0.01, s["energy_balance_error"]
-# 1/8 of the 25 957 discs of the full ring (systems.csv), within 5 %.
-assert abs(s["particles"] / (25957 / 8) - 1) < 0.05, s["particles"]
+# 1/4 of the 25 957 discs of the full ring (systems.csv), within 5 %.
+assert abs(s["particles"] / (25957 / 4) - 1) < 0.05, s["particles"]
 print("run_default: ok")
 PY

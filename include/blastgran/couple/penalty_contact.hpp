@@ -8,9 +8,15 @@
 // overlap); the facet's nodes receive -N_a k delta n with N_a the facet's shape functions at the
 // contact point (linear on an edge; on a face, linear on the triangle of the quad split that
 // holds the point), so action equals reaction to round-off.
+//
+// In a reduced domain the charge has images too: a grain near a symmetry boundary may touch the
+// image T(f) of a facet f. That is evaluated as the contact of the virtual grain T^-1(x) with f;
+// the force is carried to the grain by A (the linear part of T) and its reaction acts on f's
+// nodes, exactly as in the full geometry.
 #include <blastgran/core/error.hpp>
 #include <blastgran/core/vec.hpp>
 #include <blastgran/dem/particle_set.hpp>
+#include <blastgran/dem/symmetry.hpp>
 
 #include <algorithm>
 #include <array>
@@ -148,38 +154,50 @@ class PenaltyContact {
   /// pass the DEM engine's list-build count).
   PenaltyResult apply(std::span<const BoundaryFacet<D>> facets, std::span<const VecD> nodes,
                       const dem::ParticleSet<D>& grains, std::span<VecD> grain_force,
-                      std::span<VecD> node_force, std::int64_t grain_epoch = 0) {
-    if (grain_epoch != epoch_ || needs_rebuild(facets, nodes, grains)) rebuild(facets, nodes, grains);
+                      std::span<VecD> node_force, std::int64_t grain_epoch = 0,
+                      std::span<const dem::Transform<D>> images = {}) {
+    const dem::Transform<D> identity;
+    if (images.empty()) images = std::span<const dem::Transform<D>>(&identity, 1);
+    if (grain_epoch != epoch_ || needs_rebuild(facets, nodes, grains)) rebuild(facets, nodes, grains, images);
     epoch_ = grain_epoch;
     PenaltyResult result;
     for (std::size_t c = 0; c + 1 < start_.size(); ++c) {
       const std::uint32_t g = grain_of_row_[c];
       const VecD x = grains.position[g];
       const double r = grains.radius[g];
-      // The nearest facet among the candidates.
+      // The nearest facet (or facet image) among the candidates.
       ClosestPoint<D> best;
-      std::uint32_t best_facet = 0;
+      std::uint32_t best_facet = 0, best_image = 0;
+      VecD best_y = x;
       for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
-        const auto cp = closest_point<D>(x, facets[facet_[k]], nodes);
-        if (cp.distance2 < best.distance2) best = cp, best_facet = facet_[k];
+        const auto& t = images[image_[k]];
+        const VecD y = t.linear.transpose() * (x - t.shift);  // T^-1(x)
+        const auto cp = closest_point<D>(y, facets[facet_[k]], nodes);
+        if (cp.distance2 < best.distance2)
+          best = cp, best_facet = facet_[k], best_image = image_[k], best_y = y;
       }
       if (best.distance2 >= r * r) continue;
       const double dist = std::sqrt(best.distance2);
+      // A centre behind a facet's plane, with its closest point inside the facet, has gone
+      // through the charge surface. (At a facet's end the plane test means nothing: the grain may
+      // sit in front of the neighbouring facet, or of its image across a symmetry boundary.)
+      const bool at_facet_end = *std::max_element(best.weight.begin(), best.weight.end()) > 1.0 - 1e-12;
       const VecD outward = facet_normal<D>(facets[best_facet], nodes);
-      if (dist <= 1e-12 * r || (x - best.point).dot(outward) < 0.0)
+      if (dist <= 1e-12 * r || (!at_facet_end && (best_y - best.point).dot(outward) < 0.0))
         fail<NumericalError>(
             "grain {} at ({:.6g}, {:.6g}) m has crossed the charge boundary (facet {}): the penalty "
             "stiffness "
             "{:.4g} N/m is too soft for the blast or the time step too large",
             grains.id[g], x[0], x[1], best_facet, k_);
-      const VecD normal = (x - best.point) / dist;
+      const VecD normal = (best_y - best.point) / dist;
       const double overlap = r - dist;
-      const VecD force = k_ * overlap * normal;
-      grain_force[g] += force;
+      const VecD force = k_ * overlap * normal;  // in the facet's frame
+      const VecD grain_side = images[best_image].linear * force;
+      grain_force[g] += grain_side;
       const auto& f = facets[best_facet];
       for (int a = 0; a < BoundaryFacet<D>::nodes_per_facet; ++a)
         node_force[std::size_t(f.nodes[std::size_t(a)])] -= best.weight[std::size_t(a)] * force;
-      result.power_into_grains_W += force.dot(grains.velocity[g]);
+      result.power_into_grains_W += grain_side.dot(grains.velocity[g]);
       result.stored_energy_J += 0.5 * k_ * overlap * overlap;
       result.max_overlap_m = std::max(result.max_overlap_m, overlap);
       ++result.contacts;
@@ -205,7 +223,7 @@ class PenaltyContact {
   }
 
   void rebuild(std::span<const BoundaryFacet<D>> facets, std::span<const VecD> nodes,
-               const dem::ParticleSet<D>& grains) {
+               const dem::ParticleSet<D>& grains, std::span<const dem::Transform<D>> images) {
     ++rebuilds_;
     built_nodes_.assign(nodes.begin(), nodes.end());
     built_grains_ = grains.position;
@@ -223,13 +241,19 @@ class PenaltyContact {
     start_.assign(1, 0);
     grain_of_row_.clear();
     facet_.clear();
+    image_.clear();
     for (std::uint32_t g = 0; g < grains.size(); ++g) {
-      const VecD x = grains.position[g];
-      if ((x.array() < lo.array()).any() || (x.array() > hi.array()).any()) continue;
       const double cut = grains.radius[g] + skin_;
       const auto first = facet_.size();
-      for (std::uint32_t k = 0; k < facets.size(); ++k)
-        if (closest_point<D>(x, facets[k], nodes).distance2 < cut * cut) facet_.push_back(k);
+      for (std::uint32_t t = 0; t < images.size(); ++t) {
+        const VecD y = images[t].linear.transpose() * (grains.position[g] - images[t].shift);
+        if ((y.array() < lo.array()).any() || (y.array() > hi.array()).any()) continue;
+        for (std::uint32_t k = 0; k < facets.size(); ++k)
+          if (closest_point<D>(y, facets[k], nodes).distance2 < cut * cut) {
+            facet_.push_back(k);
+            image_.push_back(t);
+          }
+      }
       if (facet_.size() == first) continue;
       grain_of_row_.push_back(g);
       start_.push_back(std::uint32_t(facet_.size()));
@@ -239,7 +263,7 @@ class PenaltyContact {
   double k_, skin_;
   std::vector<VecD> built_nodes_, built_grains_;
   std::size_t built_facets_ = 0;
-  std::vector<std::uint32_t> start_{0}, grain_of_row_, facet_;
+  std::vector<std::uint32_t> start_{0}, grain_of_row_, facet_, image_;
   std::int64_t rebuilds_ = 0, epoch_ = -1;
 };
 

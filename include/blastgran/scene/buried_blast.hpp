@@ -4,8 +4,8 @@
 // packed to phi0 between R_in and R_out, coupled by penalty contact. A system label
 // "C-12-50-0.84" fixes the geometry; every other parameter has the paper's value by default.
 //
-// Reductions (model no more than the scene needs): in 2D a rotationally periodic sector of the
-// ring with the matching FEM wedge (rollers on its straight edges); in 3D the octant with mirror
+// Reductions (model no more than the scene needs): in 2D a wedge of the ring bounded by mirror
+// lines with the matching FEM wedge (rollers on its straight edges); in 3D the octant with mirror
 // planes for the grains and rollers for the charge.
 //
 // Time stepping: one step size for both (the DEM's, t_c/50, far below the FEM's CFL limit).
@@ -31,7 +31,7 @@ namespace blastgran::scene {
 struct SceneOptions {
   std::string label = "C-12-50-0.84";
   std::uint64_t seed = 1;
-  double sector_deg = 45.0;       // 2D: rotationally periodic sector of the ring (360 = full)
+  double sector_deg = 90.0;       // 2D: mirror-bounded wedge of the ring, 180/n deg (360 = full)
   std::string domain = "octant";  // 3D: octant (mirror planes) or full
   double grain_density = 2700.0;  // kg/m^3 (paper)
   double youngs_modulus = 78e9;   // Pa (paper, section 2)
@@ -92,7 +92,7 @@ class BuriedBlast {
     for (const auto& f : fem_.outer_boundary()) facets_.push_back({f.nodes});
     dem_.set_external_forces([this](dem::ParticleSet<D>& grains, double) {
       const auto r = contact_.apply(facets_, fem_.positions(), grains, grains.force, fem_.external_force(),
-                                    dem_.list_builds());
+                                    dem_.list_builds(), dem_.symmetry().transforms());
       last_contact_ = r;
       return r.power_into_grains_W;
     });
@@ -204,10 +204,14 @@ class BuriedBlast {
       require(o.sector_deg >= 45.0 && o.sector_deg <= 90.0,
               "sector angle {} deg must be 360 or lie in [45, 90] (the charge wedge mesh's range)",
               o.sector_deg);
-      const double copies = 360.0 / o.sector_deg;
-      require(std::abs(copies - std::round(copies)) < 1e-9, "sector angle {} deg must divide 360",
-              o.sector_deg);
-      return dem::Symmetry<D>::rotational_sector(o.sector_deg * std::numbers::pi / 180.0);
+      const double copies = 180.0 / o.sector_deg;
+      require(std::abs(copies - std::round(copies)) < 1e-9,
+              "sector angle {} deg must be 180/n (45, 60 or 90)", o.sector_deg);
+      // Mirror lines, not a rotationally periodic seam: the charge wedge has rollers on its
+      // straight edges (a mirror condition), and only mirrors keep the two consistent. With a
+      // periodic seam the wedge's two edge nodes, loaded by different grains, drift apart and
+      // leave a step in the charge surface where the seam joins them.
+      return dem::Symmetry<D>::mirror_wedge(o.sector_deg * std::numbers::pi / 180.0);
     } else {
       if (o.domain == "full") return dem::Symmetry<D>::none();
       require(o.domain == "octant", "3D domain '{}' must be octant or full", o.domain);
