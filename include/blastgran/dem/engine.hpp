@@ -161,6 +161,108 @@ class Engine {
     for (std::int64_t k = 0; k < count; ++k) step();
   }
 
+  // ---- checkpoint / restart -----------------------------------------------------------
+  /// Writes the whole dynamic state (grains, lists and contact history of this very step,
+  /// ghosts, walls, clocks, energy tallies). The law, settings and symmetry are inputs: a
+  /// restart builds the engine from the same inputs and then calls load().
+  template <class Writer>
+  void save(Writer& out) const {
+    const auto& p = particles_;
+    out.template value<std::uint32_t>(D);
+    out.vector(p.position);
+    out.vector(p.velocity);
+    out.vector(p.force);
+    out.vector(p.radius);
+    out.vector(p.mass);
+    out.vector(p.inv_mass);
+    out.vector(p.id);
+    out.value(time_);
+    out.value(steps_);
+    out.value(builds_);
+    out.value(dt_);
+    out.value(gravity_);
+    out.value(budget_);
+    out.value(force_rebuild_);
+    out.vector(build_position_);
+    out.vector(rr_start_);
+    out.vector(rr_partner_);
+    out.vector(rr_history_);
+    out.vector(rg_start_);
+    out.vector(rg_ghost_);
+    out.vector(rg_history_);
+    out.vector(ghost_owner_);
+    out.vector(ghost_transform_);
+    out.vector(ghost_pos_);
+    out.vector(ghost_vel_);
+    out.vector(wall_start_);
+    out.vector(wall_index_);
+    out.vector(wall_history_);
+    std::vector<VecD> wall_points;
+    for (const auto& w : walls_) wall_points.push_back(w.point);
+    out.vector(wall_points);
+  }
+
+  /// Restores what save() wrote; the result continues bit for bit as the saved run would have.
+  template <class Reader>
+  void load(Reader& in) {
+    require(in.template value<std::uint32_t>() == D, "checkpoint '{}' holds a {}-dimensional DEM state",
+            in.source(), D == 2 ? 3 : 2);
+    auto& p = particles_;
+    in.vector(p.position);
+    in.vector(p.velocity);
+    in.vector(p.force);
+    in.vector(p.radius);
+    in.vector(p.mass);
+    in.vector(p.inv_mass);
+    in.vector(p.id);
+    const std::size_t n = p.position.size();
+    require(p.velocity.size() == n && p.force.size() == n && p.radius.size() == n && p.mass.size() == n &&
+                p.inv_mass.size() == n && p.id.size() == n,
+            "checkpoint '{}' is corrupt: grain arrays of different lengths", in.source());
+    time_ = in.template value<double>();
+    steps_ = in.template value<std::int64_t>();
+    builds_ = in.template value<std::int64_t>();
+    dt_ = in.template value<double>();
+    gravity_ = in.template value<VecD>();
+    budget_ = in.template value<EnergyBudget>();
+    force_rebuild_ = in.template value<bool>();
+    in.vector(build_position_);
+    in.vector(rr_start_);
+    in.vector(rr_partner_);
+    in.vector(rr_history_);
+    in.vector(rg_start_);
+    in.vector(rg_ghost_);
+    in.vector(rg_history_);
+    in.vector(ghost_owner_);
+    in.vector(ghost_transform_);
+    in.vector(ghost_pos_);
+    in.vector(ghost_vel_);
+    in.vector(wall_start_);
+    in.vector(wall_index_);
+    in.vector(wall_history_);
+    std::vector<VecD> wall_points;
+    in.vector(wall_points);
+    require(wall_points.size() == walls_.size(), "checkpoint '{}' has {} walls, the scene {}", in.source(),
+            wall_points.size(), walls_.size());
+    for (std::size_t w = 0; w < walls_.size(); ++w) walls_[w].point = wall_points[w];
+    // Cross-check the lists against the grain count so that a damaged file cannot index out of range.
+    auto rows_ok = [&](const std::vector<std::uint32_t>& start, std::size_t entries) {
+      return start.size() == n + 1 && start.back() == entries && std::is_sorted(start.begin(), start.end());
+    };
+    bool ok = rows_ok(rr_start_, rr_partner_.size()) && rr_history_.size() == rr_partner_.size() &&
+              rows_ok(rg_start_, rg_ghost_.size()) && rg_history_.size() == rg_ghost_.size() &&
+              rows_ok(wall_start_, wall_index_.size()) && wall_history_.size() == wall_index_.size() &&
+              build_position_.size() == n && ghost_transform_.size() == ghost_owner_.size() &&
+              ghost_pos_.size() == ghost_owner_.size() && ghost_vel_.size() == ghost_owner_.size();
+    for (auto j : rr_partner_) ok = ok && j < n;
+    for (auto g : rg_ghost_) ok = ok && g < ghost_owner_.size();
+    for (auto o : ghost_owner_) ok = ok && o < n;
+    for (auto t : ghost_transform_) ok = ok && t > 0 && std::size_t(t) < symmetry_.size();
+    for (auto w : wall_index_) ok = ok && w < walls_.size();
+    require(ok, "checkpoint '{}' does not match this scene (lists, ghosts or walls out of range)",
+            in.source());
+  }
+
   // ---- diagnostics -------------------------------------------------------------------
   EnergyBudget energy() const {
     EnergyBudget e = budget_;

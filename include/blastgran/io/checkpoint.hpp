@@ -1,0 +1,144 @@
+#pragma once
+// Checkpoint files: a versioned, checksummed binary container for restartable state.
+//
+//   "BLASTGRAN-CHECKPOINT\n" | u32 format version | u64 payload bytes | u64 FNV-1a of payload | payload
+//
+// Written atomically (temporary file + rename). A file with another magic, a newer version, a
+// size that does not match or a wrong checksum is refused with a one-line InputError.
+#include <blastgran/core/error.hpp>
+#include <blastgran/io/atomic_file.hpp>
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+namespace blastgran::io {
+
+inline constexpr std::string_view checkpoint_magic = "BLASTGRAN-CHECKPOINT\n";
+inline constexpr std::uint32_t checkpoint_version = 1;
+
+/// Types stored as raw bytes: trivially copyable ones and fixed-size Eigen matrices (whose copy
+/// is a plain copy of their coefficients, though the standard trait does not say so).
+template <class T>
+struct is_bitwise : std::is_trivially_copyable<T> {};
+template <class S, int R, int C, int O, int MR, int MC>
+struct is_bitwise<Eigen::Matrix<S, R, C, O, MR, MC>> : std::bool_constant<(R > 0 && C > 0)> {};
+template <class T>
+inline constexpr bool is_bitwise_v = is_bitwise<T>::value;
+
+inline std::uint64_t fnv1a64(std::string_view bytes) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (unsigned char c : bytes) {
+    hash ^= c;
+    hash *= 0x100000001b3ULL;
+  }
+  return hash;
+}
+
+/// Appends trivially copyable values and vectors of them to a byte buffer.
+class BinaryWriter {
+ public:
+  template <class T>
+  void value(const T& v) {
+    static_assert(is_bitwise_v<T>, "BinaryWriter::value needs a trivially copyable type");
+    bytes_.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  template <class T>
+  void vector(const std::vector<T>& v) {
+    static_assert(is_bitwise_v<T>, "BinaryWriter::vector needs trivially copyable elements");
+    value<std::uint64_t>(v.size());
+    bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  void string(std::string_view s) {
+    value<std::uint64_t>(s.size());
+    bytes_.append(s);
+  }
+  const std::string& bytes() const { return bytes_; }
+
+ private:
+  std::string bytes_;
+};
+
+/// Reads what BinaryWriter wrote; running past the end is an InputError naming the source.
+class BinaryReader {
+ public:
+  BinaryReader(std::string bytes, std::string source)
+      : bytes_(std::move(bytes)), source_(std::move(source)) {}
+  template <class T>
+  T value() {
+    static_assert(is_bitwise_v<T>);
+    need(sizeof(T));
+    T v;
+    std::memcpy(static_cast<void*>(&v), bytes_.data() + at_, sizeof(T));
+    at_ += sizeof(T);
+    return v;
+  }
+  template <class T>
+  void vector(std::vector<T>& v) {
+    static_assert(is_bitwise_v<T>);
+    const auto n = value<std::uint64_t>();
+    require(n <= (bytes_.size() - at_) / std::max<std::size_t>(1, sizeof(T)),
+            "checkpoint '{}' is corrupt: an array of {} entries does not fit in the file", source_, n);
+    v.resize(std::size_t(n));
+    need(v.size() * sizeof(T));
+    std::memcpy(static_cast<void*>(v.data()), bytes_.data() + at_, v.size() * sizeof(T));
+    at_ += v.size() * sizeof(T);
+  }
+  std::string string() {
+    const auto n = value<std::uint64_t>();
+    need(std::size_t(n));
+    std::string s = bytes_.substr(at_, std::size_t(n));
+    at_ += std::size_t(n);
+    return s;
+  }
+  bool done() const { return at_ == bytes_.size(); }
+  const std::string& source() const { return source_; }
+
+ private:
+  void need(std::size_t n) const {
+    require(at_ + n <= bytes_.size(),
+            "checkpoint '{}' is truncated or corrupt (needs {} more bytes at offset {})", source_, n, at_);
+  }
+  std::string bytes_, source_;
+  std::size_t at_ = 0;
+};
+
+inline void write_checkpoint(const std::filesystem::path& path, const BinaryWriter& payload) {
+  std::string out(checkpoint_magic);
+  const auto& body = payload.bytes();
+  BinaryWriter header;
+  header.value(checkpoint_version);
+  header.value<std::uint64_t>(body.size());
+  header.value(fnv1a64(body));
+  out += header.bytes();
+  out += body;
+  write_file_atomic(path, out);
+}
+
+inline BinaryReader read_checkpoint(const std::filesystem::path& path) {
+  const std::string file = read_file(path);
+  const std::string name = path.string();
+  require(file.size() >= checkpoint_magic.size() + 20 &&
+              file.compare(0, checkpoint_magic.size(), checkpoint_magic) == 0,
+          "'{}' is not a blastgran checkpoint (no BLASTGRAN-CHECKPOINT header)", name);
+  BinaryReader header(file.substr(checkpoint_magic.size(), 20), name);
+  const auto version = header.value<std::uint32_t>();
+  const auto size = header.value<std::uint64_t>();
+  const auto sum = header.value<std::uint64_t>();
+  require(version == checkpoint_version,
+          "checkpoint '{}' has format version {}; this blastgran reads version {}", name, version,
+          checkpoint_version);
+  std::string body = file.substr(checkpoint_magic.size() + 20);
+  require(body.size() == size, "checkpoint '{}' is truncated: {} payload bytes of {}", name, body.size(),
+          size);
+  require(fnv1a64(body) == sum, "checkpoint '{}' is corrupt: checksum mismatch", name);
+  return BinaryReader(std::move(body), name);
+}
+
+}  // namespace blastgran::io
