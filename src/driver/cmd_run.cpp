@@ -2,6 +2,7 @@
 // time series, ParaView output and a summary. With no options it runs the built-in default
 // scene, a 90-degree wedge of C-12-50-0.84 (mirror lines), in well under a minute.
 #include <blastgran/core/timer.hpp>
+#include <blastgran/diag/run_observer.hpp>
 #include <blastgran/io/atomic_file.hpp>
 #include <blastgran/io/csv.hpp>
 #include <blastgran/io/json.hpp>
@@ -77,6 +78,7 @@ int run_scene(const RunOptions& options) {
   const bool tty = isatty(fileno(stderr));
   fmt::print("blastgran run: {} ({}D), seed {}\n", options.scene.label, D, options.scene.seed);
   auto blast = std::make_unique<scene::BuriedBlast<D>>(options.scene);
+  diag::RunObserver<D> observer(*blast);  // band fields <P>, <P_d>, <u_p>, <phi_p> every tau/50
   const double setup_s = wall.seconds();
   const auto& numbers = blast->numbers();
   const double ratio = blast->facet_to_grain_ratio();
@@ -99,6 +101,7 @@ int run_scene(const RunOptions& options) {
   int snapshot = 0;
   WallTimer loop;
   while (blast->time() < t_end) {
+    observer.sample(*blast);
     if (blast->time() >= next_sample) {
       samples.push_back(blast->sample());
       next_sample += sample_dt;
@@ -114,6 +117,7 @@ int run_scene(const RunOptions& options) {
     }
   }
   samples.push_back(blast->sample());
+  observer.sample_now(*blast);
   if (options.vtk_every_tau > 0.0) write_snapshot(*blast, out, snapshot++, grains_pvd, charge_pvd);
   if (tty) fmt::print(stderr, "\n");
   const double loop_s = loop.seconds();
@@ -180,6 +184,7 @@ int run_scene(const RunOptions& options) {
   summary["particle_steps_per_s"] = double(blast->steps()) * double(blast->dem().particles().size()) / loop_s;
   summary["energy_balance_error"] = last.energy_balance_error;
   summary["energy_balance_error_max"] = worst_balance;
+  observer.finish(out, summary);  // field.csv, waves.json, ...; tracked waves into the summary
   io::write_json_file(out / "summary.json", summary);
   fmt::print(
       "  V_mean,con = {:.1f} m/s = {:.3f} V_G,phi ({:.1f} m/s), energy balance error {:.2e}, {:.1f} s\n",

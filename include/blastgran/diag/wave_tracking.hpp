@@ -9,6 +9,12 @@
 //  * RW arrival t~_RW(r~): the first crossing after the peak below `release_fraction` (default
 //    0.1) of the peak that stays below for `release_persistence` samples, while the band still
 //    holds grains (a band emptied by the inner surface sweeping past is not a release).
+//    Near the inner surface the gas keeps the skeleton loaded (the grains there carry about the
+//    gas pressure after the RW has passed) and the fall may never reach that level. A band with
+//    a TEW_t plateau and no such crossing takes the line through its release between
+//    (1 + plateau_release_fraction)/2 and plateau_release_fraction (default 3/4 and 1/2) of the
+//    plateau <P_TEW_t> (persistent crossings after the kink), extended to the release level: the
+//    time the fall would have reached it, consistent with the neighbouring bands' arrivals.
 //  * TEW_t arrival (the kink at the end of the post-peak decline, Fig. 16): the plateau level
 //    P_TEW_t is the median of the history after the decline; the straight line fitted to the
 //    decline between its 75 % and 25 % crossings (between peak and plateau) is extended to the
@@ -22,6 +28,7 @@
 // From the per-band arrivals:
 //  * t~_DW,in: the line fitted to the innermost `surface_fit_fraction` of the BW arrivals at
 //    r~ = 0 (the inner surface is at rest until the DW arrives); t~_BW,out likewise at r~ = 1.
+//    (fits to the band arrivals before outlier rejection, which is for the whole-trajectory line).
 //    Each only if the tracked BW comes within `surface_reach_bands` band widths of that surface
 //    (a record that ends before the BW reaches the outer surface has no t~_BW,out and no V~_BW).
 //    V~_BW = 1/(t~_BW,out - t~_DW,in) (Eq. 36, R~_out,0 = 1); V~_BW_fit is the slope of the
@@ -61,6 +68,7 @@ struct WaveTrackingOptions {
   double arrival_fraction = 0.5;
   double release_fraction = 0.1;
   int release_persistence = 3;
+  double plateau_release_fraction = 0.5;
   double distinct_peak_fraction = 0.15;
   double decline_upper = 0.75;
   double decline_lower = 0.25;
@@ -87,6 +95,8 @@ struct WaveTrackingOptions {
             "wave tracking: minimum peak fraction {} must lie in [0, 1)", min_peak_fraction);
     require(release_persistence >= 1, "wave tracking: release persistence {} must be >= 1",
             release_persistence);
+    require(plateau_release_fraction > 0.0 && plateau_release_fraction < 1.0,
+            "wave tracking: plateau release fraction {} must lie in (0, 1)", plateau_release_fraction);
   }
 };
 
@@ -266,6 +276,27 @@ inline BandWaveTimes analyse_band(double r, std::span<const double> t, std::span
     return out;  // single peak
   out.t_TEW_t = kink;
   out.P_plateau_Pa = plateau;
+  if (!out.t_RW && *plateau > release) {
+    // Gas-supported release (see the header): the fall's line extended to the release level.
+    auto persistent_crossing = [&](double level, std::size_t from) -> std::optional<std::size_t> {
+      for (std::size_t k = std::max<std::size_t>(from, 1); k < end; ++k) {
+        if (t[k] <= *kink || !(h[k] < level && h[k - 1] >= level)) continue;
+        if (k + o.release_persistence > end) return std::nullopt;
+        bool stays = true;
+        for (std::size_t q = k; q < k + o.release_persistence; ++q) stays = stays && h[q] < level;
+        if (stays) return k;
+      }
+      return std::nullopt;
+    };
+    const double lower = o.plateau_release_fraction * *plateau;
+    const double upper = 0.5 * (1.0 + o.plateau_release_fraction) * *plateau;
+    const auto ku = persistent_crossing(upper, ip + 1);
+    const auto kl = ku ? persistent_crossing(lower, *ku) : std::nullopt;
+    if (kl && lower > release) {
+      const double tu = crossing(t, h, *ku - 1, upper), tl = crossing(t, h, *kl - 1, lower);
+      if (tl > tu) out.t_RW = tl + (lower - release) * (tl - tu) / (upper - lower);
+    }
+  }
   return out;
 }
 
@@ -356,15 +387,20 @@ inline WaveTracking track_waves(const SpaceTimeField& field, const WaveTrackingO
       out.BW.t.push_back(b.t_BW);
       out.BW.r.push_back(b.r);
     }
+  // The surface arrivals come from the band arrivals themselves (before the outlier rejection of
+  // the whole-trajectory fit): a decelerating BW, and the early half-maximum crossings of the
+  // bands at the free surface (the reflected release lowers their peaks), bend the trajectory,
+  // and the global line's rejection would cut its ends off.
+  const Trajectory raw_BW = out.BW;
   detail::fit_trajectory(out.BW);
-  const std::size_t nbw = out.BW.size();
+  const std::size_t nbw = raw_BW.size();
   if (out.BW.fit.valid() && out.BW.fit.slope > 0.0) out.V_BW_fit = out.BW.fit.slope;
   if (nbw >= 2) {
     const std::size_t m = detail::surface_points(nbw, options.surface_fit_fraction);
-    const LineFit inner = detail::fit_part(out.BW, 0, m), outer = detail::fit_part(out.BW, nbw - m, m);
+    const LineFit inner = detail::fit_part(raw_BW, 0, m), outer = detail::fit_part(raw_BW, nbw - m, m);
     const double reach = options.surface_reach_bands * band_width;
-    if (inner.valid() && inner.slope > 0.0 && out.BW.r.front() <= reach) out.t_DW_in = inner.solve(0.0);
-    if (outer.valid() && outer.slope > 0.0 && out.BW.r.back() >= 1.0 - reach) out.t_BW_out = outer.solve(1.0);
+    if (inner.valid() && inner.slope > 0.0 && raw_BW.r.front() <= reach) out.t_DW_in = inner.solve(0.0);
+    if (outer.valid() && outer.slope > 0.0 && raw_BW.r.back() >= 1.0 - reach) out.t_BW_out = outer.solve(1.0);
     if (out.t_DW_in && out.t_BW_out && *out.t_BW_out > *out.t_DW_in)
       out.V_BW = 1.0 / (*out.t_BW_out - *out.t_DW_in);
   }

@@ -5,6 +5,7 @@
 // of one zone (element), so both solvers use the same physics line for line.
 #include <blastgran/core/error.hpp>
 #include <blastgran/fem/jwl.hpp>
+#include <blastgran/fem/solid_strength.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -12,14 +13,18 @@
 namespace blastgran::fem {
 
 /// Unreacted explosive ahead of the detonation front: a linear elastic bulk response
-/// p = K (1 - V). Deviatoric strength (the paper's Mohr-Coulomb solid) is NOT modelled: the
-/// solid ahead of a CJ front is at rest and unloaded, so only its bulk stiffness (which keeps
-/// smeared-front zones from collapsing) enters the verification problems.
+/// p = K (1 - V) and, in the 2D/3D mesh solver, optional Mohr-Coulomb ideal elastic-plastic
+/// deviatoric strength (fem/solid_strength.hpp; off by default because the paper's solid
+/// parameters are not available; the 1D radial charge is bulk-only). The solid ahead of a CJ front
+/// is at rest and unloaded, so only its bulk stiffness (which keeps smeared-front zones from
+/// collapsing) enters the verification problems. The strength of a zone is scaled by (1 - F) and
+/// vanishes when it has burnt.
 struct UnreactedSolid {
   /// Bulk sound speed of cast TNT. 2.4 km/s is the order of the Us-up intercept of cast TNT
   /// (LASL Shock Hugoniot Data, Marsh 1980; value quoted from memory, not verified). Only the
   /// few zones inside the smeared front feel it.
   double bulk_sound_speed_m_s = 2400.0;
+  MohrCoulombStrength strength{};
 
   double bulk_modulus_Pa(double rho0_kg_m3) const {
     return rho0_kg_m3 * bulk_sound_speed_m_s * bulk_sound_speed_m_s;
@@ -72,12 +77,16 @@ class ChargeMaterial {
     burn_.validate();
     require(solid_.bulk_sound_speed_m_s > 0.0, "unreacted bulk sound speed = {} m/s must be > 0",
             solid_.bulk_sound_speed_m_s);
+    solid_.strength.validate();
     bulk_modulus_Pa_ = solid_.bulk_modulus_Pa(jwl_.rho0());
   }
 
   const Jwl& jwl() const { return jwl_; }
   const CjState& cj() const { return cj_; }
   const BurnParameters& burn() const { return burn_; }
+  const UnreactedSolid& solid() const { return solid_; }
+  /// Pressure of the unreacted solid alone, K (1 - V) [Pa].
+  double solid_pressure(double V) const { return bulk_modulus_Pa_ * (1.0 - V); }
   /// Detonation velocity used by the programmed burn: the library's own CJ velocity [m/s].
   double detonation_velocity() const { return cj_.D_m_s; }
   double rho0() const { return jwl_.rho0(); }

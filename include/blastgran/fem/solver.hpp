@@ -2,8 +2,9 @@
 // Explicit Lagrangian FEM for the charge: 2D plane strain with 4-node quadrilaterals (D = 2) or 3D
 // with 8-node hexahedra (D = 3); one-point integration, Flanagan-Belytschko viscous hourglass
 // control, lumped masses, the JWL products / programmed burn / unreacted solid of
-// fem/charge_material.hpp, von Neumann-Richtmyer bulk viscosity and a CFL-limited step. The charge
-// carries pressure only (products; the unreacted solid is elastic in bulk, see UnreactedSolid).
+// fem/charge_material.hpp, von Neumann-Richtmyer bulk viscosity and a CFL-limited step. Products
+// carry pressure only; the unreacted solid is elastic in bulk and, if UnreactedSolid::strength is
+// set, Mohr-Coulomb ideal elastic-plastic in shear (fem/solid_strength.hpp), scaled by (1 - F).
 //
 // Time integration: the compatible predictor scheme of fem/radial_charge.hpp, one force
 // evaluation per cycle at the mid-step geometry x_h = x + dt/2 u:
@@ -141,6 +142,8 @@ class Solver {
       for (int a = 0; a < kNodes; ++a) node_corner_[fill[mesh_.elements[e][a]]++] = e * kNodes + a;
     dt_element_.assign(ne, dt_stable_);
     threads_ = ne >= kParallelElements ? opt_.threads : 1;
+    strength_ = material_.solid().strength.enabled();
+    if (strength_) deviatoric_.assign(ne, Mat<3>::Zero());
     initial_energy_ = total_energy();
   }
 
@@ -165,6 +168,8 @@ class Solver {
   double element_energy(int e) const { return E_[e]; }  ///< per unit initial volume [J/m^3]
   double element_burn_fraction(int e) const { return F_[e]; }
   double element_density(int e) const { return mass_[e] / vol_[e]; }
+  /// Deviatoric stress of the unreacted solid (zero without strength) [Pa].
+  Mat<3> element_deviatoric_stress(int e) const { return strength_ ? deviatoric_[e] : Mat<3>::Zero(); }
   double element_pressure(int e) const {
     return material_.state(element_relative_volume(e), E_[e], F_[e]).pressure_Pa;
   }
@@ -237,7 +242,7 @@ class Solver {
     (void)threads;  // used by the OpenMP pragmas only
     BLASTGRAN_FEM_PARALLEL_FOR
     for (int i = 0; i < nn; ++i) x_half_[i] = x_[i] + 0.5 * dt * u_[i];
-    element_loop(t_mid);
+    element_loop(t_mid, dt);
     // serial scan in element order: the same element is reported whatever the thread count
     double dt_min = std::numeric_limits<double>::infinity();
     int dt_element = 0;
@@ -273,7 +278,9 @@ class Solver {
       double work = 0;
       for (int a = 0; a < kNodes; ++a) work += corner_[e][a].dot(u_bar_[q[a]]);
       E_[e] -= dt * work / vol0_[e];
-      vol_[e] = element_geometry(gather(x_, e)).volume;
+      const ElementGeometry<D> g = element_geometry(gather(x_, e));
+      vol_[e] = g.volume;
+      if (strength_) update_deviatoric_stress(e, g, dt);
     }
     for (int e = 0; e < ne; ++e) {
       if (!(vol_[e] > 0.0)) fail_inverted(e, vol_[e], t_, x_);
@@ -304,7 +311,7 @@ class Solver {
     (void)threads;
     BLASTGRAN_FEM_PARALLEL_FOR
     for (int i = 0; i < nn; ++i) x_half_[i] = x_[i] + 0.5 * dt * u_[i];
-    element_loop(t_ + 0.5 * dt);
+    element_loop(t_ + 0.5 * dt, dt);
     return *std::min_element(dt_element_.begin(), dt_element_.end());
   }
 
@@ -349,19 +356,40 @@ class Solver {
       return fmt::format("({:.6g}, {:.6g}, {:.6g})", c.x(), c.y(), c.z());
   }
 
+  /// Velocity gradient L = (1/V) sum_a u_a (dV/dx_a)^T, padded to 3x3 (plane strain) [1/s].
+  static Mat<3> velocity_gradient(const Corners& u, const ElementGeometry<D>& g) {
+    Mat<3> L = Mat<3>::Zero();
+    for (int a = 0; a < kNodes; ++a) L.template topLeftCorner<D, D>() += u[a] * g.gradient[a].transpose();
+    return L / g.volume;
+  }
+
+  /// Full-step deviatoric stress with the time-centred velocities ubar (consistent with
+  /// x' = x + dt ubar, so an elastic oscillation neither grows nor decays).
+  void update_deviatoric_stress(int e, const ElementGeometry<D>& g, double dt) {
+    Mat<3>& S = deviatoric_[e];
+    if (F_[e] >= 1.0 || !(g.volume > 0.0)) {
+      S.setZero();
+      return;
+    }
+    const auto& mc = material_.solid().strength;
+    const Mat<3> L = velocity_gradient(gather(u_bar_, e), g);
+    S = mohr_coulomb_return(jaumann_update(S, L, mc.shear_modulus_Pa, dt),
+                            -material_.solid_pressure(g.volume / vol0_[e]), mc);
+  }
+
   /// Runs element_forces over all elements (in parallel for large meshes); results in corner_
   /// and dt_element_ (NaN marks an inverted element).
-  void element_loop(double t_mid) {
+  void element_loop(double t_mid, double dt) {
     const int ne = element_count();
     const int threads = threads_;
     (void)threads;
     BLASTGRAN_FEM_PARALLEL_FOR
-    for (int e = 0; e < ne; ++e) dt_element_[e] = element_forces(e, t_mid);
+    for (int e = 0; e < ne; ++e) dt_element_[e] = element_forces(e, t_mid, dt);
   }
 
   /// Corner forces of element e at the mid-step geometry, stored in corner_[e] for the nodal
   /// gather and the energy update; returns the element's stable step, NaN if it is inverted.
-  double element_forces(int e, double t_mid) {
+  double element_forces(int e, double t_mid, double dt) {
     const Corners x = gather(x_half_, e);
     const Corners u = gather(u_, e);
     const ElementGeometry<D> g = element_geometry(x);
@@ -381,6 +409,19 @@ class Solver {
     sigma_[e] = sigma;
     auto& corner = corner_[e];
     for (int a = 0; a < kNodes; ++a) corner[a] = sigma * g.gradient[a];
+    double c2_signal = s.sound_speed_m_s * s.sound_speed_m_s;
+    if (strength_ && F_[e] < 1.0) {
+      // deviatoric stress of the unreacted fraction (1 - F) at mid-step (predicted with u^n; the
+      // stored full-step value is updated with ubar in step(), like the positions); the force on
+      // node a is -S . dV/dx_a
+      const auto& mc = material_.solid().strength;
+      const Mat<3> S_mid = mohr_coulomb_return(
+          jaumann_update(deviatoric_[e], velocity_gradient(u, g), mc.shear_modulus_Pa, 0.5 * dt),
+          -material_.solid_pressure(V), mc);
+      const Mat<D> Sd = (1.0 - F_[e]) * S_mid.template topLeftCorner<D, D>();
+      for (int a = 0; a < kNodes; ++a) corner[a] -= Sd * g.gradient[a];
+      c2_signal += (1.0 - F_[e]) * 4.0 / 3.0 * mc.shear_modulus_Pa / rho;
+    }
     // Flanagan-Belytschko hourglass shape vectors gamma_a = h_a - (h . x) . dV/dx_a / V, orthogonal
     // to every linear velocity field (D. P. Flanagan and T. Belytschko, IJNME 17, 679 (1981));
     // viscous force f_a = -(kappa / 2^D) rho c V^((D-1)/D) sum_modes (sum_b gamma_b u_b) gamma_a.
@@ -397,8 +438,8 @@ class Solver {
       const VD f = -coefficient * rate;
       for (int a = 0; a < kNodes; ++a) corner[a] += gamma[a] * f;
     }
-    return zone_stable_time_step(opt_.viscosity, g.length, material_.signal_speed(s.sound_speed_m_s, F_[e]),
-                                 strain_rate);
+    return zone_stable_time_step(opt_.viscosity, g.length,
+                                 material_.signal_speed(std::sqrt(c2_signal), F_[e]), strain_rate);
   }
 
   void build_constraints() {
@@ -457,7 +498,9 @@ class Solver {
   int dt_element_index_ = 0;
   double initial_energy_ = 0.0;
   double external_work_ = 0.0;
-  int threads_ = 1;  // OpenMP threads of the loops (1 below kParallelElements)
+  int threads_ = 1;                 // OpenMP threads of the loops (1 below kParallelElements)
+  bool strength_ = false;           // Mohr-Coulomb deviatoric strength of the unreacted solid
+  std::vector<Mat<3>> deviatoric_;  // deviatoric stress S per element (strength only)
 };
 
 using Solver2 = Solver<2>;

@@ -52,7 +52,7 @@ inline void write_file_atomic(const std::filesystem::path& path, std::string_vie
   namespace fs = std::filesystem;
   require(!path.filename().empty(), "cannot write '{}': the path names a folder, not a file", path.string());
   const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  std::string leaf(".");  // hidden temporary next to the target (built stepwise: GCC 12's
+  std::string leaf(".");             // hidden temporary next to the target (built stepwise: GCC 12's
   leaf += path.filename().string();  // -Wrestrict misfires on "." + string)
   leaf += ".tmp.XXXXXX";
   const std::string pattern = (folder / leaf).string();
@@ -82,7 +82,8 @@ inline void write_file_atomic(const std::filesystem::path& path, std::string_vie
 }
 
 /// Same, with the content produced by `writer` into a stream (convenient for large text).
-inline void write_file_atomic(const std::filesystem::path& path, const std::function<void(std::ostream&)>& writer) {
+inline void write_file_atomic(const std::filesystem::path& path,
+                              const std::function<void(std::ostream&)>& writer) {
   std::ostringstream buffer;
   writer(buffer);
   write_file_atomic(path, std::string_view(buffer.view()));
@@ -92,8 +93,8 @@ inline void write_file_atomic(const std::filesystem::path& path, const std::func
 inline void ensure_folder(const std::filesystem::path& folder) {
   std::error_code error;
   std::filesystem::create_directories(folder, error);
-  require(!error && std::filesystem::is_directory(folder), "cannot create output folder '{}': {}", folder.string(),
-          error ? error.message() : std::string("a file of that name exists"));
+  require(!error && std::filesystem::is_directory(folder), "cannot create output folder '{}': {}",
+          folder.string(), error ? error.message() : std::string("a file of that name exists"));
 }
 
 /// Reads a whole file; InputError naming the path if it cannot be opened.

@@ -36,8 +36,8 @@ class CsvTable {
     require(!name.empty() && name.find_first_of(",\"\n\r") == std::string::npos,
             "csv: column name '{}' must be non-empty and free of commas, quotes and newlines", name);
     require(!has_column(name), "csv: duplicate column name '{}'", name);
-    require(columns_.empty() || values.size() == rows(), "csv: column '{}' has {} rows, the table has {}", name,
-            values.size(), rows());
+    require(columns_.empty() || values.size() == rows(), "csv: column '{}' has {} rows, the table has {}",
+            name, values.size(), rows());
     names_.push_back(std::move(name));
     columns_.push_back(std::move(values));
   }
@@ -52,7 +52,8 @@ class CsvTable {
   std::span<const double> column(std::string_view name) const {
     for (std::size_t k = 0; k < names_.size(); ++k)
       if (names_[k] == name) return columns_[k];
-    fail("csv{}: no column '{}' (columns: {})", source_.empty() ? "" : " '" + source_ + "'", name, joined_names());
+    fail("csv{}: no column '{}' (columns: {})", source_.empty() ? "" : " '" + source_ + "'", name,
+         joined_names());
   }
   std::span<const double> column(std::size_t k) const { return columns_.at(k); }
 
@@ -107,7 +108,8 @@ inline std::vector<std::string_view> split_fields(std::string_view line) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    fields.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    fields.push_back(
+        trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
@@ -134,8 +136,8 @@ inline CsvTable parse_csv(std::string_view text, const std::string& source = "<m
     const auto fields = detail::split_fields(content);
     if (!header_seen) {
       for (std::size_t k = 0; k < fields.size(); ++k) {
-        require(!fields[k].empty(), "csv file '{}', line {}, column {}: empty column name in the header", source,
-                line_number, k + 1);
+        require(!fields[k].empty(), "csv file '{}', line {}, column {}: empty column name in the header",
+                source, line_number, k + 1);
         for (const auto& n : names)
           require(n != fields[k], "csv file '{}', line {}: duplicate column name '{}'", source, line_number,
                   fields[k]);
@@ -156,8 +158,8 @@ inline CsvTable parse_csv(std::string_view text, const std::string& source = "<m
       if (!field.empty() && *first == '+') ++first;  // from_chars rejects a leading '+'
       const auto [ptr, ec] = std::from_chars(first, last, value);
       require(!field.empty() && ec == std::errc() && ptr == last,
-              "csv file '{}', line {}, column {} ({}): '{}' is not a number", source, line_number, k + 1, names[k],
-              field);
+              "csv file '{}', line {}, column {} ({}): '{}' is not a number", source, line_number, k + 1,
+              names[k], field);
       columns[k].push_back(value);
     }
   }
@@ -169,6 +171,8 @@ inline CsvTable parse_csv(std::string_view text, const std::string& source = "<m
 }
 
 /// Reads a CSV file; InputError naming file, line and column on any malformed field.
-inline CsvTable read_csv(const std::filesystem::path& path) { return parse_csv(read_file(path), path.string()); }
+inline CsvTable read_csv(const std::filesystem::path& path) {
+  return parse_csv(read_file(path), path.string());
+}
 
 }  // namespace blastgran::io

@@ -52,10 +52,14 @@ enum class VtkCell : int { triangle = 5, quad = 9, tetra = 10, hexahedron = 12 }
 
 inline int vtk_cell_nodes(VtkCell cell) {
   switch (cell) {
-    case VtkCell::triangle: return 3;
-    case VtkCell::quad: return 4;
-    case VtkCell::tetra: return 4;
-    case VtkCell::hexahedron: return 8;
+    case VtkCell::triangle:
+      return 3;
+    case VtkCell::quad:
+      return 4;
+    case VtkCell::tetra:
+      return 4;
+    case VtkCell::hexahedron:
+      return 8;
   }
   return 0;
 }
@@ -66,18 +70,28 @@ inline std::string xml_escape(std::string_view text) {
   std::string out;
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
 }
 
 /// One <DataArray> of doubles, values in shortest round-trip form, 9 per line.
-inline void append_array(std::string& out, std::string_view name, int components, std::span<const double> values) {
+inline void append_array(std::string& out, std::string_view name, int components,
+                         std::span<const double> values) {
   fmt::format_to(std::back_inserter(out), "<DataArray type=\"Float64\"");
   if (!name.empty()) fmt::format_to(std::back_inserter(out), " Name=\"{}\"", xml_escape(name));
   fmt::format_to(std::back_inserter(out), " NumberOfComponents=\"{}\" format=\"ascii\">\n", components);
@@ -93,7 +107,8 @@ inline void append_array(std::string& out, std::string_view name, int components
 inline void append_int_array(std::string& out, std::string_view name, std::span<const std::int64_t> values) {
   fmt::format_to(std::back_inserter(out), "<DataArray type=\"Int64\" Name=\"{}\" format=\"ascii\">\n", name);
   for (std::size_t k = 0; k < values.size(); ++k)
-    fmt::format_to(std::back_inserter(out), "{}{}", values[k], (k + 1) % 12 == 0 || k + 1 == values.size() ? '\n' : ' ');
+    fmt::format_to(std::back_inserter(out), "{}{}", values[k],
+                   (k + 1) % 12 == 0 || k + 1 == values.size() ? '\n' : ' ');
   out += "</DataArray>\n";
 }
 
@@ -102,8 +117,8 @@ inline void append_fields(std::string& out, std::string_view tag, std::span<cons
   fmt::format_to(std::back_inserter(out), "<{}{}>\n", tag, attributes);
   for (const auto& f : fields) {
     require(f.components >= 1 && f.values.size() == entries * std::size_t(f.components),
-            "vtk: {} array '{}' has {} values, expected {} x {} components", what, f.name, f.values.size(), entries,
-            f.components);
+            "vtk: {} array '{}' has {} values, expected {} x {} components", what, f.name, f.values.size(),
+            entries, f.components);
     append_array(out, f.name, f.components, f.values);
   }
   fmt::format_to(std::back_inserter(out), "</{}>\n", tag);
@@ -164,16 +179,20 @@ void write_mesh_vtu(const std::filesystem::path& path, std::span<const Vec<D>> n
                     std::span<const std::int64_t> connectivity, VtkCell cell,
                     std::span<const VtkField> point_fields = {}, std::span<const VtkField> cell_fields = {}) {
   const std::size_t per_cell = std::size_t(vtk_cell_nodes(cell));
-  require(connectivity.size() % per_cell == 0, "vtk: connectivity of '{}' has {} entries, not a multiple of {}",
-          path.string(), connectivity.size(), per_cell);
+  require(connectivity.size() % per_cell == 0,
+          "vtk: connectivity of '{}' has {} entries, not a multiple of {}", path.string(),
+          connectivity.size(), per_cell);
   const std::size_t cells = connectivity.size() / per_cell;
   for (const auto node : connectivity)
     require(node >= 0 && std::size_t(node) < nodes.size(), "vtk: node index {} in '{}' outside [0, {})", node,
             path.string(), nodes.size());
   std::string out;
-  out += "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
-  fmt::format_to(std::back_inserter(out), "<UnstructuredGrid>\n<Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n",
-                 nodes.size(), cells);
+  out +=
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
+      "byte_order=\"LittleEndian\">\n";
+  fmt::format_to(std::back_inserter(out),
+                 "<UnstructuredGrid>\n<Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", nodes.size(),
+                 cells);
   detail::append_fields(out, "PointData", point_fields, nodes.size(), "point");
   detail::append_fields(out, "CellData", cell_fields, cells, "cell");
   out += "<Points>\n";
@@ -186,7 +205,8 @@ void write_mesh_vtu(const std::filesystem::path& path, std::span<const Vec<D>> n
   // VTK wants UInt8 cell types; Int64 is accepted by the reader too, but keep to the spec.
   out += "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
   for (std::size_t c = 0; c < cells; ++c)
-    fmt::format_to(std::back_inserter(out), "{}{}", int(cell), (c + 1) % 20 == 0 || c + 1 == cells ? '\n' : ' ');
+    fmt::format_to(std::back_inserter(out), "{}{}", int(cell),
+                   (c + 1) % 20 == 0 || c + 1 == cells ? '\n' : ' ');
   out += "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
   write_file_atomic(path, out);
 }
@@ -219,10 +239,12 @@ class PvdCollection {
   };
 
   void write() const {
-    std::string out = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+    std::string out =
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
     for (const auto& e : entries_)
-      fmt::format_to(std::back_inserter(out), "<DataSet timestep=\"{}\" group=\"\" part=\"{}\" file=\"{}\"/>\n",
-                     e.time_s, e.part, detail::xml_escape(e.file));
+      fmt::format_to(std::back_inserter(out),
+                     "<DataSet timestep=\"{}\" group=\"\" part=\"{}\" file=\"{}\"/>\n", e.time_s, e.part,
+                     detail::xml_escape(e.file));
     out += "</Collection>\n</VTKFile>\n";
     write_file_atomic(path_, out);
   }

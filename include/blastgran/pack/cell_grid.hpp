@@ -106,8 +106,8 @@ struct ImagePoint {
 /// Images of the grains that land within `reach_m` of the reduced domain: the only ones a grain
 /// inside can touch when reach >= the largest contact distance.
 template <int D>
-std::vector<ImagePoint<D>> symmetry_images(const dem::Symmetry<D>& symmetry, std::span<const Vec<D>> positions,
-                                           double reach_m) {
+std::vector<ImagePoint<D>> symmetry_images(const dem::Symmetry<D>& symmetry,
+                                           std::span<const Vec<D>> positions, double reach_m) {
   std::vector<ImagePoint<D>> images;
   const auto& table = symmetry.transforms();
   for (std::size_t j = 0; j < positions.size(); ++j) {

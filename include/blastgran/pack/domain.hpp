@@ -31,8 +31,8 @@ class Domain {
   /// Annulus (2D ring) or spherical shell (3D), optionally reduced by `symmetry`
   /// (rotational sector or mirrors through the origin).
   static Domain annulus(double r_in_m, double r_out_m, dem::Symmetry<D> symmetry = dem::Symmetry<D>::none()) {
-    require(r_in_m >= 0.0 && r_out_m > r_in_m, "annulus radii must satisfy 0 <= R_in ({} m) < R_out ({} m)", r_in_m,
-            r_out_m);
+    require(r_in_m >= 0.0 && r_out_m > r_in_m, "annulus radii must satisfy 0 <= R_in ({} m) < R_out ({} m)",
+            r_in_m, r_out_m);
     require(symmetry.kind() != dem::Symmetry<D>::Kind::periodic_box,
             "an annulus cannot be reduced by a periodic box; use a sector or mirror planes");
     Domain d(Shape::annulus, std::move(symmetry));
@@ -43,9 +43,8 @@ class Domain {
 
   /// 2D sector 0 <= angle <= theta of a ring: rotationally periodic, or between mirror lines
   /// (then theta must be pi/n).
-  static Domain ring_sector(double r_in_m, double r_out_m, double theta_rad, bool mirror = false)
-    requires(D == 2)
-  {
+  static Domain ring_sector(double r_in_m, double r_out_m, double theta_rad,
+                            bool mirror = false) requires(D == 2) {
     if (mirror) {
       const double n = std::numbers::pi / theta_rad;
       require(std::abs(n - std::round(n)) < 1e-9, "a mirror sector needs theta = 180/n deg; got {} deg",
@@ -54,14 +53,10 @@ class Domain {
     }
     return annulus(r_in_m, r_out_m, dem::Symmetry<D>::rotational_sector(theta_rad));
   }
-  static Domain shell_octant(double r_in_m, double r_out_m)
-    requires(D == 3)
-  {
+  static Domain shell_octant(double r_in_m, double r_out_m) requires(D == 3) {
     return annulus(r_in_m, r_out_m, dem::Symmetry<D>::octant());
   }
-  static Domain shell_fundamental_48(double r_in_m, double r_out_m)
-    requires(D == 3)
-  {
+  static Domain shell_fundamental_48(double r_in_m, double r_out_m) requires(D == 3) {
     return annulus(r_in_m, r_out_m, dem::Symmetry<D>::fundamental_48());
   }
 
@@ -79,11 +74,9 @@ class Domain {
   }
 
   /// Cylinder |x_xy| <= R, 0 <= z <= H with walls all round.
-  static Domain cylinder(double radius_m, double height_m)
-    requires(D == 3)
-  {
-    require(radius_m > 0.0 && height_m > 0.0, "cylinder radius {} m and height {} m must be positive", radius_m,
-            height_m);
+  static Domain cylinder(double radius_m, double height_m) requires(D == 3) {
+    require(radius_m > 0.0 && height_m > 0.0, "cylinder radius {} m and height {} m must be positive",
+            radius_m, height_m);
     Domain d(Shape::cylinder, dem::Symmetry<D>::none());
     d.r_out_ = radius_m;
     d.height_ = height_m;
@@ -92,8 +85,8 @@ class Domain {
 
   Shape shape() const { return shape_; }
   const dem::Symmetry<D>& symmetry() const { return symmetry_; }
-  double r_in() const { return r_in_; }    // m (annulus)
-  double r_out() const { return r_out_; }  // m (annulus outer radius, cylinder radius)
+  double r_in() const { return r_in_; }      // m (annulus)
+  double r_out() const { return r_out_; }    // m (annulus outer radius, cylinder radius)
   double height() const { return height_; }  // m (cylinder)
   const VecD& lo() const { return lo_; }
   const VecD& hi() const { return hi_; }
@@ -102,12 +95,15 @@ class Domain {
   double volume() const {
     switch (shape_) {
       case Shape::annulus: {
-        const double full = D == 2 ? std::numbers::pi * (r_out_ * r_out_ - r_in_ * r_in_)
-                                   : 4.0 / 3.0 * std::numbers::pi * (std::pow(r_out_, 3) - std::pow(r_in_, 3));
+        const double full = D == 2
+                                ? std::numbers::pi * (r_out_ * r_out_ - r_in_ * r_in_)
+                                : 4.0 / 3.0 * std::numbers::pi * (std::pow(r_out_, 3) - std::pow(r_in_, 3));
         return full / symmetry_.copies();
       }
-      case Shape::box: return (hi_ - lo_).prod();
-      case Shape::cylinder: return std::numbers::pi * r_out_ * r_out_ * height_;
+      case Shape::box:
+        return (hi_ - lo_).prod();
+      case Shape::cylinder:
+        return std::numbers::pi * r_out_ * r_out_ * height_;
     }
     return 0.0;
   }
@@ -116,7 +112,9 @@ class Domain {
   double copies() const { return shape_ == Shape::annulus ? symmetry_.copies() : 1.0; }
 
   /// Whether the point x lies in the reduced domain (walls and symmetry planes).
-  bool contains_point(const VecD& x) const { return wall_depth(x) >= 0.0 && symmetry_.depth_inside(x) >= 0.0; }
+  bool contains_point(const VecD& x) const {
+    return wall_depth(x) >= 0.0 && symmetry_.depth_inside(x) >= 0.0;
+  }
 
   /// Distance from x to the nearest wall (positive inside; +inf if there are none).
   double wall_depth(const VecD& x) const {
@@ -210,13 +208,17 @@ class Domain {
         std::string reduced;
         using K = typename dem::Symmetry<D>::Kind;
         if (symmetry_.kind() == K::rotational_sector)
-          reduced = fmt::format(", periodic sector {:.4g} deg", symmetry_.sector_angle() * 180.0 / std::numbers::pi);
+          reduced = fmt::format(", periodic sector {:.4g} deg",
+                                symmetry_.sector_angle() * 180.0 / std::numbers::pi);
         else if (symmetry_.kind() == K::mirror)
           reduced = fmt::format(", mirror domain 1/{}", int(std::lround(symmetry_.copies())));
-        return fmt::format("{} R_in = {:.6g} mm, R_out = {:.6g} mm{}", what, r_in_ * 1e3, r_out_ * 1e3, reduced);
+        return fmt::format("{} R_in = {:.6g} mm, R_out = {:.6g} mm{}", what, r_in_ * 1e3, r_out_ * 1e3,
+                           reduced);
       }
-      case Shape::box: return fmt::format("box {} mm wide", (hi_ - lo_).maxCoeff() * 1e3);
-      case Shape::cylinder: return fmt::format("cylinder R = {:.6g} mm, H = {:.6g} mm", r_out_ * 1e3, height_ * 1e3);
+      case Shape::box:
+        return fmt::format("box {} mm wide", (hi_ - lo_).maxCoeff() * 1e3);
+      case Shape::cylinder:
+        return fmt::format("cylinder R = {:.6g} mm, H = {:.6g} mm", r_out_ * 1e3, height_ * 1e3);
     }
     return {};
   }

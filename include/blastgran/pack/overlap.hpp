@@ -13,7 +13,8 @@ namespace blastgran::pack {
 /// Largest overlap [m] (r_i + r_j - distance, or r_i - distance to a wall) in the packing;
 /// negative when no two bodies touch (then minus the smallest gap).
 template <int D>
-double max_overlap(const Domain<D>& domain, std::span<const Vec<D>> positions, std::span<const double> radius) {
+double max_overlap(const Domain<D>& domain, std::span<const Vec<D>> positions,
+                   std::span<const double> radius) {
   double r_max = 0.0;
   for (double r : radius) r_max = std::max(r_max, r);
   const double reach = 2.0 * r_max;
@@ -25,9 +26,8 @@ double max_overlap(const Domain<D>& domain, std::span<const Vec<D>> positions, s
   const std::size_t n = positions.size();
   double worst = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
-    domain.for_each_wall(positions[i], [&](double distance, const Vec<D>&) {
-      worst = std::max(worst, radius[i] - distance);
-    });
+    domain.for_each_wall(
+        positions[i], [&](double distance, const Vec<D>&) { worst = std::max(worst, radius[i] - distance); });
     grid.for_each_near(positions[i], [&](std::uint32_t p) {
       if (p < n && p <= i) return;  // each real pair once
       const std::size_t j = p < n ? p : images[p - n].source;

@@ -59,13 +59,13 @@ dem::ParticleSet<D> read_packing_csv(const std::filesystem::path& path, double d
     Vec<D> p;
     for (int d = 0; d < D; ++d) p[d] = x[d][i];
     require(r[i] > 0.0 && std::isfinite(r[i]) && p.allFinite(),
-            "packing '{}', data row {}: radius {} m must be positive and the position finite", path.string(), i + 1,
-            r[i]);
+            "packing '{}', data row {}: radius {} m must be positive and the position finite", path.string(),
+            i + 1, r[i]);
     std::int64_t identity = std::int64_t(i);
     if (has_id) {
       const double id = table.column("id")[i];
-      require(id >= 0.0 && id == std::floor(id), "packing '{}', data row {}: id {} is not a non-negative integer",
-              path.string(), i + 1, id);
+      require(id >= 0.0 && id == std::floor(id),
+              "packing '{}', data row {}: id {} is not a non-negative integer", path.string(), i + 1, id);
       identity = std::int64_t(id);
     }
     set.add(p, Vec<D>::Zero(), r[i], dem::grain_mass<D>(r[i], density_kg_m3, sphere_mass_in_2d), identity);

@@ -11,18 +11,25 @@
 //     count N is whatever the distribution gives; the last grain is kept only if that brings
 //     the total closer to the target, so |phi - phi_0| <= v_grain / (2 V));
 //  2. place the grains uniformly at random with every radius scaled by s0 so that the
-//     fraction is phi_start (default 0.25);
+//     fraction is phi_start (default 0.25); the first relaxation makes them non-overlapping;
 //  3. expand: s -> s (1 + g), then remove the overlaps by displacements. Instead of random
-//     displacements we move the grains down the gradient of the overlap energy
+//     trial displacements the grains move down the gradient of the overlap energy
 //     E = sum delta^2 / 2 with FIRE (Bitzek et al., PRL 97, 170201, 2006), a DEM-like relaxation
-//     (grains pushed apart along their contact normals, with inertia and adaptive damping): far
-//     fewer sweeps than random trial moves, the same random, isotropic outcome;
-//     the step g adapts to how hard the last relaxation was;
-//  4. at s = 1, relax until the largest overlap is below relax_tolerance d_mean, then shrink
-//     each grain by the largest overlap it still has (the paper's second remedy), which makes
-//     the packing overlap-free and moves sizes by at most relax_tolerance d_mean.
-// If the grains jam before s = 1 (the target is above the random close packing of this size
-// distribution in this domain) the packer throws InputError with the highest fraction reached.
+//     (grains pushed apart along their contact normals, with inertia and adaptive damping).
+//     An expansion is relaxed until the rms overlap is below stage_tolerance d_mean; the step g
+//     adapts to how hard the last relaxation was. Near the target, touching grains exchange
+//     sizes where that lowers E (zero-temperature swap moves): a large grain in a tight spot
+//     trades with a smaller neighbour, which delays jamming without changing the sizes drawn;
+//  4. when a relaxation stalls (jammed), swap again or, if no swap helps, give every grain a
+//     random small displacement (the paper's first remedy), up to max_shakes times;
+//  5. at s = 1, relax until the largest overlap is below relax_tolerance d_mean (or stalls),
+//     then shrink each grain by the largest overlap it still has (the paper's second remedy),
+//     which makes the packing overlap-free (to 1e-12 d_mean).
+// The achieved fraction must be within phi_tolerance of phi_0 (after shrinking, or when the
+// grains jam below s = 1 and every remedy is spent: then all radii carry the factor s < 1,
+// which the d_mean_m of the result shows). Otherwise the packer throws InputError with the
+// highest fraction reached: the target is above the random close packing of this size
+// distribution in this domain (0.84 in a 2D ring is right at it, 0.68 in 3D beyond it).
 //
 // Contacts include symmetry images (cell_grid.hpp), so periodic and mirror boundaries are
 // exactly those of the DEM engine; periodic grains wrap. Everything is sequential and uses
@@ -47,26 +54,47 @@
 namespace blastgran::pack {
 
 struct PackingOptions {
-  double phi_target = 0.6;            // grain volume / domain volume
+  double phi_target = 0.6;  // grain volume / domain volume
   std::uint64_t seed = 1;
-  double phi_start = 0.25;            // fraction of the initial small grains
-  double stage_tolerance = 5e-3;      // overlap left between expansion steps [d_mean]
-  double relax_tolerance = 1e-4;      // overlap left before the final shrink [d_mean]
-  double overlap_tolerance = 1e-6;    // max overlap accepted after packing [d_mean]
-  double phi_tolerance = 0.005;       // accepted shortfall of the achieved fraction (issue 3's bound)
-  double skin = 0.3;                  // neighbour-list skin [d_mean]
+  double phi_start = 0.25;                 // fraction of the initial small grains
+  double stage_tolerance = 5e-3;           // overlap left between expansion steps [d_mean]
+  double relax_tolerance = 1e-4;           // overlap left before the final shrink [d_mean]
+  double overlap_tolerance = 1e-6;         // max overlap accepted after packing [d_mean]
+  double phi_tolerance = 0.005;            // accepted shortfall of the achieved fraction (issue 3's bound)
+  double skin = 0.2;                       // neighbour-list skin [d_mean]
+  bool stage_rms = true;                   // stage_tolerance bounds the rms overlap, not the largest
+  double fire_dt_max = 0.3;                // largest FIRE step [sqrt(m/k)]
   std::size_t max_iterations = 2'000'000;  // relaxation steps over the whole run
   std::size_t stage_iterations = 3'000;    // relaxation steps without progress = jammed
-  int swap_sweeps = 1;                     // swap sweeps per expansion (each stops when none swap)
-  bool swap_every_expansion = true;        // size swaps after every expansion, not only when jammed
-  std::size_t max_shakes = 10;             // random-displacement rounds allowed when jammed
-  double shake_amplitude = 0.05;           // of the random displacements [d_mean]
+  std::size_t final_stall_iterations = 1'000;  // the same at full size (then shrinking finishes)
+  std::size_t final_iterations = 4'000;        // longest relaxation at full size before shrinking
+  int swap_sweeps = 1;                         // swap sweeps per expansion (each stops when none swap)
+  double swap_from = 0.8;                      // ... once phi exceeds this fraction of the target
+  bool swap_every_expansion = true;            // size swaps after every expansion, not only when jammed
+  std::size_t max_shakes = 10;                 // random-displacement rounds allowed when jammed
+  double shake_amplitude = 0.05;               // of the random displacements [d_mean]
   std::size_t max_particles = 50'000'000;
-  double max_growth = 0.01;           // largest relative radius increase per expansion
-  std::size_t easy_steps = 50;        // a relaxation this short speeds the expansion up
-  std::size_t hard_steps = 500;       // one this long slows it down
+  double max_growth = 0.01;      // largest relative radius increase per expansion
+  std::size_t easy_steps = 50;   // a relaxation this short speeds the expansion up
+  std::size_t hard_steps = 500;  // one this long slows it down
   /// Called after each expansion step with (phi reached, relaxation steps so far).
   std::function<void(double, std::size_t)> progress;
+
+  /// Quasi-static preset: every expansion relaxed until the largest overlap (not the rms) is
+  /// below 2e-3 d_mean, longer final relaxation. C-12-50-0.84 (1/16 sector, 6 seeds): phi0
+  /// 0.8382 (min 0.8371) in 28 thousand steps, against 0.8364 (min 0.8353) in 7 thousand with
+  /// the defaults: about 4x the time for +0.002 in phi0 near random close packing.
+  static PackingOptions careful(double phi0, std::uint64_t seed = 1) {
+    PackingOptions o;
+    o.phi_target = phi0;
+    o.seed = seed;
+    o.stage_rms = false;
+    o.stage_tolerance = 2e-3;
+    o.hard_steps = 1000;
+    o.final_iterations = 8000;
+    o.final_stall_iterations = 2000;
+    return o;
+  }
 };
 
 template <int D>
@@ -74,8 +102,8 @@ struct Packing {
   std::vector<Vec<D>> position;  // m
   std::vector<double> radius;    // m
   double phi_target = 0.0;
-  double phi_achieved = 0.0;     // sum of grain volumes / domain volume
-  double max_overlap_m = 0.0;    // largest overlap (0 if none), images and walls included
+  double phi_achieved = 0.0;   // sum of grain volumes / domain volume
+  double max_overlap_m = 0.0;  // largest overlap (0 if none), images and walls included
   double d_mean_m = 0.0, d_std_m = 0.0;
   double wall_s = 0.0;
   std::size_t iterations = 0, expansions = 0, neighbour_builds = 0;
@@ -87,8 +115,8 @@ struct Packing {
     dem::ParticleSet<D> set;
     set.reserve(size());
     for (std::size_t i = 0; i < size(); ++i)
-      set.add(position[i], Vec<D>::Zero(), radius[i], dem::grain_mass<D>(radius[i], density_kg_m3, sphere_mass_in_2d),
-              std::int64_t(i));
+      set.add(position[i], Vec<D>::Zero(), radius[i],
+              dem::grain_mass<D>(radius[i], density_kg_m3, sphere_mass_in_2d), std::int64_t(i));
     return set;
   }
 };
@@ -117,7 +145,10 @@ class RadiusExpansion {
     double growth = 0.01;  // relative radius increase per expansion
     while (true) {
       const bool last = scale_ >= 1.0;
-      const auto [converged, steps] = relax(last ? options_.relax_tolerance : options_.stage_tolerance);
+      const auto [converged, steps] =
+          last ? relax(options_.relax_tolerance, false, options_.final_stall_iterations,
+                       options_.final_iterations)
+               : relax(options_.stage_tolerance, options_.stage_rms, options_.stage_iterations);
       if (options_.progress) options_.progress(phi_at_scale(), iterations_);
       if (!converged) {
         // Jammed. At full size with small overlaps left, shrinking finishes the packing.
@@ -134,11 +165,11 @@ class RadiusExpansion {
         jammed();
       }
       if (last) break;
-      growth = steps < options_.easy_steps     ? std::min(options_.max_growth, growth * 1.3)
+      growth = steps < options_.easy_steps   ? std::min(options_.max_growth, growth * 1.3)
                : steps > options_.hard_steps ? std::max(1e-6, growth * 0.5)
                                              : growth;
       set_scale(std::min(1.0, scale_ * (1.0 + growth)));
-      if (options_.swap_every_expansion)
+      if (options_.swap_every_expansion && phi_at_scale() >= options_.swap_from * options_.phi_target)
         for (int sweep = 0; sweep < options_.swap_sweeps && swap_sizes() > 0; ++sweep) {
         }
       ++expansions_;
@@ -158,13 +189,14 @@ class RadiusExpansion {
     }
     const double n = double(radius_.size());
     result.d_mean_m = sum / n;
-    result.d_std_m = std::sqrt(std::max(0.0, sum2 / n - result.d_mean_m * result.d_mean_m) * n / std::max(1.0, n - 1));
+    result.d_std_m =
+        std::sqrt(std::max(0.0, sum2 / n - result.d_mean_m * result.d_mean_m) * n / std::max(1.0, n - 1));
     result.iterations = iterations_;
     result.expansions = expansions_;
     result.neighbour_builds = builds_;
     require(result.phi_achieved >= options_.phi_target - options_.phi_tolerance,
-            "packing: phi0 = {} reached only {:.5f} in {} (tolerance {})", options_.phi_target, result.phi_achieved,
-            domain_.describe(), options_.phi_tolerance);
+            "packing: phi0 = {} reached only {:.5f} in {} (tolerance {})", options_.phi_target,
+            result.phi_achieved, domain_.describe(), options_.phi_tolerance);
     if (result.max_overlap_m > options_.overlap_tolerance * d_mean_)
       fail<NumericalError>("packing: overlap {:.3e} m left after packing exceeds {} d_mean (internal error)",
                            result.max_overlap_m, options_.overlap_tolerance);
@@ -198,8 +230,8 @@ class RadiusExpansion {
       volume += v;
       target_radius_.push_back(0.5 * d);
     }
-    require(target_radius_.size() >= 2, "packing: {} holds fewer than two grains at phi0 = {}", domain_.describe(),
-            options_.phi_target);
+    require(target_radius_.size() >= 2, "packing: {} holds fewer than two grains at phi0 = {}",
+            domain_.describe(), options_.phi_target);
     double sum = 0.0;
     for (double r : target_radius_) {
       sum += 2.0 * r;
@@ -247,18 +279,31 @@ class RadiusExpansion {
     for (const auto& image : images_) points.push_back(image.position);
     grid_.build(points, cutoff);
     pairs_.clear();
+    std::vector<Pair> image_pairs;
     const std::size_t n = x_.size();
     for (std::size_t i = 0; i < n; ++i) {
       grid_.for_each_near(x_[i], [&](std::uint32_t p) {
         if (p < n && p <= i) return;
         const std::uint32_t j = p < n ? p : images_[p - n].source;
         const double reach = radius_[i] + radius_[j] + skin;
-        if ((points[p] - x_[i]).squaredNorm() < reach * reach)
-          pairs_.push_back({std::uint32_t(i), j, p < n ? 0u : images_[p - n].transform});
+        if ((points[p] - x_[i]).squaredNorm() >= reach * reach) return;
+        if (p < n)
+          pairs_.push_back({std::uint32_t(i), j, 0u});
+        else
+          image_pairs.push_back({std::uint32_t(i), j, images_[p - n].transform});
       });
     }
+    // Real pairs first (no transform to apply), then the image pairs.
+    real_pairs_ = pairs_.size();
+    pairs_.insert(pairs_.end(), image_pairs.begin(), image_pairs.end());
+    // Grains that can touch a wall before the next rebuild.
+    wall_grains_.clear();
+    for (std::size_t i = 0; i < n; ++i)
+      if (domain_.wall_depth(x_[i]) < radius_[i] + skin) wall_grains_.push_back(std::uint32_t(i));
     x_built_ = x_;
     scale_built_ = scale_;
+    moved2_ = 0.0;
+    stale_ = false;
     ++builds_;
   }
 
@@ -275,12 +320,12 @@ class RadiusExpansion {
     apply_order(target_radius_, order);
   }
 
+  /// The list holds every pair that can touch while 2 (largest displacement) + 2 (largest
+  /// growth) stays below the skin; moves outside relax() (shakes, swaps) force a rebuild.
   bool needs_rebuild() const {
-    if (x_built_.size() != x_.size()) return true;
-    double moved2 = 0.0;
-    for (std::size_t i = 0; i < x_.size(); ++i) moved2 = std::max(moved2, (x_[i] - x_built_[i]).squaredNorm());
+    if (stale_ || x_built_.size() != x_.size()) return true;
     const double grown = (scale_ - scale_built_) * r_max_target_;
-    return 2.0 * std::sqrt(moved2) + 2.0 * grown >= options_.skin * d_mean_;
+    return 2.0 * std::sqrt(moved2_) + 2.0 * grown >= options_.skin * d_mean_;
   }
 
   // ---- forces of the overlap energy -------------------------------------------------------
@@ -288,26 +333,35 @@ class RadiusExpansion {
   double compute_forces() {
     for (auto& f : force_) f.setZero();
     double worst = 0.0;
+    energy2_ = 0.0;
     const auto& table = domain_.symmetry().transforms();
-    for (const auto& pair : pairs_) {
-      const Vec<D>& xi = x_[pair.i];
-      const Vec<D> xj = pair.transform == 0 ? x_[pair.j] : table[pair.transform].apply(x_[pair.j]);
-      const Vec<D> d = xj - xi;
+    const auto contact_force = [&](const Pair& pair, const Vec<D>& xj) -> Vec<D> {
+      const Vec<D> d = xj - x_[pair.i];
       const double dist2 = d.squaredNorm();
       const double contact = radius_[pair.i] + radius_[pair.j];
-      if (dist2 >= contact * contact || dist2 == 0.0) continue;
+      if (dist2 >= contact * contact || dist2 == 0.0) return Vec<D>::Zero();
       const double dist = std::sqrt(dist2);
-      const double overlap = contact - dist;
-      worst = std::max(worst, overlap);
-      const Vec<D> f = (overlap / dist) * d;
+      worst = std::max(worst, contact - dist);
+      energy2_ += (contact - dist) * (contact - dist);
+      return ((contact - dist) / dist) * d;
+    };
+    for (std::size_t k = 0; k < real_pairs_; ++k) {
+      const Pair& pair = pairs_[k];
+      const Vec<D> f = contact_force(pair, x_[pair.j]);
       force_[pair.i] -= f;
-      if (pair.transform == 0) force_[pair.j] += f;  // an image pair is also listed from j's side
+      force_[pair.j] += f;
     }
-    for (std::size_t i = 0; i < x_.size(); ++i) {
+    // An image pair is listed from both sides, so it pushes grain i only.
+    for (std::size_t k = real_pairs_; k < pairs_.size(); ++k) {
+      const Pair& pair = pairs_[k];
+      force_[pair.i] -= contact_force(pair, table[pair.transform].apply(x_[pair.j]));
+    }
+    for (const std::uint32_t i : wall_grains_) {
       domain_.for_each_wall(x_[i], [&](double distance, const Vec<D>& inward) {
         const double overlap = radius_[i] - distance;
         if (overlap <= 0.0) return;
         worst = std::max(worst, overlap);
+        energy2_ += overlap * overlap;
         force_[i] += overlap * inward;
       });
     }
@@ -321,10 +375,15 @@ class RadiusExpansion {
   };
 
   /// Minimises the overlap energy until the largest overlap is below tolerance x d_mean.
-  RelaxResult relax(double tolerance) {
+  /// With `rms` the criterion is the root mean square overlap per grain instead of the largest
+  /// one: an intermediate expansion only needs the packing to be nearly relaxed on the whole,
+  /// and the largest of many overlaps converges slowest.
+  RelaxResult relax(double tolerance, bool rms, std::size_t stall_steps,
+                    std::size_t max_steps = std::numeric_limits<std::size_t>::max()) {
     // FIRE parameters of Bitzek et al. (2006); unit masses and stiffness, so times are in
-    // units of sqrt(m/k) and dt_max = 0.2 is well inside the stability limit of ~2/sqrt(2 z).
-    const double dt_max = 0.2, f_inc = 1.1, f_dec = 0.5, alpha_start = 0.1, f_alpha = 0.99;
+    // units of sqrt(m/k); dt_max = 0.3 sits inside the stability limit ~2 / sqrt(2 z) of a grain
+    // with z contacts (FIRE resets the step whenever the power turns negative).
+    const double dt_max = options_.fire_dt_max, f_inc = 1.1, f_dec = 0.5, alpha_start = 0.1, f_alpha = 0.99;
     const std::size_t n_min = 5;
     double dt = 0.05, alpha = alpha_start;
     std::size_t since_negative = 0;
@@ -334,14 +393,15 @@ class RadiusExpansion {
     std::size_t best_step = 0;
     for (std::size_t step = 0;; ++step) {
       if (needs_rebuild()) rebuild();
-      const double worst = compute_forces();
+      const double largest = compute_forces();
+      const double worst = rms ? std::sqrt(energy2_ / double(x_.size())) : largest;
       if (worst <= goal) return {true, step};
       if (worst < 0.98 * best) {
         best = worst;
         best_step = step;
       }
       // Jammed: no real progress for a long stretch, or the run's budget is spent.
-      if (step - best_step > options_.stage_iterations || iterations_ >= options_.max_iterations)
+      if (step - best_step > stall_steps || step >= max_steps || iterations_ >= options_.max_iterations)
         return {false, step};
       ++iterations_;
       double power = 0.0, f2 = 0.0, v2 = 0.0;
@@ -350,23 +410,27 @@ class RadiusExpansion {
         f2 += force_[i].squaredNorm();
         v2 += v_[i].squaredNorm();
       }
+      double keep = 1.0 - alpha, mix = f2 > 0.0 ? alpha * std::sqrt(v2 / f2) : 0.0;
       if (power > 0.0) {
-        const double mix = f2 > 0.0 ? alpha * std::sqrt(v2 / f2) : 0.0;
-        for (std::size_t i = 0; i < x_.size(); ++i) v_[i] = (1.0 - alpha) * v_[i] + mix * force_[i];
         if (++since_negative > n_min) {
           dt = std::min(dt * f_inc, dt_max);
           alpha *= f_alpha;
         }
-      } else {
-        for (auto& v : v_) v.setZero();
+      } else {  // uphill: stop, and restart cautiously
+        keep = mix = 0.0;
         dt *= f_dec;
         alpha = alpha_start;
         since_negative = 0;
       }
-      for (std::size_t i = 0; i < x_.size(); ++i) {  // semi-implicit Euler, unit mass
-        v_[i] += dt * force_[i];
+      // FIRE velocity mixing, then a semi-implicit Euler step (unit mass), tracking how far
+      // the grains moved since the neighbour list was built.
+      double moved2 = 0.0;
+      for (std::size_t i = 0; i < x_.size(); ++i) {
+        v_[i] = keep * v_[i] + mix * force_[i] + dt * force_[i];
         x_[i] += dt * v_[i];
+        moved2 = std::max(moved2, (x_[i] - x_built_[i]).squaredNorm());
       }
+      moved2_ = moved2;
     }
   }
 
@@ -401,9 +465,8 @@ class RadiusExpansion {
       cut[pair.j] = std::max(cut[pair.j], 0.5 * overlap);
     }
     for (std::size_t i = 0; i < x_.size(); ++i)
-      domain_.for_each_wall(x_[i], [&](double distance, const Vec<D>&) {
-        cut[i] = std::max(cut[i], radius_[i] - distance);
-      });
+      domain_.for_each_wall(
+          x_[i], [&](double distance, const Vec<D>&) { cut[i] = std::max(cut[i], radius_[i] - distance); });
     // A margin of 1e-12 d_mean absorbs the round-off of recomputing distances.
     for (std::size_t i = 0; i < x_.size(); ++i)
       if (cut[i] > 0.0) radius_[i] -= cut[i] + 1e-12 * d_mean_;
@@ -460,6 +523,7 @@ class RadiusExpansion {
         std::swap(radius_[i], radius_[j]);
         std::swap(target_radius_[i], target_radius_[j]);
         ++swaps;
+        stale_ = true;  // a grown grain may reach beyond its listed neighbours
       }
     }
     return swaps;
@@ -468,14 +532,16 @@ class RadiusExpansion {
   /// Random displacements of up to shake_amplitude d_mean along each axis.
   void shake() {
     const double amplitude = options_.shake_amplitude * d_mean_;
+    stale_ = true;
     for (auto& x : x_)
       for (int d = 0; d < D; ++d) x[d] += rng_.uniform(-amplitude, amplitude);
   }
 
   [[noreturn]] void jammed() {
-    fail("packing: phi0 = {} is not reachable in {} by radius expansion: the grains jammed; highest fraction "
-         "reached {:.4f}",
-         options_.phi_target, domain_.describe(), phi_after_shrink());
+    fail(
+        "packing: phi0 = {} is not reachable in {} by radius expansion: the grains jammed; highest fraction "
+        "reached {:.4f}",
+        options_.phi_target, domain_.describe(), phi_after_shrink());
   }
 
   const Domain<D>& domain_;
@@ -484,9 +550,13 @@ class RadiusExpansion {
   std::vector<double> target_radius_, radius_;
   std::vector<Vec<D>> x_, v_, force_, x_built_;
   std::vector<ImagePoint<D>> images_;
-  std::vector<Pair> pairs_;
+  std::vector<Pair> pairs_;  // real pairs [0, real_pairs_), then image pairs
+  std::size_t real_pairs_ = 0;
+  std::vector<std::uint32_t> wall_grains_;
   CellGrid<D> grid_;
-  double scale_ = 1.0, scale_built_ = 0.0;
+  double scale_ = 1.0, scale_built_ = 0.0, moved2_ = 0.0;
+  double energy2_ = 0.0;  // sum of squared overlaps of the last force evaluation [m^2]
+  bool stale_ = true;     // the neighbour list must be rebuilt before use
   double d_mean_ = 0.0, r_max_target_ = 0.0, nominal_phi_ = 0.0;
   std::size_t iterations_ = 0, expansions_ = 0, builds_ = 0, shakes_ = 0;
 };

@@ -41,22 +41,23 @@ class SizeDistribution {
 
   /// Normal(mu, sigma) restricted to [d_min, d_max]; mu is the parent (untruncated) mean.
   static SizeDistribution truncated_gaussian(double mu_m, double sigma_m, double d_min_m, double d_max_m) {
-    require(d_min_m > 0.0 && d_max_m > d_min_m, "truncated Gaussian needs 0 < d_min ({} m) < d_max ({} m)", d_min_m,
-            d_max_m);
+    require(d_min_m > 0.0 && d_max_m > d_min_m, "truncated Gaussian needs 0 < d_min ({} m) < d_max ({} m)",
+            d_min_m, d_max_m);
     require(sigma_m > 0.0, "truncated Gaussian sigma {} m must be positive", sigma_m);
     SizeDistribution s(Kind::truncated_gaussian, d_min_m, d_max_m);
     s.mu_ = mu_m;
     s.sigma_ = sigma_m;
     s.mass_ = phi((d_max_m - mu_m) / sigma_m) - phi((d_min_m - mu_m) / sigma_m);
-    require(s.mass_ > 1e-6, "truncated Gaussian: [{}, {}] m holds almost none of N({}, {}) m", d_min_m, d_max_m, mu_m,
-            sigma_m);
+    require(s.mass_ > 1e-6, "truncated Gaussian: [{}, {}] m holds almost none of N({}, {}) m", d_min_m,
+            d_max_m, mu_m, sigma_m);
     return s;
   }
 
   /// Truncated Gaussian whose truncated mean is `mean_m` (the parent mean is solved for).
-  static SizeDistribution truncated_gaussian_with_mean(double mean_m, double sigma_m, double d_min_m, double d_max_m) {
-    require(mean_m > d_min_m && mean_m < d_max_m, "truncated Gaussian mean {} m must lie in ({}, {}) m", mean_m,
-            d_min_m, d_max_m);
+  static SizeDistribution truncated_gaussian_with_mean(double mean_m, double sigma_m, double d_min_m,
+                                                       double d_max_m) {
+    require(mean_m > d_min_m && mean_m < d_max_m, "truncated Gaussian mean {} m must lie in ({}, {}) m",
+            mean_m, d_min_m, d_max_m);
     // The truncated mean increases monotonically with mu: bisect on a bracket wide enough.
     double lo = d_min_m - 10.0 * sigma_m, hi = d_max_m + 10.0 * sigma_m;
     for (int k = 0; k < 200 && hi - lo > 1e-15 * d_max_m; ++k) {
@@ -74,7 +75,8 @@ class SizeDistribution {
   /// Draws uniformly from a given list of diameters (the empirical distribution).
   static SizeDistribution table(std::vector<double> diameters_m) {
     if (diameters_m.empty()) fail("size table is empty: give at least one diameter");
-    for (double d : diameters_m) require(d > 0.0 && std::isfinite(d), "size table diameter {} m must be positive", d);
+    for (double d : diameters_m)
+      require(d > 0.0 && std::isfinite(d), "size table diameter {} m must be positive", d);
     std::sort(diameters_m.begin(), diameters_m.end());
     SizeDistribution s(Kind::table, diameters_m.front(), diameters_m.back());
     s.table_ = std::move(diameters_m);
@@ -82,15 +84,17 @@ class SizeDistribution {
   }
 
   Kind kind() const { return kind_; }
-  double d_min() const { return d_min_; }  // m
-  double d_max() const { return d_max_; }  // m
-  double parent_mean() const { return mu_; }    // m (truncated Gaussian only)
+  double d_min() const { return d_min_; }         // m
+  double d_max() const { return d_max_; }         // m
+  double parent_mean() const { return mu_; }      // m (truncated Gaussian only)
   double parent_sigma() const { return sigma_; }  // m (truncated Gaussian only)
 
   double sample(Rng& rng) const {
     switch (kind_) {
-      case Kind::monodisperse: return d_min_;
-      case Kind::uniform: return rng.uniform(d_min_, d_max_);
+      case Kind::monodisperse:
+        return d_min_;
+      case Kind::uniform:
+        return rng.uniform(d_min_, d_max_);
       case Kind::truncated_gaussian:
         // Rejection from the parent normal: exact, and cheap for the wide windows used here.
         while (true) {
@@ -110,12 +114,15 @@ class SizeDistribution {
     if (d_m < d_min_) return 0.0;
     if (d_m >= d_max_) return 1.0;
     switch (kind_) {
-      case Kind::monodisperse: return 1.0;
-      case Kind::uniform: return (d_m - d_min_) / (d_max_ - d_min_);
+      case Kind::monodisperse:
+        return 1.0;
+      case Kind::uniform:
+        return (d_m - d_min_) / (d_max_ - d_min_);
       case Kind::truncated_gaussian:
         return (phi((d_m - mu_) / sigma_) - phi((d_min_ - mu_) / sigma_)) / mass_;
       case Kind::table:
-        return double(std::upper_bound(table_.begin(), table_.end(), d_m) - table_.begin()) / double(table_.size());
+        return double(std::upper_bound(table_.begin(), table_.end(), d_m) - table_.begin()) /
+               double(table_.size());
     }
     return 0.0;
   }
@@ -135,7 +142,8 @@ class SizeDistribution {
   /// 4000 panels for the Gaussian (relative error far below 1e-12 for these smooth integrands).
   double moment(int k) const {
     switch (kind_) {
-      case Kind::monodisperse: return std::pow(d_min_, k);
+      case Kind::monodisperse:
+        return std::pow(d_min_, k);
       case Kind::uniform:
         return (std::pow(d_max_, k + 1) - std::pow(d_min_, k + 1)) / ((k + 1) * (d_max_ - d_min_));
       case Kind::table: {
@@ -163,19 +171,24 @@ class SizeDistribution {
   /// Mean grain volume in D dimensions: disc area pi <d^2>/4 or sphere volume pi <d^3>/6.
   template <int D>
   double mean_grain_volume() const {
-    if constexpr (D == 2) return std::numbers::pi / 4.0 * moment(2);
-    else return std::numbers::pi / 6.0 * moment(3);
+    if constexpr (D == 2)
+      return std::numbers::pi / 4.0 * moment(2);
+    else
+      return std::numbers::pi / 6.0 * moment(3);
   }
 
   std::string describe() const {
     switch (kind_) {
-      case Kind::monodisperse: return fmt::format("monodisperse d = {:.1f} um", d_min_ / units::um);
-      case Kind::uniform: return fmt::format("uniform d in [{:.1f}, {:.1f}] um", d_min_ / units::um, d_max_ / units::um);
+      case Kind::monodisperse:
+        return fmt::format("monodisperse d = {:.1f} um", d_min_ / units::um);
+      case Kind::uniform:
+        return fmt::format("uniform d in [{:.1f}, {:.1f}] um", d_min_ / units::um, d_max_ / units::um);
       case Kind::truncated_gaussian:
-        return fmt::format("Gaussian mu = {:.2f} um, sigma = {:.1f} um truncated to [{:.1f}, {:.1f}] um (mean {:.2f} um)",
-                           mu_ / units::um, sigma_ / units::um, d_min_ / units::um, d_max_ / units::um,
-                           mean() / units::um);
-      case Kind::table: return fmt::format("table of {} diameters", table_.size());
+        return fmt::format(
+            "Gaussian mu = {:.2f} um, sigma = {:.1f} um truncated to [{:.1f}, {:.1f}] um (mean {:.2f} um)",
+            mu_ / units::um, sigma_ / units::um, d_min_ / units::um, d_max_ / units::um, mean() / units::um);
+      case Kind::table:
+        return fmt::format("table of {} diameters", table_.size());
     }
     return {};
   }

@@ -46,7 +46,8 @@ RadialProfile radial_profile(const Domain<D>& domain, std::span<const Vec<D>> po
     for (int s = 0; s < slices; ++s) {
       const double t = -r + (s + 0.5) * 2.0 * r / slices;  // layer centre offset [m]
       const double half_chord2 = std::max(0.0, r * r - t * t);
-      const double layer = (D == 2 ? 2.0 * std::sqrt(half_chord2) : std::numbers::pi * half_chord2) * 2.0 * r / slices;
+      const double layer =
+          (D == 2 ? 2.0 * std::sqrt(half_chord2) : std::numbers::pi * half_chord2) * 2.0 * r / slices;
       const int b = int(std::floor((rho + t - r0_m) / bin_m));
       if (b >= 0 && b < bins) p.phi[b] += layer;
     }
@@ -55,7 +56,8 @@ RadialProfile radial_profile(const Domain<D>& domain, std::span<const Vec<D>> po
     const double a = r0_m + b * bin_m, c = a + bin_m;
     double volume = 0.0;
     if (domain.shape() == Domain<D>::Shape::annulus)
-      volume = (D == 2 ? std::numbers::pi * (c * c - a * a) : 4.0 / 3.0 * std::numbers::pi * (c * c * c - a * a * a)) /
+      volume = (D == 2 ? std::numbers::pi * (c * c - a * a)
+                       : 4.0 / 3.0 * std::numbers::pi * (c * c * c - a * a * a)) /
                domain.copies();
     else if (domain.shape() == Domain<D>::Shape::cylinder)
       volume = std::numbers::pi * (c * c - a * a) * domain.height();
@@ -67,16 +69,17 @@ RadialProfile radial_profile(const Domain<D>& domain, std::span<const Vec<D>> po
 }
 
 struct SizeHistogram {
-  std::vector<double> d_m;         // bin centres [m]
-  std::vector<double> f;           // sampled density [1/m]
-  std::vector<double> f_target;    // target density at the bin centre [1/m]
-  std::vector<double> P;           // sampled cumulative fraction at the bin's upper edge
-  std::vector<double> P_target;    // target CDF there
-  double ks_statistic = 0.0;       // sup |P_sampled - P_target| over the grains
+  std::vector<double> d_m;       // bin centres [m]
+  std::vector<double> f;         // sampled density [1/m]
+  std::vector<double> f_target;  // target density at the bin centre [1/m]
+  std::vector<double> P;         // sampled cumulative fraction at the bin's upper edge
+  std::vector<double> P_target;  // target CDF there
+  double ks_statistic = 0.0;     // sup |P_sampled - P_target| over the grains
 };
 
 /// f(d) and P(d) of the grain diameters against the target distribution.
-inline SizeHistogram size_histogram(std::span<const double> radius, const SizeDistribution& target, int bins = 40) {
+inline SizeHistogram size_histogram(std::span<const double> radius, const SizeDistribution& target,
+                                    int bins = 40) {
   std::vector<double> d;
   for (double r : radius) d.push_back(2.0 * r);
   std::sort(d.begin(), d.end());
@@ -114,8 +117,8 @@ struct OrderParameter {
 /// (1/n) sum exp(6 i theta_ij). 3D: Steinhardt et al., PRB 28, 784 (1983): q_6m(i) = (1/n)
 /// sum Y_6m(r_ij), q_6 = sqrt(4 pi / 13 sum_m |q_6m|^2), Q_6 from the bond-averaged Q_6m.
 template <int D>
-OrderParameter bond_order(const Domain<D>& domain, std::span<const Vec<D>> positions, std::span<const double> radius,
-                          double cutoff = 1.2) {
+OrderParameter bond_order(const Domain<D>& domain, std::span<const Vec<D>> positions,
+                          std::span<const double> radius, double cutoff = 1.2) {
   double r_max = 0.0;
   for (double r : radius) r_max = std::max(r_max, r);
   const double reach = 2.0 * cutoff * r_max;
@@ -156,7 +159,8 @@ OrderParameter bond_order(const Domain<D>& domain, std::span<const Vec<D>> posit
     for (int m = 0; m < modes; ++m) total[m] += q[m];
     bonds += n;
     double value;
-    if constexpr (D == 2) value = std::abs(q[0]) / n;
+    if constexpr (D == 2)
+      value = std::abs(q[0]) / n;
     else {
       double s = std::norm(q[0]);
       for (int m = 1; m <= 6; ++m) s += 2.0 * std::norm(q[m]);
@@ -168,7 +172,8 @@ OrderParameter bond_order(const Domain<D>& domain, std::span<const Vec<D>> posit
   }
   order.mean_local = counted > 0 ? sum_local / counted : 0.0;
   if (bonds > 0) {
-    if constexpr (D == 2) order.global = std::abs(total[0]) / bonds;
+    if constexpr (D == 2)
+      order.global = std::abs(total[0]) / bonds;
     else {
       double s = std::norm(total[0]);
       for (int m = 1; m <= 6; ++m) s += 2.0 * std::norm(total[m]);

@@ -107,10 +107,16 @@ inline std::vector<double> voronoi_cell_areas(const Domain<2>& domain, std::span
 
 /// Voronoi cell volume of every grain [m^3] (3D), voxel estimate with spacing h [m].
 inline std::vector<double> voronoi_cell_volumes(const Domain<3>& domain, std::span<const Vec<3>> positions,
-                                                double reach_m, double h_m) {
+                                                std::span<const double> radius, double reach_m, double h_m) {
   const auto [sites, source] = detail::sites_with_ghosts<3>(domain, positions, reach_m);
+  // Cells of 3 r_max: the 3^3 stencil around a sample holds every site within 3 r_max of it,
+  // and in a packing the nearest centre is closer than that (no hole is wider than a grain);
+  // a sample whose nearest find is farther falls back to a full search.
+  double r_max = 0.0;
+  for (double r : radius) r_max = std::max(r_max, r);
+  const double guaranteed = 3.0 * r_max;
   CellGrid<3> grid;
-  grid.build(sites, reach_m / 2.0);
+  grid.build(sites, guaranteed);
   Vec<3> lo = Vec<3>::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (const auto& x : positions) {
     lo = lo.cwiseMin(x);
@@ -138,6 +144,12 @@ inline std::vector<double> voronoi_cell_volumes(const Domain<3>& domain, std::sp
             owner = s;
           }
         });
+        if (best > guaranteed * guaranteed)
+          for (std::size_t s = 0; s < sites.size(); ++s)
+            if ((sites[s] - p).squaredNorm() < best) {
+              best = (sites[s] - p).squaredNorm();
+              owner = s;
+            }
         // A sample owned by the image of grain j lies in the part of j's full-body cell that
         // crosses a symmetry boundary: credit j (for a wall reflection, nobody).
         if (best < std::numeric_limits<double>::infinity() && source[owner] >= 0) count[source[owner]] += 1.0;
@@ -158,8 +170,10 @@ std::vector<double> local_volume_fraction(const Domain<D>& domain, std::span<con
   }
   const double reach = 8.0 * r_max;  // a Voronoi cell of a dense packing spans about 2 diameters
   std::vector<double> cell;
-  if constexpr (D == 2) cell = voronoi_cell_areas(domain, positions, reach);
-  else cell = voronoi_cell_volumes(domain, positions, reach, 2.0 * r_min / resolution);
+  if constexpr (D == 2)
+    cell = voronoi_cell_areas(domain, positions, reach);
+  else
+    cell = voronoi_cell_volumes(domain, positions, radius, reach, 2.0 * r_min / resolution);
   std::vector<double> phi(positions.size());
   for (std::size_t i = 0; i < phi.size(); ++i) phi[i] = dem::grain_volume<D>(radius[i]) / cell[i];
   return phi;

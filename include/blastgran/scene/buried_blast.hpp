@@ -111,6 +111,8 @@ class BuriedBlast {
   const pack::Packing<D>& packing() const { return packing_; }
   const dem::Engine<D>& dem() const { return dem_; }
   const fem::Solver<D>& charge() const { return fem_; }
+  /// k_n,p-e of the charge-grain penalty contact [N/m; per metre of depth in 2D].
+  double charge_contact_stiffness() const { return contact_.stiffness(); }
   double time() const { return dem_.time(); }
   double dt() const { return dem_.dt(); }
   double tau() const { return numbers_.tau_s; }

@@ -1,0 +1,111 @@
+// Speed of the charge solvers in zone-cycles per second (the LULESH figure of merit: zones
+// updated per second of wall time), single thread:
+//   BM_RadialStep       1D radial charge, one full cycle (its force loop is the whole cycle)
+//   BM_Fem2ForceLoop    2D quadrilateral element force loop alone (EOS, burn, viscosity,
+//                       hourglass, scatter) on an O-grid quadrant
+//   BM_Fem2Step         2D full cycle (force loop + nodal update + energy update)
+//   BM_Fem3ForceLoop    3D hexahedron element force loop (4 hourglass modes) on an O-grid ball octant
+//   BM_Fem3Step         3D full cycle
+// The state is taken mid-detonation (front at half the radius), so the EOS, burn and viscosity
+// branches are all exercised.
+#include <blastgran/fem/mesh_generators.hpp>
+#include <blastgran/fem/radial_charge.hpp>
+#include <blastgran/fem/solver.hpp>
+
+#include <benchmark/benchmark.h>
+
+using namespace blastgran::fem;
+
+namespace {
+
+constexpr double kRadius_m = 0.012;
+
+void BM_RadialStep(benchmark::State& state) {
+  RadialChargeOptions o;
+  o.geometry = RadialGeometry::spherical;
+  o.cells = static_cast<int>(state.range(0));
+  o.radius_m = kRadius_m;
+  RadialCharge charge(o);
+  charge.advance_to(0.5 * kRadius_m / charge.material().detonation_velocity());
+  const double dt = 0.1 * charge.stable_time_step();  // tiny steps: the state barely changes
+  for (auto _ : state) {
+    charge.step(dt);
+    benchmark::DoNotOptimize(charge.outer_velocity());
+  }
+  state.counters["zone_cycles_per_s"] =
+      benchmark::Counter(static_cast<double>(charge.zones()) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RadialStep)->Arg(200)->Arg(2000)->Arg(20000);
+
+Solver2 mid_detonation(int cells) {
+  DiscMeshOptions mo;
+  mo.radius_m = kRadius_m;
+  mo.cells_per_radius = cells;
+  mo.sector_angle_deg = 90;
+  Solver2 solver(disc_mesh(mo), SolverOptions<2>{});
+  solver.advance_to(0.5 * kRadius_m / solver.material().detonation_velocity());
+  return solver;
+}
+
+void BM_Fem2ForceLoop(benchmark::State& state) {
+  Solver2 solver = mid_detonation(static_cast<int>(state.range(0)));
+  const double dt = 0.5 * solver.stable_time_step();
+  for (auto _ : state) benchmark::DoNotOptimize(solver.evaluate_forces(dt));
+  state.counters["elements"] = solver.element_count();
+  state.counters["zone_cycles_per_s"] = benchmark::Counter(
+      static_cast<double>(solver.element_count()) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Fem2ForceLoop)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecond);
+
+void BM_Fem2Step(benchmark::State& state) {
+  Solver2 solver = mid_detonation(static_cast<int>(state.range(0)));
+  const double dt = 0.1 * solver.stable_time_step();
+  for (auto _ : state) {
+    solver.step(dt);
+    benchmark::DoNotOptimize(solver.velocities().data());
+  }
+  state.counters["elements"] = solver.element_count();
+  state.counters["zone_cycles_per_s"] = benchmark::Counter(
+      static_cast<double>(solver.element_count()) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Fem2Step)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecond);
+
+Solver3 mid_detonation_3d(int cells) {
+  BallMeshOptions mo;
+  mo.radius_m = kRadius_m;
+  mo.cells_per_radius = cells;
+  mo.octant = true;
+  Solver3 solver(ball_mesh(mo), SolverOptions<3>{});
+  solver.advance_to(0.5 * kRadius_m / solver.material().detonation_velocity());
+  return solver;
+}
+
+void BM_Fem3ForceLoop(benchmark::State& state) {
+  Solver3 solver = mid_detonation_3d(static_cast<int>(state.range(0)));
+  const double dt = 0.5 * solver.stable_time_step();
+  for (auto _ : state) benchmark::DoNotOptimize(solver.evaluate_forces(dt));
+  state.counters["elements"] = solver.element_count();
+  state.counters["zone_cycles_per_s"] = benchmark::Counter(
+      static_cast<double>(solver.element_count()) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Fem3ForceLoop)->Arg(12)->Arg(25)->Unit(benchmark::kMillisecond);
+
+void BM_Fem3Step(benchmark::State& state) {
+  Solver3 solver = mid_detonation_3d(static_cast<int>(state.range(0)));
+  const double dt = 0.1 * solver.stable_time_step();
+  for (auto _ : state) {
+    solver.step(dt);
+    benchmark::DoNotOptimize(solver.velocities().data());
+  }
+  state.counters["elements"] = solver.element_count();
+  state.counters["zone_cycles_per_s"] = benchmark::Counter(
+      static_cast<double>(solver.element_count()) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Fem3Step)->Arg(12)->Arg(25)->Unit(benchmark::kMillisecond);
+
+}  // namespace

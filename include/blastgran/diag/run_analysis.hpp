@@ -1,0 +1,163 @@
+#pragma once
+// Post-processing of one run's space-time field (live at the end of a run, or from a saved
+// field.csv by `blastgran analyze`): wave tracking (section 5.1, Appendix II), peak decay
+// (Fig. 12), front width (Fig. 14) and the pressure-history characteristics (Figs. 16-17), with
+// the results as summary.json keys and CSV tables.
+//
+// Files written by write_analysis(folder, ...):
+//   waves.json    the summary keys (V_BW, V_TEW_t, V_RW, t_DW_in, t_REW_h_in, t_BW_out,
+//                 t_SSW_in, r_cr, ...; null where a wave is not found) and the BW, TEW_t and RW
+//                 arrivals with their fitted lines r~ = intercept + slope t~
+//   bands.csv     per band: arrivals, peak and plateau pressure, durations Dt~_I, Dt~_II, Dt~_III
+//   peaks.csv     <P_peak>(r~) and <P_d,peak>(r~)
+//   fronts.csv    blast front centre and width against t~
+// Velocities are scaled as in the paper (V~ = V / varsigma, varsigma = (R_out,0 - R_in,0)/tau),
+// which is r~ per t~.
+#include <blastgran/core/error.hpp>
+#include <blastgran/diag/profiles.hpp>
+#include <blastgran/diag/space_time_field.hpp>
+#include <blastgran/diag/wave_tracking.hpp>
+#include <blastgran/io/atomic_file.hpp>
+#include <blastgran/io/csv.hpp>
+#include <blastgran/io/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <vector>
+
+namespace blastgran::diag {
+
+/// The bands of `field` whose centre lies at r~ <= r_max (the ring's initial extent for
+/// r_max = 1: wave tracking reads arrivals inside the ring, not in the debris beyond it).
+inline SpaceTimeField restrict_bands(const SpaceTimeField& field, double r_max) {
+  std::vector<std::size_t> keep;
+  for (std::size_t ir = 0; ir < field.bands(); ++ir)
+    if (field.r[ir] <= r_max + 1e-12) keep.push_back(ir);
+  if (keep.size() == field.bands()) return field;
+  std::vector<double> r;
+  for (auto k : keep) r.push_back(field.r[k]);
+  SpaceTimeField out(field.coordinates, r);
+  const std::size_t m = keep.size();
+  std::vector<double> P(m), Pd(m), u(m), phi(m);
+  for (std::size_t it = 0; it < field.samples(); ++it) {
+    for (std::size_t q = 0; q < m; ++q) {
+      const std::size_t k = field.index(it, keep[q]);
+      P[q] = field.pressure_Pa[k];
+      Pd[q] = field.dynamic_pressure_Pa[k];
+      u[q] = field.velocity_m_s[k];
+      phi[q] = field.volume_fraction[k];
+    }
+    out.append_scaled(field.t[it], P, Pd, u, phi, field.r_inner[it], field.r_outer[it],
+                      field.gas_pressure_Pa[it]);
+  }
+  return out;
+}
+
+struct RunAnalysis {
+  WaveTracking waves;
+  PeakDecay peaks;
+  std::vector<FrontWidthSample> fronts;
+  std::vector<PressureHistoryCharacteristics> histories;  // one per tracked band (waves.bands)
+};
+
+/// Tracks the waves on the bands r~ <= r_max_tracking and evaluates the other diagnostics.
+inline RunAnalysis analyze_field(const SpaceTimeField& field, const WaveTrackingOptions& options = {},
+                                 double r_max_tracking = 1.0) {
+  const SpaceTimeField inside = restrict_bands(field, r_max_tracking);
+  RunAnalysis out;
+  out.waves = track_waves(inside, options);
+  out.peaks = peak_decay(inside, options.smoothing_samples);
+  out.fronts = front_width_history(inside);
+  for (const auto& b : out.waves.bands) out.histories.push_back(history_characteristics(b));
+  return out;
+}
+
+/// Adds the tracked quantities to a summary object under the keys (null where absent).
+inline void add_summary_keys(io::Json& summary, const WaveTracking& w) {
+  for (const auto& [key, value] : summary_fields(w)) summary[key] = value ? io::Json(*value) : io::Json();
+  summary["TEW_t_catches_BW"] = std::isfinite(w.r_cr);
+  summary["RW_reaches_inner_surface"] = w.rw_reaches_inner_surface;
+}
+
+namespace detail {
+
+inline io::Json trajectory_json(const Trajectory& t) {
+  auto j = io::Json::object();
+  j["t_scaled"] = t.t;
+  j["r_scaled"] = t.r;
+  j["slope"] = t.fit.valid() ? io::Json(t.fit.slope) : io::Json();
+  j["intercept"] = t.fit.valid() ? io::Json(t.fit.intercept) : io::Json();
+  return j;
+}
+
+inline double or_nan(const std::optional<double>& x) {
+  return x ? *x : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace detail
+
+/// Writes waves.json, bands.csv, peaks.csv and fronts.csv into `folder` and adds the summary
+/// keys to `summary`.
+inline void write_analysis(const std::filesystem::path& folder, const RunAnalysis& a, io::Json& summary) {
+  io::ensure_folder(folder);
+  add_summary_keys(summary, a.waves);
+  auto waves = io::Json::object();
+  add_summary_keys(waves, a.waves);
+  waves["BW"] = detail::trajectory_json(a.waves.BW);
+  waves["TEW_t"] = detail::trajectory_json(a.waves.TEW_t);
+  waves["RW"] = detail::trajectory_json(a.waves.RW);
+  io::write_json_file(folder / "waves.json", waves);
+
+  io::CsvTable bands;
+  std::vector<double> r, t_BW, t_peak, P_peak, t_TEW, t_RW, P_plateau, caught, dI, dII, dIII;
+  for (std::size_t k = 0; k < a.waves.bands.size(); ++k) {
+    const auto& b = a.waves.bands[k];
+    const auto& h = a.histories[k];
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    r.push_back(b.r);
+    t_BW.push_back(b.valid ? b.t_BW : nan);
+    t_peak.push_back(b.valid ? b.t_peak : nan);
+    P_peak.push_back(b.valid ? b.P_peak_Pa : nan);
+    t_TEW.push_back(detail::or_nan(b.t_TEW_t));
+    t_RW.push_back(detail::or_nan(b.t_RW));
+    P_plateau.push_back(detail::or_nan(b.P_plateau_Pa));
+    caught.push_back(b.caught_up ? 1.0 : 0.0);
+    dI.push_back(detail::or_nan(h.durations.dt_I));
+    dII.push_back(detail::or_nan(h.durations.dt_II));
+    dIII.push_back(detail::or_nan(h.durations.dt_III));
+  }
+  bands.add_column("r_scaled", r);
+  bands.add_column("t_BW", t_BW);
+  bands.add_column("t_peak", t_peak);
+  bands.add_column("P_peak_Pa", P_peak);
+  bands.add_column("t_TEW_t", t_TEW);
+  bands.add_column("t_RW", t_RW);
+  bands.add_column("P_TEW_t_Pa", P_plateau);
+  bands.add_column("caught_up", caught);
+  bands.add_column("dt_I", dI);
+  bands.add_column("dt_II", dII);
+  bands.add_column("dt_III", dIII);
+  io::write_csv(folder / "bands.csv", bands);
+
+  io::CsvTable peaks;
+  peaks.add_column("r_scaled", a.peaks.r);
+  peaks.add_column("P_peak_Pa", a.peaks.P_peak_Pa);
+  peaks.add_column("Pd_peak_Pa", a.peaks.P_d_peak_Pa);
+  io::write_csv(folder / "peaks.csv", peaks);
+
+  io::CsvTable fronts;
+  std::vector<double> ft, fc, fw;
+  for (const auto& f : a.fronts) {
+    ft.push_back(f.t);
+    fc.push_back(f.r_centre);
+    fw.push_back(f.width);
+  }
+  fronts.add_column("t_scaled", ft);
+  fronts.add_column("r_centre_scaled", fc);
+  fronts.add_column("width_scaled", fw);
+  io::write_csv(folder / "fronts.csv", fronts);
+}
+
+}  // namespace blastgran::diag

@@ -1,0 +1,50 @@
+#!/usr/bin/env python3
+"""Figs. 10-11: <P>, <u_p>, <phi_p> against r~ at t~ = 1.7, 2.6, 3.98 (mean over seeds).
+Usage: plot_fig10_11_profiles.py OUTDIR"""
+import csv
+import glob
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+TIMES = (1.7, 2.6, 3.98)
+
+
+def load_field(path):
+    data = np.genfromtxt(path, delimiter=",", comments="#", skip_header=3)
+    t = np.unique(data[:, 0])
+    r = data[: len(data) // len(t), 1]
+    shape = (len(t), len(r))
+    return t, r, {k: data[:, c].reshape(shape) for k, c in (("P", 2), ("u", 4), ("phi", 5))}
+
+
+def main(out):
+    labels = [row["label"] for row in csv.DictReader(open(os.path.join(out, "systems.csv")))]
+    fig, axes = plt.subplots(len(labels), 3, figsize=(12, 3.4 * len(labels)), squeeze=False)
+    for row, label in zip(axes, labels):
+        fields = [load_field(p) for p in sorted(glob.glob(os.path.join(out, label, "seed*", "field.csv")))]
+        for ax, (key, unit, scale) in zip(row, (("P", "<P> [GPa]", 1e-9), ("u", "<u_p> [m/s]", 1.0),
+                                                ("phi", "<phi_p>", 1.0))):
+            for time in TIMES:
+                profiles = []
+                for t, r, f in fields:
+                    if t[-1] < time - 0.05:
+                        continue
+                    profiles.append(f[key][np.argmin(abs(t - time))] * scale)
+                if profiles:
+                    ax.plot(r, np.nanmean(profiles, axis=0), label="t~ = %g" % time)
+            ax.set_xlabel("r~")
+            ax.set_ylabel(unit)
+            ax.set_title(label)
+            ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig10_11_profiles.png"), dpi=120)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])

@@ -1,0 +1,76 @@
+// blastgran analyze DIR: recomputes the tracked wave quantities (paper section 5.1, Table 2,
+// Appendix II) from a run folder's saved space-time field (DIR/field.csv, written by the run
+// observer), prints them and writes DIR/analysis.json with waves.json, bands.csv, peaks.csv and
+// fronts.csv (diag/run_analysis.hpp).
+#include <blastgran/diag/run_analysis.hpp>
+#include <blastgran/diag/run_observer.hpp>
+#include <blastgran/io/json.hpp>
+
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <string>
+
+#include "cli.hpp"
+
+namespace {
+
+using namespace blastgran;
+namespace fs = std::filesystem;
+
+int analyze(const std::vector<std::string>& args) {
+  namespace po = cli::po;
+  std::string folder;
+  std::string out;
+  double r_max = 1.0;
+  diag::WaveTrackingOptions o = diag::ObserverOptions::run_tracking_defaults();  // as `blastgran run`
+  po::options_description described("analyze");
+  described.add_options()("dir", po::value(&folder), "run folder holding field.csv")(
+      "out", po::value(&out), "where to write the analysis (default: the run folder)")(
+      "r-max", po::value(&r_max)->default_value(r_max), "track waves on the bands with r~ <= this")(
+      "smoothing", po::value(&o.smoothing_samples)->default_value(o.smoothing_samples),
+      "moving-average window [samples, odd]")(
+      "arrival-fraction", po::value(&o.arrival_fraction)->default_value(o.arrival_fraction),
+      "BW arrival: crossing of this fraction of a band's peak")(
+      "release-fraction", po::value(&o.release_fraction)->default_value(o.release_fraction),
+      "RW arrival: fall below this fraction of the peak")(
+      "min-peak-fraction", po::value(&o.min_peak_fraction)->default_value(o.min_peak_fraction),
+      "ignore bands whose peak is below this fraction of the largest");
+  po::positional_options_description positional;
+  positional.add("dir", 1);
+  po::variables_map values;
+  if (!cli::parse_options("analyze", "DIR [--out DIR] [--r-max R] [tracking options]", described, args,
+                          values, &positional))
+    return 0;
+  require(!folder.empty(), "analyze: give the run folder (DIR holding field.csv)");
+  const fs::path field_path = fs::path(folder) / "field.csv";
+  require(fs::exists(field_path), "analyze: {} not found (run with the observer to write it)",
+          field_path.string());
+  require(r_max > 0.0 && r_max <= 10.0, "analyze: --r-max {} must lie in (0, 10]", r_max);
+  o.validate();
+  const auto field = diag::read_field_csv(field_path.string());
+  const auto analysis = diag::analyze_field(field, o, r_max);
+  const fs::path target = out.empty() ? fs::path(folder) : fs::path(out);
+  auto summary = io::Json::object();
+  summary["source"] = field_path.string();
+  summary["samples"] = double(field.samples());
+  summary["bands"] = double(field.bands());
+  summary["tau_s"] = field.coordinates.tau_s;
+  summary["R_in0_m"] = field.coordinates.R_in0_m;
+  summary["R_out0_m"] = field.coordinates.R_out0_m;
+  diag::write_analysis(target, analysis, summary);
+  io::write_json_file(target / "analysis.json", summary);
+  fmt::print("blastgran analyze: {} ({} samples x {} bands, t~ up to {:.3g})\n", field_path.string(),
+             field.samples(), field.bands(), field.t.empty() ? 0.0 : field.t.back());
+  for (const auto& [key, value] : diag::summary_fields(analysis.waves))
+    fmt::print("  {:<18} {}\n", key, value ? fmt::format("{:.4g}", *value) : std::string("null"));
+  fmt::print("  {:<18} {}\n  {:<18} {}\n", "TEW_t_catches_BW", std::isfinite(analysis.waves.r_cr),
+             "RW_reaches_inner", analysis.waves.rw_reaches_inner_surface);
+  fmt::print("  results: {}\n", (target / "analysis.json").string());
+  return 0;
+}
+
+const bool registered =
+    cli::register_command({"analyze", "recompute the tracked waves from a run folder's field.csv", analyze});
+
+}  // namespace

@@ -1,0 +1,319 @@
+// blastgran charge: detonate a bare (free surface) or rigidly cased charge from its centre and
+// write the profiles at t-end, the outer-surface history and a summary with the Taylor-wave error.
+//
+// Models: "mesh" is the FEM on an O-grid mesh: 2D plane-strain quadrilaterals on a disc (or
+// sector) for a cylinder, 3D hexahedra on a ball octant (or the full ball, --sector 360) for a
+// sphere; "radial" is the 1D Lagrangian charge (cylinder or sphere). Files are written with simple
+// local code (CSV, JSON) to keep the driver independent of io/.
+#include <blastgran/core/error.hpp>
+#include <blastgran/core/timer.hpp>
+#include <blastgran/core/units.hpp>
+#include <blastgran/fem/mesh_generators.hpp>
+#include <blastgran/fem/radial_charge.hpp>
+#include <blastgran/fem/solver.hpp>
+#include <blastgran/fem/taylor_wave.hpp>
+
+#include <fmt/core.h>
+#include <fmt/os.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli.hpp"
+
+namespace {
+
+using namespace blastgran;
+using namespace blastgran::fem;
+namespace fs = std::filesystem;
+
+struct SurfaceSample {
+  double t_s, r_m, u_m_s, p_Pa;
+};
+
+struct ChargeRun {
+  std::vector<double> r, volume, p, u, rho;  // profile
+  std::vector<SurfaceSample> surface;
+  double energy_error = 0.0;
+  long steps = 0;
+  long zones = 0;
+  double time_s = 0.0;
+  std::string failure;  // NumericalError message, if the run broke down
+};
+
+struct Inputs {
+  std::string geometry, model, boundary, out;
+  double radius_m = 0, t_end_s = 0, cfl = 0.5, sector_deg = 90;
+  int cells = 0;
+  int threads = 1;
+};
+
+std::ofstream open_output(const fs::path& path) {
+  std::ofstream file(path);
+  if (!file) fail("cannot write '{}'", path.string());
+  return file;
+}
+
+void write_profiles(const fs::path& dir, const ChargeRun& run) {
+  std::vector<std::size_t> order(run.r.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return run.r[a] < run.r[b]; });
+  auto file = open_output(dir / "profiles.csv");
+  file << "r_m,p_Pa,u_m_s,rho_kg_m3\n";
+  for (auto i : order)
+    file << fmt::format("{:.9e},{:.9e},{:.9e},{:.9e}\n", run.r[i], run.p[i], run.u[i], run.rho[i]);
+}
+
+void write_surface(const fs::path& dir, const ChargeRun& run) {
+  auto file = open_output(dir / "surface.csv");
+  file << "t_s,r_m,u_m_s,p_Pa\n";
+  for (const auto& s : run.surface)
+    file << fmt::format("{:.9e},{:.9e},{:.9e},{:.9e}\n", s.t_s, s.r_m, s.u_m_s, s.p_Pa);
+}
+
+std::string json_number(double x) {
+  return std::isfinite(x) ? fmt::format("{:.10g}", x) : "null";
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      out += fmt::format("\\u{:04x}", static_cast<int>(c));
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+/// Sampling of the outer surface on a uniform time grid (about 1000 rows).
+class SurfaceRecorder {
+ public:
+  explicit SurfaceRecorder(double t_end) : interval_(t_end / 1000.0) {}
+  bool due(double t) {
+    if (t + 1e-15 < next_) return false;
+    next_ = t + interval_;
+    return true;
+  }
+
+ private:
+  double interval_, next_ = 0.0;
+};
+
+ChargeRun run_radial(const Inputs& in) {
+  RadialChargeOptions o;
+  o.geometry = radial_geometry_from_string(in.geometry);
+  o.radius_m = in.radius_m;
+  o.cells = in.cells;
+  o.boundary = outer_boundary_from_string(in.boundary);
+  o.cfl = in.cfl;
+  RadialCharge charge(o);
+  ChargeRun run;
+  SurfaceRecorder recorder(in.t_end_s);
+  auto sample = [&](const RadialCharge& c) {
+    if (recorder.due(c.time()))
+      run.surface.push_back({c.time(), c.outer_radius(), c.outer_velocity(), c.zone_pressure(c.zones() - 1)});
+  };
+  sample(charge);
+  try {
+    charge.advance_to(in.t_end_s, sample);
+  } catch (const NumericalError& error) {
+    run.failure = error.what();
+  }
+  const auto p = charge.profile();
+  run.r = p.r_m;
+  run.volume = p.volume;
+  run.p = p.p_Pa;
+  run.u = p.u_m_s;
+  run.rho = p.rho_kg_m3;
+  run.energy_error = charge.total_energy() / charge.initial_energy() - 1.0;
+  run.steps = charge.steps();
+  run.zones = charge.zones();
+  run.time_s = charge.time();
+  return run;
+}
+
+template <int D>
+ChargeRun run_solver(Solver<D>& solver, const Inputs& in) {
+  ChargeRun run;
+  SurfaceRecorder recorder(in.t_end_s);
+  auto sample = [&](const Solver<D>& s) {
+    if (!recorder.due(s.time())) return;
+    double r = 0, u = 0, p = 0;
+    int facets = 0;
+    for (const auto& f : s.outer_boundary()) {
+      const auto& x = s.positions()[f.nodes[0]];
+      r += x.norm();
+      u += s.velocities()[f.nodes[0]].dot(x) / x.norm();
+      p += s.element_pressure(f.element);
+      ++facets;
+    }
+    run.surface.push_back({s.time(), r / facets, u / facets, p / facets});
+  };
+  sample(solver);
+  try {
+    solver.advance_to(in.t_end_s, sample);
+  } catch (const NumericalError& error) {
+    run.failure = error.what();
+  }
+  const auto p = solver.profile();
+  run.r = p.r_m;
+  run.volume = p.volume;
+  run.p = p.p_Pa;
+  run.u = p.u_m_s;
+  run.rho = p.rho_kg_m3;
+  run.energy_error = solver.total_energy() / solver.initial_energy() - 1.0;
+  run.steps = solver.steps();
+  run.zones = solver.element_count();
+  run.time_s = solver.time();
+  return run;
+}
+
+ChargeRun run_mesh(const Inputs& in) {
+  if (in.geometry == "sphere") {
+    require(in.sector_deg == 90.0 || in.sector_deg == 360.0,
+            "--sector {} deg: a sphere mesh is an octant (90) or the full ball (360)", in.sector_deg);
+    require(in.cells <= 400, "--cells {} is too many for a 3D mesh (limit 400 per radius)", in.cells);
+    BallMeshOptions mo;
+    mo.radius_m = in.radius_m;
+    mo.cells_per_radius = in.cells;
+    mo.octant = in.sector_deg == 90.0;
+    SolverOptions<3> so;
+    so.cfl = in.cfl;
+    so.threads = in.threads;
+    so.boundary = outer_boundary_from_string(in.boundary);
+    Solver3 solver(ball_mesh(mo), so);
+    return run_solver(solver, in);
+  }
+  DiscMeshOptions mo;
+  mo.radius_m = in.radius_m;
+  mo.cells_per_radius = in.cells;
+  mo.sector_angle_deg = in.sector_deg;
+  SolverOptions<2> so;
+  so.cfl = in.cfl;
+  so.threads = in.threads;
+  so.boundary = outer_boundary_from_string(in.boundary);
+  Solver2 solver(disc_mesh(mo), so);
+  return run_solver(solver, in);
+}
+
+int run_charge(const std::vector<std::string>& args) {
+  namespace po = blastgran::cli::po;
+  Inputs in;
+  double radius_mm = 0, t_end_us = 0;
+  po::options_description options("charge options");
+  options.add_options()("geometry", po::value(&in.geometry)->default_value("cylinder"), "cylinder | sphere")(
+      "model", po::value(&in.model)->default_value("mesh"), "mesh (2D disc / 3D ball FEM) | radial (1D)")(
+      "boundary", po::value(&in.boundary)->default_value("free"), "free | rigid outer surface")(
+      "radius", po::value(&radius_mm)->default_value(12.0), "charge radius [mm]")(
+      "cells", po::value(&in.cells)->default_value(100), "cells per radius")(
+      "t-end", po::value(&t_end_us),
+      "end time [us] (default: the front at 0.9 R, where the Taylor wave applies)")(
+      "cfl", po::value(&in.cfl)->default_value(0.5), "fraction of the stable time step")(
+      "sector", po::value(&in.sector_deg)->default_value(90.0),
+      "mesh sector [deg]: disc 360, 180 or 45-90; ball 90 (octant) or 360 (symmetric sectors are exact)")(
+      "threads", po::value(&in.threads)->default_value(1),
+      "OpenMP threads of the mesh solver (bitwise identical results)")("out", po::value(&in.out)->required(),
+                                                                       "output folder");
+  po::variables_map values;
+  if (!cli::parse_options("charge", "--out DIR [options]", options, args, values)) return 0;
+  require(in.geometry == "cylinder" || in.geometry == "sphere", "--geometry '{}' must be cylinder or sphere",
+          in.geometry);
+  require(in.model == "mesh" || in.model == "radial", "--model '{}' must be mesh or radial", in.model);
+  require(in.boundary == "free" || in.boundary == "rigid", "--boundary '{}' must be free or rigid",
+          in.boundary);
+  require(radius_mm > 0.0 && radius_mm <= 1000.0, "--radius {} mm must lie in (0, 1000]", radius_mm);
+  require(in.cells >= 4 && in.cells <= 100000, "--cells {} must lie in [4, 100000]", in.cells);
+  require(in.cfl > 0.0 && in.cfl <= 1.0, "--cfl {} must lie in (0, 1]", in.cfl);
+  require(in.threads >= 1 && in.threads <= 1024, "--threads {} must lie in [1, 1024]", in.threads);
+  in.radius_m = radius_mm * units::mm;
+
+  const Jwl jwl;
+  const CjState cj = jwl.cj_state();
+  if (values.count("t-end") == 0) t_end_us = 0.9 * in.radius_m / cj.D_m_s / units::us;
+  require(t_end_us > 0.0 && t_end_us <= 1e4, "--t-end {} us must lie in (0, 1e4]", t_end_us);
+  in.t_end_s = t_end_us * units::us;
+
+  std::error_code ec;
+  fs::create_directories(in.out, ec);
+  if (ec) fail("cannot create output folder '{}': {}", in.out, ec.message());
+
+  WallTimer timer;
+  const ChargeRun run = in.model == "mesh" ? run_mesh(in) : run_radial(in);
+  const double wall_s = timer.seconds();
+
+  // Taylor-wave error: meaningful while the front is inside the charge (D t <= R)
+  const RadialGeometry g = radial_geometry_from_string(in.geometry);
+  std::optional<TaylorComparison> cmp;
+  const bool taylor_valid = cj.D_m_s * run.time_s <= in.radius_m && run.failure.empty() && run.time_s > 0;
+  if (taylor_valid) {
+    const TaylorWave wave(jwl, g);
+    cmp = compare_with_taylor_wave(wave, run.time_s, run.r, run.volume, run.p, run.u, run.rho,
+                                   in.radius_m / in.cells);
+  }
+  const fs::path dir(in.out);
+  write_profiles(dir, run);
+  write_surface(dir, run);
+  auto json = open_output(dir / "summary.json");
+  const auto field = [&](const char* key, const std::string& value, bool last = false) {
+    json << "  " << json_string(key) << ": " << value << (last ? "\n" : ",\n");
+  };
+  json << "{\n";
+  field("command", json_string("charge"));
+  field("geometry", json_string(in.geometry));
+  field("model", json_string(in.model));
+  field("boundary", json_string(in.boundary));
+  field("radius_m", json_number(in.radius_m));
+  field("cells_per_radius", std::to_string(in.cells));
+  field("sector_deg", json_number(in.model == "mesh" ? in.sector_deg : 360.0));
+  field("cfl", json_number(in.cfl));
+  field("threads", std::to_string(in.threads));
+  field("t_end_s", json_number(in.t_end_s));
+  field("t_reached_s", json_number(run.time_s));
+  field("eos", json_string(jwl.parameters().name));
+  field("p_cj_Pa", json_number(cj.P_Pa));
+  field("d_cj_m_s", json_number(cj.D_m_s));
+  field("v_cj", json_number(cj.V));
+  field("u_cj_m_s", json_number(cj.u_m_s));
+  field("energy_error", json_number(run.energy_error));
+  field("taylor_comparison_valid", taylor_valid ? "true" : "false");
+  field("l1_pressure_error", cmp ? json_number(cmp->l1_pressure) : "null");
+  field("l1_velocity_error", cmp ? json_number(cmp->l1_velocity) : "null");
+  field("l1_density_error", cmp ? json_number(cmp->l1_density) : "null");
+  field("core_pressure_error", cmp ? json_number(cmp->core_pressure_error) : "null");
+  field("front_radius_m", cmp ? json_number(cmp->front_radius_m) : "null");
+  field("peak_pressure_Pa", cmp ? json_number(cmp->peak_pressure_Pa) : "null");
+  field("zones", std::to_string(run.zones));
+  field("steps", std::to_string(run.steps));
+  field("zone_cycles_per_s",
+        json_number(static_cast<double>(run.zones) * static_cast<double>(run.steps) / wall_s));
+  field("failure", run.failure.empty() ? "null" : json_string(run.failure));
+  field("wall_s", json_number(wall_s), true);
+  json << "}\n";
+  json.close();
+  // a breakdown leaves its state written for inspection, then stops the run with one line
+  if (!run.failure.empty())
+    throw NumericalError(run.failure + fmt::format(" (state written to '{}')", in.out));
+  fmt::print(
+      "charge: {} {} ({}), {} zones, {} steps in {:.3f} s; P_CJ = {:.4f} GPa, D = {:.1f} m/s, energy error "
+      "{:.2e}",
+      in.geometry, in.model, in.boundary, run.zones, run.steps, wall_s, cj.P_Pa / units::GPa, cj.D_m_s,
+      run.energy_error);
+  if (cmp) fmt::print(", L1(p) vs Taylor wave {:.4f}", cmp->l1_pressure);
+  fmt::print(" -> {}\n", in.out);
+  return 0;
+}
+
+const bool registered = blastgran::cli::register_command(
+    {"charge", "detonate a bare or cased TNT charge (FEM or 1D) and compare with the Taylor wave",
+     run_charge});
+
+}  // namespace

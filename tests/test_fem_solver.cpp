@@ -1,0 +1,407 @@
+// 2D plane-strain Lagrangian FEM charge: cylinder detonation against the exact Taylor wave and
+// against the 1D radial charge, conservation of energy and momentum, rest state, the coupling
+// API, and the failure modes.
+#include <blastgran/fem/mesh_generators.hpp>
+#include <blastgran/fem/radial_charge.hpp>
+#include <blastgran/fem/solver.hpp>
+#include <blastgran/fem/taylor_wave.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+using namespace blastgran::fem;
+using blastgran::NumericalError;
+using blastgran::Vec;
+
+namespace {
+
+constexpr double kRadius_m = 0.012;
+
+Mesh<2> disc(int cells, double sector_deg) {
+  DiscMeshOptions o;
+  o.radius_m = kRadius_m;
+  o.cells_per_radius = cells;
+  o.sector_angle_deg = sector_deg;
+  return disc_mesh(o);
+}
+
+double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  if (at <= x.front()) return y.front();
+  if (at >= x.back()) return y.back();
+  const auto k = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), at) - x.begin());
+  const double w = (at - x[k - 1]) / (x[k] - x[k - 1]);
+  return (1 - w) * y[k - 1] + w * y[k];
+}
+
+struct Detonation {
+  TaylorComparison cmp;
+  double energy_error;
+  double l1_vs_radial;  // sum |p_2D - p_1D(r)| dA / sum p_1D dA over r <= D t
+};
+
+Detonation detonate_quadrant(int cells) {
+  Solver2 solver(disc(cells, 90), SolverOptions<2>{});
+  const double t = 0.9 * kRadius_m / solver.material().detonation_velocity();
+  solver.advance_to(t);
+  const auto p = solver.profile();
+  const TaylorWave wave(Jwl{}, RadialGeometry::cylindrical);
+  Detonation d;
+  d.cmp = compare_with_taylor_wave(wave, t, p.r_m, p.volume, p.p_Pa, p.u_m_s, p.rho_kg_m3, kRadius_m / cells);
+  d.energy_error = solver.total_energy() / solver.initial_energy() - 1.0;
+  RadialChargeOptions ro;
+  ro.geometry = RadialGeometry::cylindrical;
+  ro.cells = cells;
+  ro.radius_m = kRadius_m;
+  RadialCharge radial(ro);
+  radial.advance_to(t);
+  const auto q = radial.profile();
+  double diff = 0, norm = 0;
+  for (std::size_t e = 0; e < p.r_m.size(); ++e) {
+    if (p.r_m[e] > 0.9 * kRadius_m) continue;
+    const double p1 = interpolate(q.r_m, q.p_Pa, p.r_m[e]);
+    diff += std::abs(p.p_Pa[e] - p1) * p.volume[e];
+    norm += p1 * p.volume[e];
+  }
+  d.l1_vs_radial = diff / norm;
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("2D cylinder detonation converges to the Taylor wave and agrees with the 1D charge",
+          "[fem][solver][taylor]") {
+  std::map<int, Detonation> runs;
+  for (int n : {50, 100, 200}) runs[n] = detonate_quadrant(n);
+  for (const auto& [n, d] : runs) {
+    INFO(n << " cells/radius: L1(p) = " << d.cmp.l1_pressure << " L1(u) = " << d.cmp.l1_velocity << " core "
+           << d.cmp.core_pressure_error
+           << " front - Dt = " << (d.cmp.front_radius_m - 0.9 * kRadius_m) * n / kRadius_m
+           << " h, 2D vs 1D L1 = " << d.l1_vs_radial);
+    CHECK(std::abs(d.energy_error) < 1e-12);  // compatible update: round-off over < 1000 cycles
+    CHECK(std::abs(d.cmp.core_pressure_error) < 0.02);
+    CHECK(std::abs(d.cmp.front_radius_m - 0.9 * kRadius_m) <= 2.0 * kRadius_m / n + 1e-12);
+    // Same problem, same zone size along the radius: the 2D and 1D solutions differ by less than
+    // either differs from the exact wave (both smear the front the same way).
+    CHECK(d.l1_vs_radial < 0.3 * d.cmp.l1_pressure);  // measured 0.14-0.19
+  }
+  CHECK(runs[200].cmp.l1_pressure <= 0.05);  // README pass bar at 200 elements per radius
+  for (int n : {50, 100}) {
+    const double order = std::log2(runs[n].cmp.l1_pressure / runs[2 * n].cmp.l1_pressure);
+    INFO("observed order " << n << " -> " << 2 * n << ": " << order);
+    CHECK(order > 0.8);
+    CHECK(order < 1.5);
+  }
+}
+
+// 120 000 elements, about 10 s: run with `test_fem_solver "[.slow]"`.
+TEST_CASE("2D cylinder detonation at 400 elements per radius", "[.slow][fem][solver][taylor]") {
+  const auto d = detonate_quadrant(400);
+  INFO("L1(p) = " << d.cmp.l1_pressure << ", 2D vs 1D " << d.l1_vs_radial);
+  CHECK(d.cmp.l1_pressure <= 0.025);
+  CHECK(std::abs(d.energy_error) < 1e-11);
+}
+
+TEST_CASE("Full disc conserves momentum and energy through detonation and expansion",
+          "[fem][solver][energy]") {
+  Solver2 solver(disc(30, 360), SolverOptions<2>{});
+  // 3 R/D: detonation, reflection at the free surface, expansion to about twice the radius
+  solver.advance_to(3.0 * kRadius_m / solver.material().detonation_velocity());
+  const auto P = solver.momentum();
+  INFO("momentum " << P.transpose() << " vs scale " << solver.momentum_scale() << ", steps "
+                   << solver.steps());
+  CHECK(P.norm() < 1e-13 * solver.momentum_scale());  // round-off
+  CHECK(std::abs(solver.total_energy() / solver.initial_energy() - 1.0) < 1e-12);
+  CHECK(solver.kinetic_energy() > 0.3 * solver.initial_energy());
+  double r_max = 0;
+  for (const auto& x : solver.positions()) r_max = std::max(r_max, x.norm());
+  CHECK(r_max > 1.5 * kRadius_m);
+}
+
+TEST_CASE("Uniform products in a rigid box stay at rest", "[fem][solver][rest]") {
+  for (double sector : {360.0, 90.0}) {
+    SolverOptions<2> o;
+    o.detonate = false;  // burnt products at V = 1, E = E0: p = 8.3841 GPa everywhere
+    o.boundary = OuterBoundary::rigid;
+    Solver2 box(disc(20, sector), o);
+    for (int k = 0; k < 1000; ++k) box.step(o.cfl * box.stable_time_step());
+    double u_max = 0;
+    for (const auto& u : box.velocities()) u_max = std::max(u_max, u.norm());
+    INFO("sector " << sector << ": max |u| = " << u_max << " m/s after 1000 steps");
+    // nodal pressure forces cancel up to round-off of p dA/dx ~ 1e-16 p h; 1e-6 m/s vs c ~ 4 km/s
+    CHECK(u_max < 1e-6);
+    CHECK(box.element_pressure(0) == Approx(8.3841e9).epsilon(1e-4));
+  }
+}
+
+TEST_CASE("Threaded and serial runs are bitwise identical", "[fem][solver][threads]") {
+  // 4800 elements: above Solver::kParallelElements, so with threads = 2 the loops run on two OpenMP
+  // threads when built with OpenMP. Nodes gather their corner forces in a fixed order, so the thread count
+  // cannot change a single bit.
+  auto run = [](int threads) {
+    SolverOptions<2> o;
+    o.threads = threads;
+    Solver2 solver(disc(80, 90), o);
+    for (int k = 0; k < 10; ++k) solver.step(0.5 * solver.stable_time_step());
+    return std::pair{solver.kinetic_energy(), solver.positions()[1234]};
+  };
+  const auto serial = run(1), threaded = run(2);
+  CHECK(serial.first == threaded.first);
+  CHECK(serial.second == threaded.second);
+}
+
+TEST_CASE("Hourglass control damps the zero-energy mode of one-point quads", "[fem][solver][hourglass]") {
+  // A box of n x n square elements (rollers on the walls) filled with uniform products at rest,
+  // plus the hourglass (checkerboard) velocity u_x = U (-1)^(i+j) on the interior nodes. One-point
+  // integration sees no strain rate in this mode, so without hourglass control its kinetic energy
+  // stays; the Flanagan-Belytschko viscosity turns it into internal energy at the rate
+  // kappa c / h (e-folding ~20 steps here).
+  const int n = 10;
+  const double h = 1e-3;
+  Mesh<2> box;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) box.nodes.emplace_back(i * h, j * h);
+  auto id = [&](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      box.elements.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+  for (int k = 0; k <= n; ++k) {
+    box.symmetry.push_back({id(k, 0), Vec<2>(0, 1)});
+    box.symmetry.push_back({id(k, n), Vec<2>(0, 1)});
+    box.symmetry.push_back({id(0, k), Vec<2>(1, 0)});
+    box.symmetry.push_back({id(n, k), Vec<2>(1, 0)});
+  }
+  std::vector<Vec<2>> u(box.nodes.size(), Vec<2>::Zero());
+  for (int j = 1; j < n; ++j)
+    for (int i = 1; i < n; ++i) u[id(i, j)] = Vec<2>(((i + j) % 2 ? -1.0 : 1.0) * 10.0, 0.0);  // 10 m/s
+  auto run = [&](double kappa) {
+    SolverOptions<2> o;
+    o.detonate = false;
+    o.hourglass = kappa;
+    Solver2 solver(box, o);
+    solver.set_velocities(u);
+    const double ke0 = solver.kinetic_energy();
+    for (int k = 0; k < 100; ++k) solver.step(o.cfl * solver.stable_time_step());
+    CHECK(std::abs(solver.total_energy() / solver.initial_energy() - 1.0) < 1e-12);
+    return solver.kinetic_energy() / ke0;
+  };
+  const double undamped = run(0.0), damped = run(0.1);
+  INFO("kinetic energy left after 100 steps: " << undamped << " (kappa = 0), " << damped << " (kappa = 0.1)");
+  // measured 0.91: the 8 GPa pressure acting on the distorted elements exchanges a little energy
+  // with the mode at second order; the hourglass viscosity removes 99.97 %
+  CHECK(undamped > 0.8);
+  CHECK(damped < 0.01);
+}
+
+TEST_CASE("External nodal forces: impulse and work are accounted for", "[fem][solver][coupling]") {
+  SolverOptions<2> o;
+  o.detonate = false;
+  Solver2 solver(disc(12, 360), o);
+  const double E0 = solver.total_energy();
+  // push every outer-boundary node inward with 1e6 N/m along the facet normals, for 50 cycles
+  Vec<2> impulse = Vec<2>::Zero();
+  for (int k = 0; k < 50; ++k) {
+    const double dt = 0.5 * solver.stable_time_step();
+    for (const auto& f : solver.outer_boundary()) {
+      const Vec<2> a = solver.positions()[f.nodes[0]], b = solver.positions()[f.nodes[1]];
+      const Vec<2> t = b - a, outward(t.y(), -t.x());
+      const Vec<2> push = -1e6 * outward.normalized() + Vec<2>(2e5, 0.0);  // plus a net x force
+      for (int n : f.nodes) {
+        solver.external_force()[n] += 0.5 * push;
+        impulse += 0.5 * push * dt;
+      }
+    }
+    solver.step(dt);
+    for (const auto& fe : solver.external_force()) REQUIRE(fe.isZero());  // consumed by step()
+  }
+  CHECK((solver.momentum() - impulse).norm() < 1e-10 * impulse.norm());
+  CHECK(std::abs(solver.total_energy() - E0 - solver.external_work()) < 1e-12 * E0);
+  CHECK(solver.external_work() != 0.0);
+}
+
+TEST_CASE("FEM charge stops on a step above the stable limit", "[fem][solver][failure]") {
+  Solver2 solver(disc(10, 90), SolverOptions<2>{});
+  solver.advance_to(0.5e-6);
+  const double limit = solver.stable_time_step();
+  CHECK_THROWS_AS(solver.step(2.0 * limit), NumericalError);
+  CHECK_THROWS_WITH(solver.step(2.0 * limit), Catch::Contains("exceeds the stable limit") &&
+                                                  Catch::Contains("element") &&
+                                                  Catch::Contains("t = 5e-07 s"));
+  CHECK_NOTHROW(solver.step(limit));
+}
+
+TEST_CASE("FEM charge stops on an inverted element", "[fem][solver][failure]") {
+  SolverOptions<2> o;
+  o.detonate = false;
+  Solver2 solver(disc(10, 90), o);
+  // throw one boundary node inward at 1e6 m/s: it crosses its element within one step
+  const int node = solver.outer_boundary()[3].nodes[0];
+  std::vector<Vec<2>> u(solver.positions().size(), Vec<2>::Zero());
+  u[node] = -1e6 * solver.positions()[node].normalized();
+  solver.set_velocities(u);
+  CHECK_THROWS_WITH(solver.step(solver.stable_time_step()),
+                    Catch::Contains("element") && Catch::Contains("inverted or has zero area") &&
+                        Catch::Contains("limit > 0") && Catch::Contains(") m"));
+}
+
+TEST_CASE("FEM charge stops on negative internal energy", "[fem][solver][failure]") {
+  SolverOptions<2> o;
+  o.detonate = false;
+  Solver2 solver(disc(8, 90), o);
+  for (int e = 0; e < solver.element_count(); ++e) solver.set_element_energy(e, 0.0);  // cold products
+  bool thrown = false;
+  try {
+    solver.advance_to(1e-5);
+  } catch (const NumericalError& error) {
+    thrown = true;
+    CHECK_THAT(error.what(), Catch::Contains("negative internal energy") && Catch::Contains("limit 0"));
+  }
+  CHECK(thrown);
+  double E_min = 0;
+  for (int e = 0; e < solver.element_count(); ++e) E_min = std::min(E_min, solver.element_energy(e));
+  CHECK(E_min < 0.0);  // the failed state is kept for inspection
+}
+
+// ---- 3D hexahedra ----------------------------------------------------------------------------
+
+namespace {
+
+Mesh<3> ball(int cells, bool octant) {
+  BallMeshOptions o;
+  o.radius_m = kRadius_m;
+  o.cells_per_radius = cells;
+  o.octant = octant;
+  return ball_mesh(o);
+}
+
+Detonation detonate_octant(int cells) {
+  Solver3 solver(ball(cells, true), SolverOptions<3>{});
+  const double t = 0.9 * kRadius_m / solver.material().detonation_velocity();
+  solver.advance_to(t);
+  const auto p = solver.profile();
+  const TaylorWave wave(Jwl{}, RadialGeometry::spherical);
+  Detonation d;
+  d.cmp = compare_with_taylor_wave(wave, t, p.r_m, p.volume, p.p_Pa, p.u_m_s, p.rho_kg_m3, kRadius_m / cells);
+  d.energy_error = solver.total_energy() / solver.initial_energy() - 1.0;
+  RadialChargeOptions ro;
+  ro.geometry = RadialGeometry::spherical;
+  ro.cells = cells;
+  ro.radius_m = kRadius_m;
+  RadialCharge radial(ro);
+  radial.advance_to(t);
+  const auto q = radial.profile();
+  double diff = 0, norm = 0;
+  for (std::size_t e = 0; e < p.r_m.size(); ++e) {
+    if (p.r_m[e] > 0.9 * kRadius_m) continue;
+    const double p1 = interpolate(q.r_m, q.p_Pa, p.r_m[e]);
+    diff += std::abs(p.p_Pa[e] - p1) * p.volume[e];
+    norm += p1 * p.volume[e];
+  }
+  d.l1_vs_radial = diff / norm;
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("3D sphere detonation approaches the Taylor wave and the 1D charge", "[fem][solver3][taylor]") {
+  std::map<int, Detonation> runs;
+  for (int n : {12, 25}) runs[n] = detonate_octant(n);
+  for (const auto& [n, d] : runs) {
+    INFO(n << " cells/radius: L1(p) = " << d.cmp.l1_pressure << " L1(u) = " << d.cmp.l1_velocity << " core "
+           << d.cmp.core_pressure_error
+           << " front - Dt = " << (d.cmp.front_radius_m - 0.9 * kRadius_m) * n / kRadius_m
+           << " h, 3D vs 1D L1 = " << d.l1_vs_radial);
+    CHECK(std::abs(d.energy_error) < 1e-12);
+    CHECK(std::abs(d.cmp.front_radius_m - 0.9 * kRadius_m) <= 2.0 * kRadius_m / n + 1e-12);
+    // the hex octant and the 1D spherical charge solve the same problem: their difference is a
+    // fraction of their distance to the exact wave (measured 0.19 at 12 and 0.23 at 25 cells)
+    CHECK(d.l1_vs_radial < 0.3 * d.cmp.l1_pressure);
+  }
+  // first-order convergence 12 -> 25 cells (the measured order is 1.1)
+  CHECK(std::log(runs[12].cmp.l1_pressure / runs[25].cmp.l1_pressure) / std::log(25.0 / 12.0) > 0.8);
+}
+
+// 62 500 hexes, about 8 s: run with `test_fem_solver "[.slow]"`.
+TEST_CASE("3D sphere detonation at 50 cells per radius", "[.slow][fem][solver3][taylor]") {
+  const auto d = detonate_octant(50);
+  INFO("L1(p) = " << d.cmp.l1_pressure << ", core " << d.cmp.core_pressure_error << ", 3D vs 1D "
+                  << d.l1_vs_radial);
+  CHECK(std::abs(d.cmp.core_pressure_error) < 0.02);
+  CHECK(d.l1_vs_radial < 0.3 * d.cmp.l1_pressure);
+  CHECK(d.cmp.l1_pressure < 0.17);  // the 1D spherical charge has 0.136 at 50 zones
+  CHECK(std::abs(d.energy_error) < 1e-11);
+}
+
+TEST_CASE("Full ball conserves momentum and energy through detonation and expansion",
+          "[fem][solver3][energy]") {
+  Solver3 solver(ball(6, false), SolverOptions<3>{});
+  solver.advance_to(3.0 * kRadius_m / solver.material().detonation_velocity());
+  const auto P = solver.momentum();
+  INFO("momentum " << P.transpose() << " vs scale " << solver.momentum_scale() << ", steps "
+                   << solver.steps());
+  CHECK(P.norm() < 1e-13 * solver.momentum_scale());
+  CHECK(std::abs(solver.total_energy() / solver.initial_energy() - 1.0) < 1e-12);
+  CHECK(solver.kinetic_energy() > 0.3 * solver.initial_energy());
+}
+
+TEST_CASE("2D and 3D expansion after breakout agree with the 1D charge",
+          "[fem][solver][solver3][expansion]") {
+  // After the front reaches the free surface (t = R/D) the products expand into vacuum; at
+  // t = 3 R/D compare the mean surface radius and the kinetic-energy fraction with the 1D charge
+  // of the same zone size.
+  const int n = 20;
+  const double t = 3.0 * kRadius_m / Jwl{}.cj_state().D_m_s;
+  auto radial = [&](RadialGeometry g) {
+    RadialChargeOptions o;
+    o.geometry = g;
+    o.cells = n;
+    o.radius_m = kRadius_m;
+    RadialCharge c(o);
+    c.advance_to(t);
+    return std::pair{c.outer_radius(), c.kinetic_energy() / c.initial_energy()};
+  };
+  auto mesh = [&](auto& solver) {
+    solver.advance_to(t);
+    double r = 0;
+    for (const auto& f : solver.outer_boundary()) r += solver.positions()[f.nodes[0]].norm();
+    return std::pair{r / solver.outer_boundary().size(), solver.kinetic_energy() / solver.initial_energy()};
+  };
+  Solver2 s2(disc(n, 90), SolverOptions<2>{});
+  Solver3 s3(ball(n, true), SolverOptions<3>{});
+  const auto [r1c, k1c] = radial(RadialGeometry::cylindrical);
+  const auto [r1s, k1s] = radial(RadialGeometry::spherical);
+  const auto [r2, k2] = mesh(s2);
+  const auto [r3, k3] = mesh(s3);
+  INFO("cylinder: r " << r2 / r1c - 1 << " KE/E0 " << k2 << " vs " << k1c << "; sphere: r " << r3 / r1s - 1
+                      << " KE/E0 " << k3 << " vs " << k1s);
+  CHECK(std::abs(r2 / r1c - 1) < 0.02);     // measured 1.0 % (the outermost zone resolves the vacuum front)
+  CHECK(std::abs(r3 / r1s - 1) < 0.03);     // measured 1.8 %
+  CHECK(k2 == Approx(k1c).epsilon(0.005));  // measured 0.18 %
+  CHECK(k3 == Approx(k1s).epsilon(0.005));  // measured 0.01 %
+}
+
+TEST_CASE("Uniform products in a rigid octant stay at rest", "[fem][solver3][rest]") {
+  SolverOptions<3> o;
+  o.detonate = false;
+  o.boundary = OuterBoundary::rigid;
+  Solver3 box(ball(6, true), o);
+  for (int k = 0; k < 500; ++k) box.step(o.cfl * box.stable_time_step());
+  double u_max = 0;
+  for (const auto& u : box.velocities()) u_max = std::max(u_max, u.norm());
+  INFO("max |u| = " << u_max << " m/s after 500 steps");
+  CHECK(u_max < 1e-6);  // round-off, as in 2D
+}
+
+TEST_CASE("3D FEM charge stops on an inverted element", "[fem][solver3][failure]") {
+  SolverOptions<3> o;
+  o.detonate = false;
+  Solver3 solver(ball(4, true), o);
+  const int node = solver.outer_boundary()[0].nodes[2];
+  std::vector<Vec<3>> u(solver.positions().size(), Vec<3>::Zero());
+  u[node] = -1e6 * solver.positions()[node].normalized();
+  solver.set_velocities(u);
+  CHECK_THROWS_WITH(solver.step(solver.stable_time_step()), Catch::Contains("inverted or has zero volume") &&
+                                                                Catch::Matches(".*at \\(.*, .*, .*\\) m.*"));
+}

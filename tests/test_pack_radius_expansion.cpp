@@ -1,0 +1,221 @@
+// pack/radius_expansion.hpp: target fraction reached, no overlap with any grain or image, all
+// grains inside, reproducible, and the reduced domains statistically equal to the full ones.
+#include <blastgran/pack/packing_io.hpp>
+#include <blastgran/pack/radius_expansion.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <vector>
+
+using namespace blastgran;
+using pack::Domain;
+
+namespace {
+
+constexpr double mm = 1e-3;
+constexpr double deg = std::numbers::pi / 180.0;
+
+// Brute force, independent of the packer's cell grid: the largest overlap of any grain with
+// any other grain, with any symmetry image of any grain (itself included) and with the walls.
+template <int D>
+double brute_force_max_overlap(const Domain<D>& domain, const pack::Packing<D>& p) {
+  double worst = -1.0;
+  const auto& table = domain.symmetry().transforms();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    domain.for_each_wall(p.position[i], [&](double distance, const Vec<D>&) {
+      worst = std::max(worst, p.radius[i] - distance);
+    });
+    for (std::size_t j = 0; j < p.size(); ++j)
+      for (std::size_t k = 0; k < table.size(); ++k) {
+        if (k == 0 && j <= i) continue;
+        const double distance = (table[k].apply(p.position[j]) - p.position[i]).norm();
+        worst = std::max(worst, p.radius[i] + p.radius[j] - distance);
+      }
+  }
+  return worst;
+}
+
+template <int D>
+void check_valid(const Domain<D>& domain, const pack::Packing<D>& p, double phi_target) {
+  INFO(domain.describe() << ", N = " << p.size() << ", phi = " << p.phi_achieved << ", wall " << p.wall_s
+                         << " s");
+  // The acceptance bounds: phi within 0.005 of the target, overlap <= 1e-6 d_mean.
+  CHECK(std::abs(p.phi_achieved - phi_target) <= 0.005);
+  CHECK(brute_force_max_overlap(domain, p) <= 1e-6 * p.d_mean_m);
+  CHECK(p.max_overlap_m <= 1e-6 * p.d_mean_m);
+  // Centres inside the reduced domain (walls, sector or mirror planes); with walls the grains
+  // themselves are inside, which the overlap check already asserts.
+  for (const auto& x : p.position) CHECK(domain.contains_point(x));
+  // phi_achieved is what the grains say it is.
+  double volume = 0.0;
+  for (double r : p.radius) volume += dem::grain_volume<D>(r);
+  CHECK(volume / domain.volume() == Approx(p.phi_achieved).epsilon(1e-12));
+}
+
+template <int D>
+pack::Packing<D> run(const Domain<D>& domain, double phi, std::uint64_t seed) {
+  pack::PackingOptions options;
+  options.phi_target = phi;
+  options.seed = seed;
+  return pack::pack_radius_expansion<D>(domain, pack::SizeDistribution::paper(), options);
+}
+
+// Centre-based radial profile: grain volume over shell volume, bins of width `bin` from R_in.
+template <int D>
+std::vector<double> radial_profile(const Domain<D>& domain, const pack::Packing<D>& p, double bin) {
+  const int bins = int(std::floor((domain.r_out() - domain.r_in()) / bin));
+  std::vector<double> grain(bins, 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const int b = int((p.position[i].norm() - domain.r_in()) / bin);
+    if (b >= 0 && b < bins) grain[b] += dem::grain_volume<D>(p.radius[i]);
+  }
+  for (int b = 0; b < bins; ++b) {
+    const double r0 = domain.r_in() + b * bin, r1 = r0 + bin;
+    const double shell = D == 2 ? std::numbers::pi * (r1 * r1 - r0 * r0)
+                                : 4.0 / 3.0 * std::numbers::pi * (r1 * r1 * r1 - r0 * r0 * r0);
+    grain[b] /= shell / domain.copies();
+  }
+  return grain;
+}
+
+}  // namespace
+
+TEST_CASE("ring sectors of C-12-50 reach phi0 = 0.52, 0.69 and 0.84") {
+  // A 22.5 deg rotationally periodic sector: the paper's 1/16 reduction of the full ring.
+  const auto sector = Domain<2>::ring_sector(12 * mm, 50 * mm, 22.5 * deg);
+  for (double phi : {0.52, 0.69, 0.84}) check_valid(sector, run(sector, phi, 1), phi);
+  // 0.84 is at random close packing in this walled ring; the quasi-static preset gets closer.
+  const auto careful = pack::pack_radius_expansion<2>(sector, pack::SizeDistribution::paper(),
+                                                      pack::PackingOptions::careful(0.84, 2));
+  check_valid(sector, careful, 0.84);
+  CHECK(careful.phi_achieved > 0.836);
+}
+
+TEST_CASE("full ring and mirror sector") {
+  const auto ring = Domain<2>::annulus(12 * mm, 20 * mm);
+  check_valid(ring, run(ring, 0.69, 2), 0.69);
+  const auto mirror = Domain<2>::ring_sector(12 * mm, 30 * mm, 30 * deg, /*mirror=*/true);
+  check_valid(mirror, run(mirror, 0.80, 3), 0.80);
+}
+
+TEST_CASE("3D shell reductions, cuboid and cylinder") {
+  const auto octant = Domain<3>::shell_octant(12 * mm, 15 * mm);
+  check_valid(octant, run(octant, 0.55, 4), 0.55);
+  const auto fundamental = Domain<3>::shell_fundamental_48(12 * mm, 18 * mm);
+  check_valid(fundamental, run(fundamental, 0.58, 5), 0.58);
+  const auto box = Domain<3>::box(Vec<3>::Zero(), Vec<3>(5 * mm, 5 * mm, 5 * mm), {true, true, false});
+  check_valid(box, run(box, 0.60, 6), 0.60);
+  const auto cylinder = Domain<3>::cylinder(4 * mm, 3 * mm);
+  check_valid(cylinder, run(cylinder, 0.55, 7), 0.55);
+}
+
+TEST_CASE("an unreachable fraction stops with the highest fraction reached") {
+  // 0.68 is above random close packing for this narrow size distribution (about 0.64 in bulk,
+  // less in a thin walled shell): the packer must say so rather than return overlaps.
+  const auto fundamental = Domain<3>::shell_fundamental_48(12 * mm, 15 * mm);
+  pack::PackingOptions options;
+  options.phi_target = 0.68;
+  options.max_shakes = 3;
+  try {
+    pack::pack_radius_expansion<3>(fundamental, pack::SizeDistribution::paper(), options);
+    FAIL("expected InputError");
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    INFO(message);
+    CHECK(message.find("highest fraction reached") != std::string::npos);
+    const double reached = std::stod(message.substr(message.rfind(' ') + 1));
+    CHECK(reached > 0.5);
+    CHECK(reached < 0.68);
+  }
+  CHECK_THROWS_AS(run(Domain<2>::annulus(12 * mm, 20 * mm), 0.95, 1), InputError);  // above hexagonal packing
+}
+
+TEST_CASE("same seed gives the same packing bit for bit; another seed a different one") {
+  const auto sector = Domain<2>::ring_sector(12 * mm, 30 * mm, 30 * deg);
+  const auto a = run(sector, 0.76, 11), b = run(sector, 0.76, 11), c = run(sector, 0.76, 12);
+  REQUIRE(a.size() == b.size());
+  bool identical = true;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    identical = identical && a.position[i] == b.position[i] && a.radius[i] == b.radius[i];
+  CHECK(identical);
+  bool same_as_c = a.size() == c.size();
+  for (std::size_t i = 0; same_as_c && i < a.size(); ++i) same_as_c = a.position[i] == c.position[i];
+  CHECK_FALSE(same_as_c);
+}
+
+namespace {
+
+/// Mean and standard error of bin b over realizations.
+std::pair<double, double> mean_and_error(const std::vector<std::vector<double>>& runs, std::size_t b) {
+  double sum = 0.0, sum2 = 0.0;
+  for (const auto& r : runs) {
+    sum += r[b];
+    sum2 += r[b] * r[b];
+  }
+  const double n = double(runs.size()), mean = sum / n;
+  return {mean, std::sqrt(std::max(0.0, sum2 / n - mean * mean) / (n - 1))};
+}
+
+/// Compares the bin means of two sets of realizations: the tolerance is 4 standard errors of
+/// the difference (from the scatter between realizations) plus 1e-3 for the 1e-3-level
+/// differences in phi_achieved between runs.
+void check_same_profile(const std::vector<std::vector<double>>& full,
+                        const std::vector<std::vector<double>>& part) {
+  for (std::size_t b = 0; b < full[0].size(); ++b) {
+    const auto [m_full, e_full] = mean_and_error(full, b);
+    const auto [m_part, e_part] = mean_and_error(part, b);
+    const double tolerance = 4.0 * std::hypot(e_full, e_part) + 1e-3;
+    INFO("bin " << b << ": full " << m_full << " +- " << e_full << ", reduced " << m_part << " +- "
+                << e_part);
+    CHECK(std::abs(m_full - m_part) <= tolerance);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a periodic sector has the radial phi profile of the full ring") {
+  const auto ring = Domain<2>::annulus(12 * mm, 24 * mm);
+  const auto sector = Domain<2>::ring_sector(12 * mm, 24 * mm, 45 * deg);
+  const double bin = 2.0 * 550e-6;  // two mean diameters
+  std::vector<std::vector<double>> full, part;
+  for (int s = 0; s < 4; ++s) {  // 32 sectors hold as many grains as 4 rings
+    full.push_back(radial_profile(ring, run(ring, 0.76, 100 + s), bin));
+    for (int k = 0; k < 8; ++k)
+      part.push_back(radial_profile(sector, run(sector, 0.76, 200 + 8 * s + k), bin));
+  }
+  check_same_profile(full, part);
+}
+
+TEST_CASE("a rotationally periodic wedge has the radial phi profile of the full shell") {
+  // Mirror reductions (octant, 1/48) are not tested this way: a grain may not overlap its own
+  // mirror image, so a mirror plane acts like a flat wall with its own depleted first layer
+  // (about 0.1 d thick); the reduced domain is then statistically the full body only away from
+  // the planes. A periodic wedge has no such layer.
+  const auto shell = Domain<3>::annulus(3 * mm, 6 * mm);  // about 4900 grains at 0.55
+  const auto wedge = Domain<3>::annulus(3 * mm, 6 * mm, dem::Symmetry<3>::rotational_sector(90 * deg));
+  const double bin = 550e-6;
+  std::vector<std::vector<double>> full, part;
+  for (int s = 0; s < 3; ++s) full.push_back(radial_profile(shell, run(shell, 0.55, 300 + s), bin));
+  for (int s = 0; s < 12; ++s) part.push_back(radial_profile(wedge, run(wedge, 0.55, 400 + s), bin));
+  check_same_profile(full, part);
+}
+
+TEST_CASE("packing CSV round trip into a ParticleSet") {
+  const auto sector = Domain<2>::ring_sector(12 * mm, 20 * mm, 30 * deg);
+  const auto p = run(sector, 0.6, 9);
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("blastgran_test_pack_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  pack::write_packing_csv<2>(dir / "packing.csv", p);
+  const auto set = pack::read_packing_csv<2>(dir / "packing.csv", 2700.0);
+  REQUIRE(set.size() == p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    CHECK(set.position[i] == p.position[i]);
+    CHECK(set.radius[i] == p.radius[i]);
+    CHECK(set.mass[i] == Approx(2700.0 * std::numbers::pi * p.radius[i] * p.radius[i]).epsilon(1e-14));
+  }
+  std::filesystem::remove_all(dir);
+}
