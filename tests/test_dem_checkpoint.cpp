@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -17,8 +19,10 @@ using blastgran::test::paper_law;
 
 namespace {
 
+// ctest runs the test cases as parallel processes: one scratch folder per process.
 std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "blastgran-test-checkpoint";
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("blastgran-test-checkpoint-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   return dir / name;
 }

@@ -26,6 +26,7 @@ struct BenchOptions {
   int threads = 1;
   double velocity_scale = 1.0;
   int dimension = 0;
+  int reorder_every = 1;
 };
 
 /// The contact law of PROBLEMS.md section 3: k_n = 2e7 N/m, k_t = 0.417 k_n, damping per unit
@@ -65,6 +66,7 @@ int run_problem(const io::LammpsSphereData& data, const BenchOptions& options) {
   settings.dt_s = 5.0e-9;
   settings.skin_m = 1.0e-4;
   settings.threads = options.threads;
+  settings.reorder_every = options.reorder_every;
   const dem::LinearSpringDashpot<D> law(peer_contact_law());
   WallTimer setup;
   dem::Engine<D> engine(std::move(grains), law, settings, dem::Symmetry<D>::periodic_box(lo, hi, periodic));
@@ -103,7 +105,9 @@ int bench_dem(const std::vector<std::string>& args) {
       "threads", po::value(&options.threads)->default_value(1), "OpenMP threads")(
       "velocity-scale", po::value(&options.velocity_scale)->default_value(1.0),
       "multiply the file's velocities (fast grains: frequent list rebuilds)")(
-      "dimension", po::value(&options.dimension)->default_value(0), "2 or 3 (0: 2 if the z slab is thin)");
+      "dimension", po::value(&options.dimension)->default_value(0), "2 or 3 (0: 2 if the z slab is thin)")(
+      "reorder-every", po::value(&options.reorder_every)->default_value(1),
+      "reorder grains along the cell grid every N list builds (0: never)");
   po::variables_map values;
   if (!cli::parse_options("bench dem", "--lammps-data FILE [--steps N] [--threads T]", described, args,
                           values))
