@@ -538,11 +538,11 @@ class Engine {
   void collect_history(std::vector<std::uint32_t>& start, std::vector<Carry>& carry) const {
     const auto& p = particles_;
     if (rr_start_.size() != p.size() + 1) return;  // first build
-    auto count = [&](auto&& visit_all) {
-      for (std::uint32_t i = 0; i < p.size(); ++i) visit_all(i);
+    auto for_each_row = [&](auto&& visit) {
+      for (std::uint32_t i = 0; i < p.size(); ++i) visit(i);
     };
     std::vector<std::uint32_t> per_id(p.size(), 0);
-    count([&](std::uint32_t i) {
+    for_each_row([&](std::uint32_t i) {
       auto& c = per_id[std::size_t(p.id[i])];
       for (auto e = rr_start_[i]; e < rr_start_[i + 1]; ++e) c += !rr_history_[e].isZero();
       for (auto e = rg_start_[i]; e < rg_start_[i + 1]; ++e) c += !rg_history_[e].isZero();
@@ -551,7 +551,7 @@ class Engine {
     for (std::size_t id = 0; id < p.size(); ++id) start[id + 1] = start[id] + per_id[id];
     carry.resize(start.back());
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    count([&](std::uint32_t i) {
+    for_each_row([&](std::uint32_t i) {
       auto& f = fill[std::size_t(p.id[i])];
       for (auto e = rr_start_[i]; e < rr_start_[i + 1]; ++e)
         if (!rr_history_[e].isZero()) carry[f++] = {p.id[rr_partner_[e]], 0, rr_history_[e]};
@@ -687,9 +687,7 @@ class Engine {
       total.damping_power += t.damping_power;
       total.friction_loss += t.friction_loss;
       total.wall_power += t.wall_power;
-      if (t.worst_overlap > total.worst_overlap)
-        total = Tally{total.damping_power, total.friction_loss, total.wall_power,
-                      t.worst_overlap,     t.worst_i,           t.worst_j};
+      if (t.worst_overlap > total.worst_overlap) total.track(t.worst_overlap, 1.0, t.worst_i, t.worst_j);
     }
     if (total.worst_i >= 0) report_overlap(total.worst_overlap, total.worst_i, total.worst_j);
     double external_power = 0.0;
