@@ -14,6 +14,7 @@
 // grains (x, y, radius, quasistatic pressure P_p) and of the force chains (contacts above
 // chain_force_factor x the mean contact force) at given t~ (fig15), into
 // OUT/<label>/seed<k>/snapshot_<t~>.csv and chains_<t~>.csv.
+#include <blastgran/core/process.hpp>
 #include <blastgran/core/timer.hpp>
 #include <blastgran/diag/force_chains.hpp>
 #include <blastgran/diag/run_observer.hpp>
@@ -277,8 +278,7 @@ inline int run_study(StudyOptions o, int argc, char** argv) {
   fmt::print("{}: {} runs in {:.1f} s -> {}\n", o.name, system_index.size(), total.seconds(), out.string());
   const fs::path script = fs::weakly_canonical(fs::path(__FILE__)).parent_path().parent_path().parent_path() /
                           "scripts" / ("plot_" + o.name + ".py");
-  const std::string command = fmt::format("/usr/bin/python3 '{}' '{}'", script.string(), out.string());
-  if (fs::exists(script) && std::system(command.c_str()) == 0)
+  if (fs::exists(script) && run_program({"/usr/bin/python3", script.string(), out.string()}).ok())
     fmt::print("  plot: {}\n", (out / (o.name + ".png")).string());
   else
     fmt::print("  (no plot: {} failed or matplotlib missing)\n", script.string());

@@ -21,6 +21,7 @@
 // Writes OUTDIR/histories.csv (one row per sample and run), runs.csv (one row per run),
 // systems.csv (index -> label), stats.csv (mean and sample standard deviation over seeds), and
 // renders OUTDIR/fig05_gurney.png with scripts/plot_fig05_gurney.py.
+#include <blastgran/core/process.hpp>
 #include <blastgran/core/timer.hpp>
 #include <blastgran/io/atomic_file.hpp>
 #include <blastgran/io/csv.hpp>
@@ -386,8 +387,7 @@ int main(int argc, char** argv) try {
   fmt::print("fig05_gurney: {} runs in {:.1f} s -> {}\n", results.size(), total.seconds(), out.string());
   const fs::path script = fs::weakly_canonical(fs::path(__FILE__)).parent_path().parent_path().parent_path() /
                           "scripts" / "plot_fig05_gurney.py";
-  const std::string command = fmt::format("/usr/bin/python3 '{}' '{}'", script.string(), out.string());
-  if (fs::exists(script) && std::system(command.c_str()) == 0)
+  if (fs::exists(script) && run_program({"/usr/bin/python3", script.string(), out.string()}).ok())
     fmt::print("  plot: {}\n", (out / "fig05_gurney.png").string());
   else
     fmt::print("  (no plot: {} failed or matplotlib missing)\n", script.string());

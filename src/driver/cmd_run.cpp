@@ -1,16 +1,17 @@
 // blastgran run: one of the paper's systems end to end (packing, charge, coupled run), with a
 // time series, ParaView output and a summary. With no options it runs the built-in default
 // scene, a 90-degree wedge of C-12-50-0.84 (mirror lines), in well under a minute.
+#include <blastgran/core/process.hpp>
 #include <blastgran/core/timer.hpp>
 #include <blastgran/diag/run_observer.hpp>
 #include <blastgran/io/atomic_file.hpp>
+#include <blastgran/io/checkpoint.hpp>
 #include <blastgran/io/csv.hpp>
 #include <blastgran/io/json.hpp>
+#include <blastgran/io/output_folder.hpp>
 #include <blastgran/io/vtk.hpp>
 #include <blastgran/scene/buried_blast.hpp>
 #include <blastgran/version.hpp>
-
-#include <blastgran/io/checkpoint.hpp>
 
 #include <fmt/core.h>
 #include <unistd.h>
@@ -20,6 +21,8 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <random>
+#include <regex>
 #include <string_view>
 
 #include "cli.hpp"
@@ -37,14 +40,46 @@ extern "C" void on_stop_signal(int signal) {
   stop_signal = signal;
 }
 
+/// SIGINT, SIGTERM and SIGHUP (a closed terminal) finish the step, checkpoint and exit; the
+/// handler is reset by the first delivery (SA_RESETHAND), so a second ^C ends the program at once.
 void install_stop_handlers() {
   struct sigaction action {};
   action.sa_handler = on_stop_signal;
   sigemptyset(&action.sa_mask);
-  action.sa_flags = SA_RESTART;  // an interrupted write or fsync resumes instead of failing
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
+  action.sa_flags = SA_RESTART | SA_RESETHAND;  // an interrupted write or fsync resumes
+  for (int signal : {SIGINT, SIGTERM, SIGHUP}) sigaction(signal, &action, nullptr);
 }
+
+/// The files a run writes into its folder (their atomic writes' temporaries are ours to remove).
+bool is_run_output(std::string_view name) {
+  static const std::regex outputs(
+      R"((summary|status|analysis|waves)\.json|(timeseries|field|surfaces|surface|bands|fronts|peaks|profiles)\.csv|)"
+      R"(checkpoint\.bin|(grains|charge)\.pvd|grains_[0-9]{4,}\.vtp|charge_[0-9]{4,}\.vtu|run\.png)");
+  return std::regex_match(name.begin(), name.end(), outputs);
+}
+
+/// A fresh run's identity (16 hex digits), kept in its checkpoint and its status.json, so that
+/// `resume` never continues one run's checkpoint into another run's folder.
+std::string new_run_id() {
+  std::random_device entropy;
+  const std::uint64_t id = (std::uint64_t(entropy()) << 32) ^ std::uint64_t(entropy());
+  return fmt::format("{:016x}", id);
+}
+
+/// The run id recorded in `folder`/status.json, or "" when there is none.
+std::string folder_run_id(const fs::path& folder) {
+  const fs::path status = folder / "status.json";
+  std::error_code error;
+  if (!fs::is_regular_file(status, error) || fs::file_size(status, error) > (1u << 20)) return {};
+  const std::string text = io::read_file(status);
+  std::smatch match;
+  static const std::regex id(R"re("run_id"\s*:\s*"([0-9a-f]{16})")re");
+  return std::regex_search(text, match, id) ? match[1].str() : std::string();
+}
+
+// Output intervals below this many tau are refused: a ParaView frame or a checkpoint every
+// 1e-300 tau would mean one per step (or, added to the schedule's mark, no progress at all).
+constexpr double min_output_interval_tau = 0.01;
 
 struct RunOptions {
   scene::SceneOptions scene;
@@ -52,18 +87,23 @@ struct RunOptions {
   double vtk_every_tau = 0.5;
   bool plot = true;
   double checkpoint_every_tau = 1.0;  // periodic DIR/checkpoint.bin [tau]; 0 = none
+  std::string run_id;                 // new_run_id() of the fresh run; a resume keeps it
+  double max_steps = 1e7;             // refuse runs estimated to need more steps (--max-steps)
 
   void validate() const {
-    require(vtk_every_tau >= 0.0, "--vtk-every {} tau must be >= 0", vtk_every_tau);
-    require(checkpoint_every_tau >= 0.0 && checkpoint_every_tau <= 100.0,
-            "--checkpoint-every {} tau must lie in [0, 100] (0: no periodic checkpoints)",
-            checkpoint_every_tau);
+    require(vtk_every_tau == 0.0 || (vtk_every_tau >= min_output_interval_tau && vtk_every_tau <= 100.0),
+            "--vtk-every {} tau must be 0 (none) or lie in [{}, 100]", vtk_every_tau, min_output_interval_tau);
+    require(checkpoint_every_tau == 0.0 ||
+                (checkpoint_every_tau >= min_output_interval_tau && checkpoint_every_tau <= 100.0),
+            "--checkpoint-every {} tau must be 0 (no periodic checkpoints) or lie in [{}, 100]",
+            checkpoint_every_tau, min_output_interval_tau);
+    require(max_steps >= 1.0 && max_steps <= 1e15, "--max-steps {} must lie in [1, 1e15]", max_steps);
   }
 };
 
 // Checkpoint payload: run tag | format | D | run options | scene | observer | loop state.
 constexpr std::string_view run_tag = "blastgran-run";
-constexpr std::uint32_t run_format = 1;
+constexpr std::uint32_t run_format = 2;  // 2: run id and step limit in the run options
 // The last good state is also kept in memory every this many tau (a serialised copy, ~1.7 ms
 // for the default scene, ~1 % of its loop): a numerical failure writes it as the checkpoint, so
 // that at most 0.2 tau is lost whatever --checkpoint-every says.
@@ -101,13 +141,50 @@ void write_run_options(io::BinaryWriter& out, const RunOptions& o) {
   out.value(o.vtk_every_tau);
   out.value(o.plot);
   out.value(o.checkpoint_every_tau);
+  out.string(o.run_id);
+  out.value(o.max_steps);
 }
 
 void read_run_options(io::BinaryReader& in, RunOptions& o) {
   o.vtk_every_tau = in.value<double>();
   o.plot = in.value<bool>();
   o.checkpoint_every_tau = in.value<double>();
+  o.run_id = in.string();
+  o.max_steps = in.value<double>();
+  require(o.run_id.size() == 16 && o.run_id.find_first_not_of("0123456789abcdef") == std::string::npos,
+          "checkpoint '{}' is corrupt: run id '{}'", in.source(), io::printable(o.run_id));
   o.validate();
+}
+
+/// Steps a run from t/tau = `from_tau` to the options' end needs, estimated before packing from
+/// the stiffest pair the size distribution allows (two grains of d_min); the packer's final
+/// shrink can make a few grains smaller, so the real count may be somewhat higher.
+double estimated_steps(const scene::SceneOptions& o, double from_tau = 0.0) {
+  const auto label = scene::parse_label(o.label);
+  const auto numbers = model::system_numbers(label, o.grain_density);
+  const double r_m = 0.5 * pack::SizeDistribution::paper(o.psd_sigma_m).d_min();
+  dem::LinearContactParams params;
+  params.youngs_modulus = o.youngs_modulus;
+  params.shear_modulus = o.shear_modulus;
+  params.damping_ratio = o.damping_ratio;
+  params.friction = o.friction;
+  const double k_n = label.dimension == 2 ? dem::LinearSpringDashpot<2>(params).normal_stiffness(r_m, r_m)
+                                          : dem::LinearSpringDashpot<3>(params).normal_stiffness(r_m, r_m);
+  const double m_kg = label.dimension == 2 ? dem::grain_mass<2>(r_m, o.grain_density)
+                                           : dem::grain_mass<3>(r_m, o.grain_density);
+  const double omega = std::sqrt(k_n / (0.5 * m_kg));  // 1/s, equal grains: m_eff = m/2
+  const double contact_s = std::numbers::pi / (omega * std::sqrt(1.0 - o.damping_ratio * o.damping_ratio));
+  return (o.t_end_tau - from_tau) * numbers.tau_s / (o.dt_fraction * contact_s);
+}
+
+/// Refuses a run whose step count is beyond --max-steps (or not even finite), naming the options.
+void check_step_count(const RunOptions& o, double from_tau = 0.0) {
+  const double steps = estimated_steps(o.scene, from_tau);
+  require(std::isfinite(steps) && steps <= o.max_steps,
+          "the run needs about {:.3g} steps (t_end {} tau, --dt-fraction {}, --youngs-modulus {:.4g} Pa, "
+          "--density {:.4g} kg/m^3), more than --max-steps {:.3g}; raise --max-steps to allow it",
+          steps, o.scene.t_end_tau, o.scene.dt_fraction, o.scene.youngs_modulus, o.scene.grain_density,
+          o.max_steps);
 }
 
 template <int D>
@@ -222,6 +299,10 @@ class Run {
     state_.load(in);
     const double t_over_tau = blast_->time() / blast_->tau();
     if (t_end_tau) blast_->set_end_time_tau(*t_end_tau);
+    const double steps_left = (blast_->end_time() - blast_->time()) / blast_->dt();
+    require(steps_left <= options_.max_steps,
+            "resume: reaching t_end {} tau takes {:.3g} more steps, more than the run's --max-steps {:.3g}",
+            blast_->options().t_end_tau, steps_left, options_.max_steps);
     require(blast_->time() < blast_->end_time(),
             "resume: the run in '{}' is complete (t/tau = {:.6g} reached); give --t-end TAU > {:.6g} to "
             "extend it",
@@ -262,6 +343,9 @@ class Run {
       return complete(blast_->steps() - steps_before);
     } catch (const NumericalError& error) {
       return failed(error.what());
+    } catch (const std::exception& error) {  // a full disk, an observer error: the folder says so
+      write_status_best_effort("failed", error.what());
+      throw;
     }
   }
 
@@ -275,12 +359,8 @@ class Run {
     // folder must not keep another run's checkpoint either.
     fs::remove(out_ / "summary.json");
     if (fresh) fs::remove(checkpoint_path());
-    // Temporaries of atomic writes that a killed run left behind (hidden, never results).
-    for (const auto& entry : fs::directory_iterator(out_)) {
-      const auto name = entry.path().filename().string();
-      if (name.starts_with('.') && name.find(".tmp") != std::string::npos && entry.is_regular_file())
-        fs::remove(entry.path());
-    }
+    // Temporaries of our own atomic writes that a killed run left behind, by their exact names.
+    io::remove_own_temporaries(out_, is_run_output);
     write_status(fresh ? "setting up" : "resuming", "");
   }
 
@@ -381,20 +461,29 @@ class Run {
     on_disk_ = {io::BinaryWriter(), blast().steps(), blast().time() / blast().tau()};
   }
 
+  /// write_status() on a path that is already failing (the disk may be full): never throws.
+  void write_status_best_effort(const std::string& status, const std::string& message) const noexcept {
+    try {
+      write_status(status, message);
+    } catch (...) {
+    }
+  }
+
   void write_status(const std::string& status, const std::string& message) const {
     auto j = io::Json::object();
     j["complete"] = status == "complete";
     j["status"] = status;
+    j["run_id"] = options_.run_id;
     if (blast_) {
-      j["step"] = double(blast_->steps());
+      j["step"] = blast_->steps();
       j["t_over_tau"] = blast_->time() / blast_->tau();
       j["t_end_over_tau"] = blast_->options().t_end_tau;
     }
     if (on_disk_.step >= 0) {
       j["checkpoint"] = checkpoint_path().string();
-      j["checkpoint_step"] = double(on_disk_.step);
+      j["checkpoint_step"] = on_disk_.step;
       j["checkpoint_t_over_tau"] = on_disk_.t_over_tau;
-      j["checkpoint_bytes"] = double(checkpoint_bytes_);
+      j["checkpoint_bytes"] = checkpoint_bytes_;
       j["checkpoint_write_s"] = checkpoint_write_s_;
     }
     if (blast_) {  // the cost of the safety net, against the loop's wall time
@@ -424,11 +513,16 @@ class Run {
   /// A numerical failure: the last good state (the newer of the periodic checkpoint and the
   /// in-memory copy) becomes checkpoint.bin; the time series so far (all checked) is written.
   int failed(const std::string& what) {
-    if (in_memory_.step > on_disk_.step) {
-      write_checkpoint_file(in_memory_.bytes);
-      on_disk_ = {io::BinaryWriter(), in_memory_.step, in_memory_.t_over_tau};
+    try {
+      if (in_memory_.step > on_disk_.step) {
+        write_checkpoint_file(in_memory_.bytes);
+        on_disk_ = {io::BinaryWriter(), in_memory_.step, in_memory_.t_over_tau};
+      }
+      write_timeseries(out_, state_.samples, blast().numbers().V_G_phi_m_s);
+    } catch (const std::exception& error) {
+      write_status_best_effort("failed", what + "; saving the last good state failed too: " + error.what());
+      throw;
     }
-    write_timeseries(out_, state_.samples, blast().numbers().V_G_phi_m_s);
     write_status("failed", what);
     if (tty_) fmt::print(stderr, "\n");
     if (on_disk_.step >= 0)
@@ -462,8 +556,9 @@ class Run {
     for (const auto& s : samples) worst_balance = std::max(worst_balance, s.energy_balance_error);
     auto summary = io::Json::object();
     summary["blastgran_version"] = version_string;
+    summary["run_id"] = options_.run_id;
     summary["label"] = o.label;
-    summary["seed"] = double(o.seed);
+    summary["seed"] = o.seed;  // an integer: seeds above 2^53 must not round through a double
     summary["dimension"] = double(D);
     summary["sector_deg"] = D == 2 ? o.sector_deg : 0.0;
     summary["domain"] = D == 3 ? o.domain : std::string("sector");
@@ -494,6 +589,10 @@ class Run {
     summary["particle_steps_per_s"] = double(steps_here) * double(b.dem().particles().size()) / loop_s;
     summary["energy_balance_error"] = last.energy_balance_error;
     summary["energy_balance_error_max"] = worst_balance;
+    // Normal runs stay near 1e-3; above 1 % the step, the damping or the penalty is suspect even
+    // though the run was not stopped (that takes SceneOptions::max_energy_error, 5 %).
+    const bool balance_suspect = worst_balance > energy_balance_warning;
+    summary["energy_balance_warning"] = balance_suspect;
     observer_->finish(out_, summary);  // field.csv, waves.json, ...; tracked waves into the summary
     write_status("complete", "");
     io::write_json_file(out_ / "summary.json", summary);  // last: its presence marks a finished run
@@ -501,16 +600,31 @@ class Run {
         "  V_mean,con = {:.1f} m/s = {:.3f} V_G,phi ({:.1f} m/s), energy balance error {:.2e}, {:.1f} s\n",
         last.mean_ring_velocity_m_s, last.mean_ring_velocity_m_s / numbers.V_G_phi_m_s, numbers.V_G_phi_m_s,
         last.energy_balance_error, wall_.seconds());
-    // A picture, when matplotlib is there.
-    if (options_.plot) {
-      const std::string command = fmt::format("'{}' '{}/plot_run.py' '{}' >/dev/null 2>&1", BLASTGRAN_PYTHON,
-                                              BLASTGRAN_SCRIPTS_DIR, out_.string());
-      if (std::system(command.c_str()) == 0) fmt::print("  plot: {}\n", (out_ / "run.png").string());
-    }
-    fmt::print("  results: {} (summary.json, timeseries.csv, field.csv, grains.pvd, charge.pvd)\n",
-               out_.string());
+    std::fflush(stdout);
+    if (balance_suspect)
+      fmt::print(stderr,
+                 "blastgran: warning: energy balance error reached {:.3g}, above {} (normal runs: about 1e-3); "
+                 "lower --dt-fraction, --xi or --penalty-factor\n",
+                 worst_balance, energy_balance_warning);
+    if (options_.plot) plot();
+    fmt::print("  results: {} (summary.json, timeseries.csv, field.csv{})\n", out_.string(),
+               options_.vtk_every_tau > 0.0 ? ", grains.pvd, charge.pvd" : "");
     return 0;
   }
+
+  /// run.png from the time series, by the plot script run without a shell (argument vector).
+  void plot() const {
+    const fs::path script = fs::path(BLASTGRAN_SCRIPTS_DIR) / "plot_run.py";
+    const auto result = run_program({BLASTGRAN_PYTHON, script.string(), out_.string()});
+    if (result.ok())
+      fmt::print("  plot: {}\n", (out_ / "run.png").string());
+    else
+      fmt::print(stderr, "blastgran: warning: no run.png: {} {} {} (exit {}); the results are complete\n",
+                 BLASTGRAN_PYTHON, script.string(), result.started ? "failed" : "could not be started",
+                 result.exit_code);
+  }
+
+  static constexpr double energy_balance_warning = 0.01;
 
   RunOptions options_;
   fs::path out_;
@@ -529,6 +643,7 @@ class Run {
 template <int D>
 int run_scene(const RunOptions& options) {
   install_stop_handlers();
+  const io::FolderLock lock(options.out);  // held until the run has written its last file
   Run<D> run(options);
   return run.execute();
 }
@@ -550,7 +665,7 @@ int run(const std::vector<std::string>& args) {
                                                              "packing seed (a realization)")(
       "sector", po::value(&s.sector_deg)->default_value(s.sector_deg),
       "2D: sector angle in degrees (360: full ring)")("domain", po::value(&s.domain)->default_value(s.domain),
-                                                      "3D: octant | full")(
+                                                      "3D: octant | 1/48 | full")(
       "t-end", po::value(&s.t_end_tau)->default_value(s.t_end_tau), "run length in units of tau (Eq. 5)")(
       "xi", po::value(&s.damping_ratio)->default_value(s.damping_ratio),
       "damping ratio of the grain contacts")("mu", po::value(&s.friction)->default_value(s.friction),
@@ -573,7 +688,9 @@ int run(const std::vector<std::string>& args) {
       "threads", po::value(&s.threads)->default_value(s.threads),
       "OpenMP threads (0: default; results on 1 thread are the reference)")(
       "penalty-factor", po::value(&s.penalty_factor)->default_value(s.penalty_factor),
-      "charge-grain penalty stiffness / grain-wall stiffness")("out", po::value(&o.out)->default_value(o.out),
+      "charge-grain penalty stiffness / grain-wall stiffness")(
+      "max-steps", po::value(&o.max_steps)->default_value(o.max_steps, "1e7"),
+      "refuse a run estimated to need more steps than this")("out", po::value(&o.out)->default_value(o.out),
                                                                "output folder");
   po::variables_map values;
   if (!cli::parse_options("run",
@@ -583,9 +700,16 @@ int run(const std::vector<std::string>& args) {
     return 0;
   s.seed = seed;
   o.plot = !values["no-plot"].as<bool>();
+  o.run_id = new_run_id();
   o.validate();
   s.validate();
   const auto label = scene::parse_label(s.label);
+  // Found before the packing, not after the run: too short a record, too many steps.
+  const double min_t_end_tau = 3.0 * diag::ObserverOptions{}.interval_tau;
+  require(s.t_end_tau >= min_t_end_tau,
+          "--t-end {} tau is too short: the wave analysis needs 3 field samples, t_end >= {} tau", s.t_end_tau,
+          min_t_end_tau);
+  check_step_count(o);
   return label.dimension == 2 ? run_scene<2>(o) : run_scene<3>(o);
 }
 
@@ -600,6 +724,7 @@ int resume_run(const ResumeRequest& request) {
   const fs::path path = request.folder / "checkpoint.bin";
   require(fs::exists(path), "resume: no checkpoint in '{}' ({} not found)", request.folder.string(),
           path.string());
+  const io::FolderLock lock(request.folder);  // held until the resumed run has written its last file
   auto in = io::read_checkpoint(path);
   require(in.string() == run_tag, "resume: '{}' is not the checkpoint of a 'blastgran run'", path.string());
   const auto format = in.value<std::uint32_t>();
@@ -612,6 +737,14 @@ int resume_run(const ResumeRequest& request) {
   options.out = request.folder.string();
   read_run_options(in, options);
   options.plot = options.plot && request.plot;
+  // The folder's frames and series must be this checkpoint's run: another run's checkpoint.bin
+  // copied in would otherwise continue its frames after this folder's.
+  const std::string folder_id = folder_run_id(request.folder);
+  require(folder_id == options.run_id || (folder_id.empty() && !fs::exists(request.folder / "grains_0000.vtp") &&
+                                          !fs::exists(request.folder / "timeseries.csv")),
+          "resume: '{}' is the checkpoint of run {}, but the folder holds run {}; resume a run in its own "
+          "folder (or copy the checkpoint alone into an empty folder)",
+          path.string(), options.run_id, folder_id.empty() ? std::string("(unknown: no status.json)") : folder_id);
   install_stop_handlers();
   return dimension == 2 ? resume_scene<2>(std::move(options), in, request)
                         : resume_scene<3>(std::move(options), in, request);

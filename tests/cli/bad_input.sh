@@ -36,6 +36,9 @@ grep -q '"particles": 4' "$scratch/good.json" || fatal "good.data: no result: $(
 "$exe" bench dem --packing-csv "$in/data/good_packing.csv" --dimension 2 --steps 5 --warmup 0 \
   > /dev/null 2> "$scratch/good-packing.err" || fatal "good_packing.csv failed: $(cat "$scratch/good-packing.err")"
 "$exe" run --config /dev/null --help > /dev/null 2>&1 || fatal "an empty config file is refused"
+# A finished short run whose step limit a long extension would pass.
+"$exe" run --system C-12-24-0.8 --sector 45 --t-end 0.1 --no-plot --vtk-every 0 --max-steps 5000 \
+  --out "$scratch/tiny-run" > /dev/null 2> "$scratch/tiny-run.err" || fatal "tiny run failed: $(cat "$scratch/tiny-run.err")"
 
 # Corruptions of the valid checkpoint (layout: magic(21) | u32 version | u64 size | u64 sum | payload).
 /usr/bin/python3 - "$scratch" <<'PY' || fatal "cannot make the corrupt checkpoints"

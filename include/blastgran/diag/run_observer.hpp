@@ -225,10 +225,7 @@ class RunObserver {
   /// quantities to `summary`, and returns the analysis.
   RunAnalysis finish(const std::filesystem::path& folder, io::Json& summary) const {
     io::ensure_folder(folder);
-    // Atomically (a temporary next to it, then rename): a killed run leaves no half field.csv.
-    const auto field_temp = folder / ".field.csv.tmp";
-    write_field_csv(field_, field_temp.string());
-    std::filesystem::rename(field_temp, folder / "field.csv");
+    write_field_csv(field_, (folder / "field.csv").string());  // atomic: a failed write leaves none
     io::CsvTable surfaces;
     std::vector<double> R_in, R_out;
     for (std::size_t k = 0; k < field_.samples(); ++k) {

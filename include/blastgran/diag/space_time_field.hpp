@@ -5,6 +5,7 @@
 // r~ = (R - R_in,0)/(R_out,0 - R_in,0) and t~ = t/tau (Eq. 5). CSV in and out.
 #include <blastgran/core/error.hpp>
 #include <blastgran/diag/radial_bands.hpp>
+#include <blastgran/io/atomic_file.hpp>
 #include <blastgran/model/scaling.hpp>
 
 #include <fmt/core.h>
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <ostream>
 #include <limits>
 #include <span>
 #include <string>
@@ -141,9 +143,7 @@ inline constexpr const char* field_columns =
 }  // namespace detail
 
 /// Long format: one row per (sample, band); a comment line carries R_in0, R_out0 and tau.
-inline void write_field_csv(const SpaceTimeField& field, const std::string& path) {
-  std::ofstream out(path);
-  require(out.good(), "space-time field: cannot write {}", path);
+inline void write_field_csv(const SpaceTimeField& field, std::ostream& out) {
   out << "# blastgran space-time field; scaled coordinates r~ = (R - R_in0)/(R_out0 - R_in0), t~ = t/tau\n";
   out << fmt::format("# R_in0_m={:.17g},R_out0_m={:.17g},tau_s={:.17g}\n", field.coordinates.R_in0_m,
                      field.coordinates.R_out0_m, field.coordinates.tau_s);
@@ -157,7 +157,11 @@ inline void write_field_csv(const SpaceTimeField& field, const std::string& path
                          field.r_outer[it], field.gas_pressure_Pa[it]);
     }
   }
-  require(out.good(), "space-time field: writing {} failed", path);
+}
+
+/// The same into a file, atomically (a killed or failed write leaves the old file or none).
+inline void write_field_csv(const SpaceTimeField& field, const std::string& path) {
+  io::write_file_atomic(path, [&](std::ostream& out) { write_field_csv(field, out); });
 }
 
 inline SpaceTimeField read_field_csv(const std::string& path) {

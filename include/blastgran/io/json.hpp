@@ -36,8 +36,17 @@ class Json {
   Json(double value) : value_(value) {}
   Json(float value) : value_(double(value)) {}
   template <class I>
-  requires(std::is_integral_v<I> && !std::is_same_v<I, bool>) Json(I value)
-      : value_(static_cast<std::int64_t>(value)) {}
+  requires(std::is_integral_v<I> && !std::is_same_v<I, bool>) Json(I value) {
+    // Integers stay integers (a seed above 2^53 must not round through a double); unsigned
+    // values above INT64_MAX keep their own alternative.
+    if constexpr (std::is_unsigned_v<I>) {
+      if (std::uint64_t(value) > std::uint64_t(INT64_MAX)) {
+        value_ = std::uint64_t(value);
+        return;
+      }
+    }
+    value_ = static_cast<std::int64_t>(value);
+  }
   Json(const char* value) : value_(std::string(value)) {}
   Json(std::string value) : value_(std::move(value)) {}
   Json(std::string_view value) : value_(std::string(value)) {}
@@ -138,6 +147,8 @@ class Json {
       append_number(out, *d);
     } else if (const std::int64_t* i = std::get_if<std::int64_t>(&value_)) {
       out += fmt::format("{}", *i);
+    } else if (const std::uint64_t* u = std::get_if<std::uint64_t>(&value_)) {
+      out += fmt::format("{}", *u);
     } else if (const std::string* s = std::get_if<std::string>(&value_)) {
       append_string(out, *s);
     } else if (const Array* a = std::get_if<Array>(&value_)) {
@@ -162,7 +173,7 @@ class Json {
     }
   }
 
-  std::variant<std::monostate, bool, double, std::int64_t, std::string, Array, Object> value_;
+  std::variant<std::monostate, bool, double, std::int64_t, std::uint64_t, std::string, Array, Object> value_;
 };
 
 /// Writes `value` (pretty-printed, newline-terminated) to `path` atomically.
