@@ -141,9 +141,6 @@ inline LammpsSphereData parse_lammps_sphere_data(const std::string& text, const 
           if (!(x[d] >= data.lo[d] - length && x[d] <= data.hi[d] + length))
             fail("{}:{}: atom {} lies at {} = {} m, more than a box length outside [{}, {}] m", path, line_no,
                  id, "xyz"[d], x[d], data.lo[d], data.hi[d]);
-          if (!(data.diameter[std::size_t(k)] <= length))
-            fail("{}:{}: atom {} has diameter {} m, larger than the box length {} m along {}", path, line_no,
-                 id, data.diameter[std::size_t(k)], length, "xyz"[d]);
         }
         slot_of_id[std::size_t(id)] = k;
       }
