@@ -48,10 +48,11 @@ int run_problem(const io::LammpsSphereData& data, const BenchOptions& options) {
   // boxes (a 2D file's z extent is a thin slab, narrower than its discs).
   for (int d = 0; d < D; ++d) {
     const double length_m = data.hi[std::size_t(d)] - data.lo[std::size_t(d)];
-    require(length_m <= 1e6 * d_max, "bench dem: box length {} m along {} exceeds 1e6 times the largest diameter {} m",
-            length_m, "xyz"[d], d_max);
-    require(d_max <= length_m, "bench dem: the largest diameter {} m exceeds the box length {} m along {}", d_max,
-            length_m, "xyz"[d]);
+    require(length_m <= 1e6 * d_max,
+            "bench dem: box length {} m along {} exceeds 1e6 times the largest diameter {} m", length_m,
+            "xyz"[d], d_max);
+    require(d_max <= length_m, "bench dem: the largest diameter {} m exceeds the box length {} m along {}",
+            d_max, length_m, "xyz"[d]);
   }
   dem::ParticleSet<D> grains;
   grains.reserve(data.id.size());

@@ -92,7 +92,8 @@ struct RunOptions {
 
   void validate() const {
     require(vtk_every_tau == 0.0 || (vtk_every_tau >= min_output_interval_tau && vtk_every_tau <= 100.0),
-            "--vtk-every {} tau must be 0 (none) or lie in [{}, 100]", vtk_every_tau, min_output_interval_tau);
+            "--vtk-every {} tau must be 0 (none) or lie in [{}, 100]", vtk_every_tau,
+            min_output_interval_tau);
     require(checkpoint_every_tau == 0.0 ||
                 (checkpoint_every_tau >= min_output_interval_tau && checkpoint_every_tau <= 100.0),
             "--checkpoint-every {} tau must be 0 (no periodic checkpoints) or lie in [{}, 100]",
@@ -602,10 +603,11 @@ class Run {
         last.energy_balance_error, wall_.seconds());
     std::fflush(stdout);
     if (balance_suspect)
-      fmt::print(stderr,
-                 "blastgran: warning: energy balance error reached {:.3g}, above {} (normal runs: about 1e-3); "
-                 "lower --dt-fraction, --xi or --penalty-factor\n",
-                 worst_balance, energy_balance_warning);
+      fmt::print(
+          stderr,
+          "blastgran: warning: energy balance error reached {:.3g}, above {} (normal runs: about 1e-3); "
+          "lower --dt-fraction, --xi or --penalty-factor\n",
+          worst_balance, energy_balance_warning);
     if (options_.plot) plot();
     fmt::print("  results: {} (summary.json, timeseries.csv, field.csv{})\n", out_.string(),
                options_.vtk_every_tau > 0.0 ? ", grains.pvd, charge.pvd" : "");
@@ -691,7 +693,7 @@ int run(const std::vector<std::string>& args) {
       "charge-grain penalty stiffness / grain-wall stiffness")(
       "max-steps", po::value(&o.max_steps)->default_value(o.max_steps, "1e7"),
       "refuse a run estimated to need more steps than this")("out", po::value(&o.out)->default_value(o.out),
-                                                               "output folder");
+                                                             "output folder");
   po::variables_map values;
   if (!cli::parse_options("run",
                           "[--system LABEL] [--config FILE] [--seed S] [--sector DEG | --domain D] "
@@ -707,8 +709,8 @@ int run(const std::vector<std::string>& args) {
   // Found before the packing, not after the run: too short a record, too many steps.
   const double min_t_end_tau = 3.0 * diag::ObserverOptions{}.interval_tau;
   require(s.t_end_tau >= min_t_end_tau,
-          "--t-end {} tau is too short: the wave analysis needs 3 field samples, t_end >= {} tau", s.t_end_tau,
-          min_t_end_tau);
+          "--t-end {} tau is too short: the wave analysis needs 3 field samples, t_end >= {} tau",
+          s.t_end_tau, min_t_end_tau);
   check_step_count(o);
   return label.dimension == 2 ? run_scene<2>(o) : run_scene<3>(o);
 }
@@ -740,11 +742,13 @@ int resume_run(const ResumeRequest& request) {
   // The folder's frames and series must be this checkpoint's run: another run's checkpoint.bin
   // copied in would otherwise continue its frames after this folder's.
   const std::string folder_id = folder_run_id(request.folder);
-  require(folder_id == options.run_id || (folder_id.empty() && !fs::exists(request.folder / "grains_0000.vtp") &&
-                                          !fs::exists(request.folder / "timeseries.csv")),
-          "resume: '{}' is the checkpoint of run {}, but the folder holds run {}; resume a run in its own "
-          "folder (or copy the checkpoint alone into an empty folder)",
-          path.string(), options.run_id, folder_id.empty() ? std::string("(unknown: no status.json)") : folder_id);
+  require(
+      folder_id == options.run_id || (folder_id.empty() && !fs::exists(request.folder / "grains_0000.vtp") &&
+                                      !fs::exists(request.folder / "timeseries.csv")),
+      "resume: '{}' is the checkpoint of run {}, but the folder holds run {}; resume a run in its own "
+      "folder (or copy the checkpoint alone into an empty folder)",
+      path.string(), options.run_id,
+      folder_id.empty() ? std::string("(unknown: no status.json)") : folder_id);
   install_stop_handlers();
   return dimension == 2 ? resume_scene<2>(std::move(options), in, request)
                         : resume_scene<3>(std::move(options), in, request);

@@ -25,6 +25,18 @@ bool register_command(Command command) {
   return command_table().emplace(std::move(name), std::move(command)).second;
 }
 
+/// The first argument that is neither an option nor the value of the option before it, or "".
+std::string first_stray_word(const std::vector<std::string>& args, const po::options_description& options) {
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const std::string& token = args[k];
+    if (!token.starts_with('-')) return token;
+    if (token.find('=') != std::string::npos || token == "--") continue;
+    const auto* known = options.find_nothrow(token.substr(token.find_first_not_of('-')), false);
+    if (known && known->semantic()->max_tokens() > 0) ++k;  // its value follows
+  }
+  return {};
+}
+
 bool parse_options(const std::string& command, const std::string& usage, po::options_description options,
                    const std::vector<std::string>& args, po::variables_map& values,
                    const po::positional_options_description* positional) {
@@ -53,6 +65,14 @@ bool parse_options(const std::string& command, const std::string& usage, po::opt
       store_config(text, path, options, values);
     }
     po::notify(values);
+  } catch (const po::ambiguous_option& error) {
+    // A stray word (no leading '-') where no positional argument is taken reaches Boost as an
+    // empty option name that matches every option: name the word instead.
+    const std::string word = first_stray_word(args, all);
+    if (!word.empty())
+      fail("{}: unexpected argument '{}' (options start with '--'; see 'blastgran {} --help')", command,
+           io::printable(word), command);
+    fail("{}: {} (see 'blastgran {} --help')", command, error.what(), command);
   } catch (const po::unknown_option& error) {
     std::string name = error.get_option_name();
     name.erase(0,
@@ -109,14 +129,19 @@ int main(int argc, char** argv) {
   }
   try {
     return it->second.run(std::vector<std::string>(args.begin() + 1, args.end()));
-  } catch (const blastgran::InputError& error) {
-    fmt::print(stderr, "blastgran: error: {}\n", one_line(error.what()));
-    return 2;
-  } catch (const blastgran::NumericalError& error) {
-    fmt::print(stderr, "blastgran: numerical failure: {}\n", one_line(error.what()));
-    return 3;
-  } catch (const std::exception& error) {
-    fmt::print(stderr, "blastgran: error: {}\n", one_line(error.what()));
-    return 1;
+  } catch (...) {
+    std::fflush(stdout);  // what the command printed comes before its error in a piped log
+    try {
+      throw;
+    } catch (const blastgran::InputError& error) {
+      fmt::print(stderr, "blastgran: error: {}\n", one_line(error.what()));
+      return 2;
+    } catch (const blastgran::NumericalError& error) {
+      fmt::print(stderr, "blastgran: numerical failure: {}\n", one_line(error.what()));
+      return 3;
+    } catch (const std::exception& error) {
+      fmt::print(stderr, "blastgran: error: {}\n", one_line(error.what()));
+      return 1;
+    }
   }
 }

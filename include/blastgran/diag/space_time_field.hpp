@@ -14,8 +14,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <ostream>
 #include <limits>
+#include <ostream>
 #include <span>
 #include <string>
 #include <string_view>

@@ -50,7 +50,8 @@ int remove_own_temporaries(const std::filesystem::path& folder, IsOurOutput is_o
   for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
     const std::string target = atomic_temporary_target(entry.path().filename().string());
     if (target.empty() || !is_our_output(std::string_view(target))) continue;
-    if (entry.is_regular_file(error) && !entry.is_symlink(error) && std::filesystem::remove(entry.path(), error))
+    if (entry.is_regular_file(error) && !entry.is_symlink(error) &&
+        std::filesystem::remove(entry.path(), error))
       ++removed;
   }
   return removed;
@@ -82,9 +83,10 @@ class FolderLock {
       }
       // A releasing owner may have removed the file between our open and our lock: the lock is
       // only ours if the path still names the file we locked.
-      struct stat by_fd {}, by_path {};
-      if (::fstat(fd_, &by_fd) == 0 && ::stat(path_.c_str(), &by_path) == 0 && by_fd.st_ino == by_path.st_ino &&
-          by_fd.st_dev == by_path.st_dev) {
+      struct stat by_fd {
+      }, by_path{};
+      if (::fstat(fd_, &by_fd) == 0 && ::stat(path_.c_str(), &by_path) == 0 &&
+          by_fd.st_ino == by_path.st_ino && by_fd.st_dev == by_path.st_dev) {
         const std::string pid = std::to_string(::getpid()) + "\n";
         if (::ftruncate(fd_, 0) == 0) (void)!::pwrite(fd_, pid.data(), pid.size(), 0);
         return;
