@@ -18,13 +18,22 @@ def main(folder):
     t = [float(r["t_over_tau"]) for r in rows]
     v = [float(r["V_mean_over_V_G_phi"]) for r in rows]
     p = [float(r["P_gas_in_Pa"]) / 1e9 for r in rows]
+    body = "shell" if int(summary.get("dimension", 2)) == 3 else "ring"
     fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
     a.plot(t, v, "k-")
     a.axhline(1.0, color="grey", ls="--", lw=0.8)
     a.set_xlabel("t / tau")
     a.set_ylabel("V_mean / V_G,phi")
-    a.set_title("%s: mean ring velocity (V_G,phi = %.0f m/s)" % (summary["label"], summary["V_G_phi_m_s"]))
-    b.semilogy(t, [max(x, 1e-6) for x in p], "r-")
+    a.set_title("%s: mean %s velocity (V_G,phi = %.0f m/s)" % (summary["label"], body, summary["V_G_phi_m_s"]))
+    # Before the detonation front reaches the charge surface the gas pressure there is zero: a
+    # log axis cannot show it, so only the positive part is drawn (no floor posing as data).
+    positive = [(x, y) for x, y in zip(t, p) if y > 0.0]
+    if positive:
+        b.semilogy([x for x, _ in positive], [y for _, y in positive], "r-")
+    else:
+        b.text(0.5, 0.5, "no gas pressure on the inner surface yet", ha="center", va="center",
+               transform=b.transAxes)
+    b.set_xlim(min(t), max(t))
     b.set_xlabel("t / tau")
     b.set_ylabel("gas pressure on the inner surface [GPa]")
     fig.tight_layout()

@@ -31,8 +31,9 @@ asan_tests=(test_label test_io_files test_io_vtk test_dem_checkpoint test_dem_co
 asan_run="^($(IFS='|'; echo "${asan_tests[*]}")):|^cli:(bad_input|stability_map)$"
 asan_skip='^test_dem_engine:elastic frictionless assembly conserves energy - 3'
 asan="${BLASTGRAN_ASAN_DIR:-$here/build-asan}"
+launcher=(); command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S "$here" -B "$asan" -DCMAKE_BUILD_TYPE=Asan -DBLASTGRAN_BUILD_TESTS=ON -DBLASTGRAN_BUILD_EXAMPLES=ON \
-  -DBLASTGRAN_BUILD_BENCHMARKS=OFF > /dev/null
+  -DBLASTGRAN_BUILD_BENCHMARKS=OFF "${launcher[@]}" > /dev/null
 asan_examples=(table2_models charge_convergence)
 cmake --build "$asan" -j"$jobs" --target blastgran_cli stability_map "${asan_tests[@]}" "${asan_examples[@]}"
 stamp "ASan build done"

@@ -16,8 +16,11 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -54,7 +57,7 @@ void install_stop_handlers() {
 bool is_run_output(std::string_view name) {
   static const std::regex outputs(
       R"((summary|status|analysis|waves)\.json|(timeseries|field|surfaces|surface|bands|fronts|peaks|profiles)\.csv|)"
-      R"(checkpoint\.bin|(grains|charge)\.pvd|grains_[0-9]{4,}\.vtp|charge_[0-9]{4,}\.vtu|run\.png)");
+      R"(checkpoint\.bin|run\.log|(grains|charge)\.pvd|grains_[0-9]{4,}\.vtp|charge_[0-9]{4,}\.vtu|run\.png)");
   return std::regex_match(name.begin(), name.end(), outputs);
 }
 
@@ -89,6 +92,7 @@ struct RunOptions {
   double checkpoint_every_tau = 1.0;  // periodic DIR/checkpoint.bin [tau]; 0 = none
   std::string run_id;                 // new_run_id() of the fresh run; a resume keeps it
   double max_steps = 1e7;             // refuse runs estimated to need more steps (--max-steps)
+  std::int64_t thermo_every = 500;    // a thermo line every this many steps (0: only first and last)
 
   void validate() const {
     require(vtk_every_tau == 0.0 || (vtk_every_tau >= min_output_interval_tau && vtk_every_tau <= 100.0),
@@ -99,6 +103,8 @@ struct RunOptions {
             "--checkpoint-every {} tau must be 0 (no periodic checkpoints) or lie in [{}, 100]",
             checkpoint_every_tau, min_output_interval_tau);
     require(max_steps >= 1.0 && max_steps <= 1e15, "--max-steps {} must lie in [1, 1e15]", max_steps);
+    require(thermo_every >= 0 && thermo_every <= 1000000000, "--thermo {} steps must lie in [0, 1e9]",
+            thermo_every);
   }
 };
 
@@ -144,6 +150,7 @@ void write_run_options(io::BinaryWriter& out, const RunOptions& o) {
   out.value(o.checkpoint_every_tau);
   out.string(o.run_id);
   out.value(o.max_steps);
+  out.value(o.thermo_every);
 }
 
 void read_run_options(io::BinaryReader& in, RunOptions& o) {
@@ -152,6 +159,7 @@ void read_run_options(io::BinaryReader& in, RunOptions& o) {
   o.checkpoint_every_tau = in.value<double>();
   o.run_id = in.string();
   o.max_steps = in.value<double>();
+  o.thermo_every = in.value<std::int64_t>();
   require(o.run_id.size() == 16 && o.run_id.find_first_not_of("0123456789abcdef") == std::string::npos,
           "checkpoint '{}' is corrupt: run id '{}'", in.source(), io::printable(o.run_id));
   o.validate();
@@ -228,37 +236,71 @@ void progress_bar(double fraction, double t_over_tau, double rate, bool tty) {
              std::string(filled, '#'), width, 100.0 * fraction, t_over_tau, rate);
 }
 
+/// timeseries.csv: one row per sample (every tau/50), SI. The energy columns add up to the
+/// initial total (chemical energy of the charge) within energy_balance_error.
 void write_timeseries(const fs::path& out, const std::vector<scene::Sample>& samples, double V_G_phi) {
-  std::vector<double> cols[11];
-  for (const auto& s : samples) {
-    const double v[11] = {s.t_s,
-                          s.t_over_tau,
-                          s.mean_ring_velocity_m_s,
-                          s.mean_ring_velocity_m_s / V_G_phi,
-                          s.inner_radius_m,
-                          s.inner_velocity_m_s,
-                          s.gas_pressure_Pa,
-                          s.grain_kinetic_J,
-                          s.products_internal_J,
-                          s.products_kinetic_J,
-                          s.energy_balance_error};
-    for (int k = 0; k < 11; ++k) cols[k].push_back(v[k]);
-  }
-  const char* names[11] = {"t_s",
-                           "t_over_tau",
-                           "V_mean_m_s",
-                           "V_mean_over_V_G_phi",
-                           "R_in_m",
-                           "V_in_m_s",
-                           "P_gas_in_Pa",
-                           "grain_kinetic_J",
-                           "products_internal_J",
-                           "products_kinetic_J",
-                           "energy_balance_error"};
+  using Column = std::pair<const char*, double (*)(const scene::Sample&, double)>;
+  static const Column columns[] = {
+      {"t_s", [](const scene::Sample& s, double) { return s.t_s; }},
+      {"t_over_tau", [](const scene::Sample& s, double) { return s.t_over_tau; }},
+      {"V_mean_m_s", [](const scene::Sample& s, double) { return s.mean_ring_velocity_m_s; }},
+      {"V_mean_over_V_G_phi",
+       [](const scene::Sample& s, double v_g) { return s.mean_ring_velocity_m_s / v_g; }},
+      {"R_in_m", [](const scene::Sample& s, double) { return s.inner_radius_m; }},
+      {"V_in_m_s", [](const scene::Sample& s, double) { return s.inner_velocity_m_s; }},
+      {"P_gas_in_Pa", [](const scene::Sample& s, double) { return s.gas_pressure_Pa; }},
+      {"grain_kinetic_J", [](const scene::Sample& s, double) { return s.grain_kinetic_J; }},
+      {"products_internal_J", [](const scene::Sample& s, double) { return s.products_internal_J; }},
+      {"products_kinetic_J", [](const scene::Sample& s, double) { return s.products_kinetic_J; }},
+      {"elastic_J", [](const scene::Sample& s, double) { return s.elastic_J; }},
+      {"dissipated_J", [](const scene::Sample& s, double) { return s.dissipated_J; }},
+      {"energy_balance_error", [](const scene::Sample& s, double) { return s.energy_balance_error; }}};
   io::CsvTable series;
-  for (int k = 0; k < 11; ++k) series.add_column(names[k], cols[k]);
+  for (const auto& [name, value] : columns) {
+    std::vector<double> column;
+    column.reserve(samples.size());
+    for (const auto& s : samples) column.push_back(value(s, V_G_phi));
+    series.add_column(name, column);
+  }
   io::write_file_atomic(out / "timeseries.csv", series.to_string());
 }
+
+/// The thermo table (like LAMMPS's thermo output): a header and one line per call, on stdout
+/// and appended to OUT/run.log, whether or not a terminal is attached.
+class ThermoLog {
+ public:
+  ThermoLog(const fs::path& file, bool fresh)
+      : file_(std::fopen(file.c_str(), fresh ? "w" : "a"), &std::fclose) {
+    require(file_ != nullptr, "cannot write '{}': {}", file.string(), std::strerror(errno));
+  }
+  /// `energy_unit`: "J" in 3D, "J/m" (per metre of depth) in 2D.
+  void header(const std::string& title, const std::string& energy_unit) {
+    const std::string e = "[" + energy_unit + "]";
+    put(title);
+    put(fmt::format("{:>9} {:>8} {:>10} {:>10} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9} {:>9} {:>7}", "step",
+                    "t/tau", "V_mean", "P_gas_in", "E_grains", "E_gas_int", "E_gas_kin", "E_elastic",
+                    "E_dissip", "balance", "p-steps/s", "ETA"));
+    put(fmt::format("{:>9} {:>8} {:>10} {:>10} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9} {:>9} {:>7}", "", "",
+                    "[m/s]", "[Pa]", e, e, e, e, e, "", "", "[s]"));
+  }
+  void line(std::int64_t step, const scene::Sample& s, double rate, double eta_s) {
+    put(
+        fmt::format("{:>9} {:>8.4f} {:>10.4g} {:>10.4g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} "
+                    "{:>9.2e} {:>9.3g} {:>7.1f}",
+                    step, s.t_over_tau, s.mean_ring_velocity_m_s, s.gas_pressure_Pa, s.grain_kinetic_J,
+                    s.products_internal_J, s.products_kinetic_J, s.elastic_J, s.dissipated_J,
+                    s.energy_balance_error, rate, eta_s));
+  }
+  void put(const std::string& text) {
+    fmt::print("{}\n", text);
+    std::fflush(stdout);
+    fmt::print(file_.get(), "{}\n", text);
+    std::fflush(file_.get());
+  }
+
+ private:
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file_;
+};
 
 /// A saved state: its bytes and where in the run it was taken.
 struct SavedState {
@@ -308,6 +350,7 @@ class Run {
             "resume: the run in '{}' is complete (t/tau = {:.6g} reached); give --t-end TAU > {:.6g} to "
             "extend it",
             out_.string(), t_over_tau, t_over_tau);
+    fresh_ = false;
     prepare_folder(/*fresh=*/false);
     options_.scene = blast_->options();
     on_disk_ = {io::BinaryWriter(), blast_->steps(), t_over_tau};
@@ -319,6 +362,12 @@ class Run {
 
   int execute() {
     print_setup();
+    thermo_.emplace(out_ / "run.log", fresh_);
+    thermo_->header(
+        fmt::format("blastgran {} run {} of {} ({}D), seed {}, {} grains, dt = {:.4g} s, tau = {:.4g} s",
+                    version_string, options_.run_id, options_.scene.label, D, options_.scene.seed,
+                    blast().dem().particles().size(), blast().dt(), blast().tau()),
+        D == 2 ? "J/m" : "J");
     for (std::size_t k = 0; k < state_.vtk.size(); ++k) {  // the collections as they were
       grains_pvd_.add(state_.vtk[k].t_s, fs::absolute(out_ / fmt::format("grains_{:04d}.vtp", k)));
       charge_pvd_.add(state_.vtk[k].t_s, fs::absolute(out_ / fmt::format("charge_{:04d}.vtu", k)));
@@ -327,6 +376,8 @@ class Run {
     loop_.restart();
     const double t_end = blast_->end_time();
     const auto steps_before = blast_->steps();
+    loop_start_t_ = blast_->time();
+    thermo(steps_before);
     try {
       while (blast_->time() < t_end) {
         if (stop_signal) return interrupted(int(stop_signal));
@@ -337,6 +388,7 @@ class Run {
                               double(blast_->dem().particles().size()) / loop_.seconds();
           progress_bar(blast_->time() / t_end, blast_->time() / blast_->tau(), rate, tty_);
         }
+        if (options_.thermo_every > 0 && blast_->steps() % options_.thermo_every == 0) thermo(steps_before);
       }
       // The state at the loop's end, before the final samples: `resume --t-end` extends from it
       // exactly as a longer run would have gone on.
@@ -542,11 +594,13 @@ class Run {
     b.check_state(final_sample);
     observer_->sample_now(b);
     samples.push_back(final_sample);
+    if (tty_) fmt::print(stderr, "\r{:60}\r", "");
+    thermo_->line(b.steps(), final_sample,
+                  double(steps_here) * double(b.dem().particles().size()) / loop_.seconds(), 0.0);
     if (options_.vtk_every_tau > 0.0) {
       write_snapshot(b, out_, int(state_.vtk.size()), grains_pvd_, charge_pvd_);
       state_.vtk.push_back({b.time()});
     }
-    if (tty_) fmt::print(stderr, "\n");
     const double loop_s = loop_.seconds();
     const auto& numbers = b.numbers();
     write_timeseries(out_, samples, numbers.V_G_phi_m_s);
@@ -628,11 +682,27 @@ class Run {
 
   static constexpr double energy_balance_warning = 0.01;
 
+  /// A thermo line of the current state, and timeseries.csv as far as the run has come.
+  void thermo(std::int64_t steps_before) {
+    const auto& b = blast();
+    const double loop_s = loop_.seconds();
+    const double rate =
+        loop_s > 0.0 ? double(b.steps() - steps_before) * double(b.dem().particles().size()) / loop_s : 0.0;
+    const double done = b.time() - loop_start_t_;
+    const double eta_s = done > 0.0 ? loop_s / done * std::max(0.0, b.end_time() - b.time()) : 0.0;
+    if (tty_) fmt::print(stderr, "\r{:60}\r", "");  // clear the progress bar
+    thermo_->line(b.steps(), b.sample(), rate, eta_s);
+    write_timeseries(out_, state_.samples, b.numbers().V_G_phi_m_s);
+  }
+
   RunOptions options_;
   fs::path out_;
   WallTimer wall_;
   WallTimer loop_;
   bool tty_ = isatty(fileno(stderr)) != 0;
+  bool fresh_ = true;  // a fresh run starts run.log anew, a resumed one appends to it
+  std::optional<ThermoLog> thermo_;
+  double loop_start_t_ = 0.0;
   std::unique_ptr<scene::BuriedBlast<D>> blast_;
   std::unique_ptr<diag::RunObserver<D>> observer_;
   LoopState state_;
@@ -692,8 +762,10 @@ int run(const std::vector<std::string>& args) {
       "penalty-factor", po::value(&s.penalty_factor)->default_value(s.penalty_factor),
       "charge-grain penalty stiffness / grain-wall stiffness")(
       "max-steps", po::value(&o.max_steps)->default_value(o.max_steps, "1e7"),
-      "refuse a run estimated to need more steps than this")("out", po::value(&o.out)->default_value(o.out),
-                                                             "output folder");
+      "refuse a run estimated to need more steps than this")(
+      "thermo", po::value(&o.thermo_every)->default_value(o.thermo_every),
+      "a thermo line (stdout and OUT/run.log) every this many steps (0: first and last only)")(
+      "out", po::value(&o.out)->default_value(o.out), "output folder");
   po::variables_map values;
   if (!cli::parse_options("run",
                           "[--system LABEL] [--config FILE] [--seed S] [--sector DEG | --domain D] "

@@ -6,7 +6,8 @@ import json
 import os
 import sys
 
-WALL_CLOCK_KEYS = {"wall_s", "setup_s", "particle_steps_per_s"}
+# run_id names a run (each fresh run draws its own), it is not a result.
+WALL_CLOCK_KEYS = {"wall_s", "setup_s", "particle_steps_per_s", "run_id"}
 # status.json carries the run's own timings and checkpoint bookkeeping, checkpoint.bin the
 # packer's wall time: not results.
 NOT_RESULTS = {"status.json", "run.png", "checkpoint.bin"}

@@ -23,5 +23,27 @@ assert 0.0 < s["V_mean_con_m_s"] < s["V_G_phi_m_s"], s["V_mean_con_m_s"]
 assert s["energy_balance_error"] < 0.01, s["energy_balance_error"]
 # 1/4 of the 25 957 discs of the full ring (systems.csv), within 5 %.
 assert abs(s["particles"] / (25957 / 4) - 1) < 0.05, s["particles"]
-print("run_default: ok")
+print("run_default: summary ok")
 PY
+# The time series carries every energy term: they add up to the initial (chemical) energy with
+# exactly the balance error the run reports, row by row.
+/usr/bin/python3 - "$out/timeseries.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+terms = ["grain_kinetic_J", "products_internal_J", "products_kinetic_J", "elastic_J", "dissipated_J"]
+total = lambda r: sum(float(r[k]) for k in terms)
+e0 = total(rows[0])
+assert e0 > 0 and float(rows[0]["grain_kinetic_J"]) == 0.0, rows[0]
+for r in rows:
+    err = abs(total(r) - e0) / e0
+    assert abs(err - float(r["energy_balance_error"])) < 1e-9 + 1e-6 * err, (r["t_over_tau"], err, r["energy_balance_error"])
+assert float(rows[-1]["dissipated_J"]) > 0 and float(rows[-1]["elastic_J"]) > 0, rows[-1]
+print("run_default: energy columns ok over", len(rows), "samples")
+PY
+# The thermo table: on stdout and in run.log, a line at the start, every --thermo steps, at the end.
+grep -q "^     step    t/tau     V_mean" "$out/run.log" || { echo "run.log has no thermo header"; exit 1; }
+lines=$(grep -cE '^ +[0-9]+ +[0-9.]+ ' "$out/run.log")
+steps=$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['steps'])" "$out/summary.json")
+[ "$lines" -eq $((steps / 500 + 2)) ] || { echo "run.log: $lines thermo lines for $steps steps"; exit 1; }
+grep -q "^     step    t/tau     V_mean" "$out.log" || { echo "no thermo table on stdout"; exit 1; }
+echo "run_default: ok"
