@@ -24,6 +24,7 @@ include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
+find_package(Boost 1.71 REQUIRED)  # headers: Boost.Geometry in pack/voronoi.hpp
 if(BLASTGRAN_USE_OPENMP)
   find_package(OpenMP)
 endif()
@@ -37,7 +38,7 @@ target_include_directories(blastgran INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(blastgran INTERFACE Eigen3::Eigen fmt::fmt)
+target_link_libraries(blastgran INTERFACE Eigen3::Eigen fmt::fmt Boost::headers)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(blastgran INTERFACE OpenMP::OpenMP_CXX)
   target_compile_definitions(blastgran INTERFACE BLASTGRAN_HAVE_OPENMP=1)
@@ -77,3 +78,7 @@ configure_package_config_file(cmake/blastgranConfig.cmake.in ${CMAKE_CURRENT_BIN
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/blastgranConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/blastgranConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/blastgranConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/blastgran)
+# The build tree is a package too: find_package(blastgran) with blastgran_DIR=<build folder>.
+export(EXPORT blastgranTargets NAMESPACE blastgran:: FILE ${CMAKE_CURRENT_BINARY_DIR}/blastgranTargets.cmake)
+# The plot scripts go with the driver (it finds them next to itself: ../share/blastgran/scripts).
+install(DIRECTORY scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/blastgran/scripts FILES_MATCHING PATTERN "plot_*.py")

@@ -1,15 +1,72 @@
 #pragma once
-// Umbrella header: everything a user of blastgran needs.
+// Umbrella header: every public header of blastgran, folder by folder (core, dem, fem, couple,
+// pack, diag, model, scene, io). tests/cli/umbrella.sh checks that none is left out.
 #include <blastgran/version.hpp>
 
 #include <blastgran/core/error.hpp>
+#include <blastgran/core/process.hpp>
 #include <blastgran/core/rng.hpp>
 #include <blastgran/core/timer.hpp>
 #include <blastgran/core/units.hpp>
 #include <blastgran/core/vec.hpp>
 
+#include <blastgran/dem/cell_grid.hpp>
 #include <blastgran/dem/contact_law.hpp>
 #include <blastgran/dem/engine.hpp>
 #include <blastgran/dem/particle_set.hpp>
 #include <blastgran/dem/symmetry.hpp>
 #include <blastgran/dem/wall.hpp>
+
+#include <blastgran/fem/charge_material.hpp>
+#include <blastgran/fem/element_geometry.hpp>
+#include <blastgran/fem/jwl.hpp>
+#include <blastgran/fem/mesh.hpp>
+#include <blastgran/fem/mesh_generators.hpp>
+#include <blastgran/fem/radial_charge.hpp>
+#include <blastgran/fem/radial_geometry.hpp>
+#include <blastgran/fem/solid_strength.hpp>
+#include <blastgran/fem/solver.hpp>
+#include <blastgran/fem/taylor_wave.hpp>
+
+#include <blastgran/couple/penalty_contact.hpp>
+
+#include <blastgran/pack/domain.hpp>
+#include <blastgran/pack/overlap.hpp>
+#include <blastgran/pack/packing_io.hpp>
+#include <blastgran/pack/radius_expansion.hpp>
+#include <blastgran/pack/size_distribution.hpp>
+#include <blastgran/pack/structure.hpp>
+#include <blastgran/pack/symmetry_images.hpp>
+#include <blastgran/pack/voronoi.hpp>
+
+#include <blastgran/diag/contact.hpp>
+#include <blastgran/diag/contact_adapter.hpp>
+#include <blastgran/diag/fits.hpp>
+#include <blastgran/diag/force_chains.hpp>
+#include <blastgran/diag/particle_stress.hpp>
+#include <blastgran/diag/profiles.hpp>
+#include <blastgran/diag/radial_bands.hpp>
+#include <blastgran/diag/run_analysis.hpp>
+#include <blastgran/diag/run_observer.hpp>
+#include <blastgran/diag/space_time_field.hpp>
+#include <blastgran/diag/wave_tracking.hpp>
+
+#include <blastgran/model/blast_compaction.hpp>
+#include <blastgran/model/charge.hpp>
+#include <blastgran/model/gurney.hpp>
+#include <blastgran/model/mass_ratio.hpp>
+#include <blastgran/model/scaling.hpp>
+#include <blastgran/model/system_model.hpp>
+#include <blastgran/model/wave_timing.hpp>
+
+#include <blastgran/scene/buried_blast.hpp>
+#include <blastgran/scene/label.hpp>
+
+#include <blastgran/io/atomic_file.hpp>
+#include <blastgran/io/checkpoint.hpp>
+#include <blastgran/io/csv.hpp>
+#include <blastgran/io/json.hpp>
+#include <blastgran/io/lammps_data.hpp>
+#include <blastgran/io/output_folder.hpp>
+#include <blastgran/io/printable.hpp>
+#include <blastgran/io/vtk.hpp>

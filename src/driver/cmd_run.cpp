@@ -53,6 +53,18 @@ void install_stop_handlers() {
   for (int signal : {SIGINT, SIGTERM, SIGHUP}) sigaction(signal, &action, nullptr);
 }
 
+/// A plot script: installed next to the driver (PREFIX/bin/blastgran ->
+/// PREFIX/share/blastgran/scripts), else in the source tree the driver was built from.
+fs::path plot_script(const std::string& name) {
+  std::error_code error;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "blastgran" / "scripts" / name;
+    if (fs::is_regular_file(installed, error)) return installed;
+  }
+  return fs::path(BLASTGRAN_SCRIPTS_DIR) / name;
+}
+
 /// The files a run writes into its folder (their atomic writes' temporaries are ours to remove).
 bool is_run_output(std::string_view name) {
   static const std::regex outputs(
@@ -670,7 +682,7 @@ class Run {
 
   /// run.png from the time series, by the plot script run without a shell (argument vector).
   void plot() const {
-    const fs::path script = fs::path(BLASTGRAN_SCRIPTS_DIR) / "plot_run.py";
+    const fs::path script = plot_script("plot_run.py");
     const auto result = run_program({BLASTGRAN_PYTHON, script.string(), out_.string()});
     if (result.ok())
       fmt::print("  plot: {}\n", (out_ / "run.png").string());
