@@ -24,6 +24,7 @@ include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
+find_package(ZLIB REQUIRED)  # io/gzip.hpp: .gz inputs (LAMMPS data files)
 if(BLASTGRAN_USE_OPENMP)
   find_package(OpenMP)
 endif()
@@ -37,7 +38,7 @@ target_include_directories(blastgran INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(blastgran INTERFACE Eigen3::Eigen fmt::fmt)
+target_link_libraries(blastgran INTERFACE Eigen3::Eigen fmt::fmt ZLIB::ZLIB)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(blastgran INTERFACE OpenMP::OpenMP_CXX)
   target_compile_definitions(blastgran INTERFACE BLASTGRAN_HAVE_OPENMP=1)

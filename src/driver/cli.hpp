@@ -15,6 +15,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 namespace blastgran::cli {
@@ -118,6 +119,7 @@ inline std::vector<ConfigEntry> split_config(std::string_view text, const std::s
     return s;
   };
   std::vector<ConfigEntry> entries;
+  std::unordered_map<std::string, int> line_of_key;
   int line_number = 0;
   while (!text.empty()) {
     const std::size_t end = text.find('\n');
@@ -136,9 +138,11 @@ inline std::vector<ConfigEntry> split_config(std::string_view text, const std::s
                       line_number};
     require(!entry.key.empty(), "config file '{}', line {}: empty key in '{}'", source, line_number,
             io::printable(line));
-    for (const auto& e : entries)
-      require(e.key != entry.key, "config file '{}', line {}: key '{}' repeats line {}", source, line_number,
-              entry.key, e.line);
+    // A hash map key -> line: linear in the number of keys (a scan of the earlier entries was
+    // quadratic: 41 s for a file of 200,000 keys).
+    const auto [first, fresh] = line_of_key.emplace(entry.key, line_number);
+    require(fresh, "config file '{}', line {}: key '{}' repeats line {}", source, line_number, entry.key,
+            first->second);
     entries.push_back(std::move(entry));
   }
   return entries;

@@ -141,7 +141,7 @@ int bench_dem(const std::vector<std::string>& args) {
   BenchOptions options;
   po::options_description described("bench dem");
   described.add_options()("lammps-data", po::value(&options.data),
-                          "LAMMPS data file (atom_style sphere; .gz read through gzip)")(
+                          "LAMMPS data file (atom_style sphere; .gz decompressed with zlib, at most 1 GiB)")(
       "packing-csv", po::value(&options.packing),
       "or: a packing CSV of blastgran pack (grains at rest, free box; needs --dimension)")(
       "density", po::value(&options.density_kg_m3)->default_value(2500.0),

@@ -1,19 +1,24 @@
 // blastgran: command-line driver. Dispatches to the subcommands registered in cmd_*.cpp.
 #include <blastgran/core/error.hpp>
+#include <blastgran/io/read_file.hpp>
 #include <blastgran/version.hpp>
 
 #include <fmt/core.h>
 
 #include <cstdio>
 #include <exception>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <iterator>
 
 #include "cli.hpp"
 
 namespace blastgran::cli {
+
+namespace {
+
+/// Largest config file read [bytes]: a config sets a few dozen options in a few kB.
+constexpr std::uint64_t max_config_bytes = 1 * io::mib;
+
+}  // namespace
 
 std::map<std::string, Command>& command_table() {
   static std::map<std::string, Command> table;
@@ -47,10 +52,7 @@ bool parse_options(const std::string& command, const std::string& usage, po::opt
     }
     if (values.count("config")) {
       const auto path = values["config"].as<std::string>();
-      std::ifstream file(path, std::ios::binary);
-      if (!file || std::filesystem::is_directory(path)) fail("cannot read config file '{}'", path);
-      const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-      store_config(text, path, options, values);
+      store_config(io::read_regular_file(path, max_config_bytes, "config file"), path, options, values);
     }
     po::notify(values);
   } catch (const po::unknown_option& error) {

@@ -21,6 +21,29 @@ head -c 4096 /dev/urandom > "$scratch/garbage.bin"
 # three grains: another input for a 4-grain checkpoint
 sed -e 's/^4 atoms/3 atoms/' -e '/^4 1 0.001/d' -e '/^4 0.2 0 0/d' -e '/^4 0 0.2 0/d' "$in/data/good.data" \
   > "$scratch/three.data"
+# Streams and oversized files: every reader must refuse them before reading (not read /dev/zero
+# until memory runs out, not block on a FIFO). The oversized files are sparse: no disk is used.
+ln -s /dev/zero "$scratch/zero.ckpt"
+ln -s /dev/zero "$scratch/zero.data.gz"
+mkdir -p "$scratch/zero-run" "$scratch/zero-field"
+ln -s /dev/zero "$scratch/zero-run/checkpoint.bin"
+ln -s /dev/zero "$scratch/zero-field/field.csv"
+mkfifo "$scratch/fifo.ini"
+truncate -s $((1024 * 1024 + 1)) "$scratch/big.ini"                  # config limit 1 MiB
+truncate -s $((1024 * 1024 * 1024 + 1)) "$scratch/big.data"          # LAMMPS data limit 1 GiB
+truncate -s $((1024 * 1024 * 1024 + 1)) "$scratch/big.csv"           # CSV limit 1 GiB
+truncate -s $((4 * 1024 * 1024 * 1024 + 1)) "$scratch/big.ckpt"      # checkpoint limit 4 GiB
+# gzip: the good file compressed (positive control), cut short, and a bomb of 64 kB that inflates
+# to 1 GiB + 64 MiB (17 concatenated members of 64 MiB of zeros) - over the 1 GiB limit.
+/usr/bin/python3 - "$scratch" "$in/data/good.data" <<'PY' || fatal "cannot make the gzip fixtures"
+import gzip, sys
+d, good = sys.argv[1], open(sys.argv[2], "rb").read()
+packed = gzip.compress(good)
+open(d + "/good.data.gz", "wb").write(packed)
+open(d + "/truncated.data.gz", "wb").write(packed[: len(packed) // 2])
+member = gzip.compress(bytes(64 << 20), compresslevel=9)
+open(d + "/bomb.data.gz", "wb").write(member * 17)
+PY
 rodir="$scratch/read-only"
 mkdir -p "$rodir" && chmod 555 "$rodir"
 root=0
@@ -36,6 +59,11 @@ grep -q '"particles": 4' "$scratch/good.json" || fatal "good.data: no result: $(
 "$exe" bench dem --packing-csv "$in/data/good_packing.csv" --dimension 2 --steps 5 --warmup 0 \
   > /dev/null 2> "$scratch/good-packing.err" || fatal "good_packing.csv failed: $(cat "$scratch/good-packing.err")"
 "$exe" run --config /dev/null --help > /dev/null 2>&1 || fatal "an empty config file is refused"
+"$exe" bench dem --lammps-data "$in/data/tabs.data" --steps 5 --warmup 0 > /dev/null 2> "$scratch/tabs.err" ||
+  fatal "tabs.data (tabs between words) failed: $(cat "$scratch/tabs.err")"
+"$exe" bench dem --lammps-data "$scratch/good.data.gz" --steps 5 --warmup 0 > "$scratch/good-gz.json" \
+  2> "$scratch/good-gz.err" || fatal "good.data.gz failed: $(cat "$scratch/good-gz.err")"
+grep -q '"particles": 4' "$scratch/good-gz.json" || fatal "good.data.gz: no result: $(cat "$scratch/good-gz.json")"
 
 # Corruptions of the valid checkpoint (layout: magic(21) | u32 version | u64 size | u64 sum | payload).
 /usr/bin/python3 - "$scratch" <<'PY' || fatal "cannot make the corrupt checkpoints"

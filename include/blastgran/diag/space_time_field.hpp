@@ -5,6 +5,7 @@
 // r~ = (R - R_in,0)/(R_out,0 - R_in,0) and t~ = t/tau (Eq. 5). CSV in and out.
 #include <blastgran/core/error.hpp>
 #include <blastgran/diag/radial_bands.hpp>
+#include <blastgran/io/read_file.hpp>
 #include <blastgran/model/scaling.hpp>
 
 #include <fmt/core.h>
@@ -15,6 +16,7 @@
 #include <fstream>
 #include <limits>
 #include <span>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -160,9 +162,13 @@ inline void write_field_csv(const SpaceTimeField& field, const std::string& path
   require(out.good(), "space-time field: writing {} failed", path);
 }
 
+/// Largest field CSV read [bytes]: a row takes about 220 bytes, so this is ~5 million
+/// (sample, band) rows, far above a run's 50 samples per tau times its bands.
+inline constexpr std::uint64_t max_field_csv_bytes = 1 * io::gib;
+
+/// Reads what write_field_csv wrote (a regular file of at most max_field_csv_bytes).
 inline SpaceTimeField read_field_csv(const std::string& path) {
-  std::ifstream in(path);
-  require(in.good(), "space-time field: cannot read {}", path);
+  std::istringstream in(io::read_regular_file(path, max_field_csv_bytes, "space-time field"));
   std::string row;
   std::size_t line = 0;
   model::ScaledCoordinates xy;

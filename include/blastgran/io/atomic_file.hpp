@@ -4,6 +4,7 @@
 // a half-written file: the target holds either its old content or the complete new one.
 // POSIX only (mkstemp, fsync, rename), which is what the project runs on.
 #include <blastgran/core/error.hpp>
+#include <blastgran/io/read_file.hpp>  // read_file, the reading counterpart
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -104,20 +105,6 @@ inline void ensure_folder(const std::filesystem::path& folder) {
   require(fd >= 0, "cannot write to output folder '{}': {}", folder.string(), std::strerror(errno));
   ::close(fd);
   ::unlink(name.data());
-}
-
-/// Reads a whole file; InputError naming the path if it cannot be opened.
-inline std::string read_file(const std::filesystem::path& path) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  require(file != nullptr, "cannot read '{}': {}", path.string(), std::strerror(errno));
-  std::string content;
-  char chunk[1 << 16];
-  std::size_t got = 0;
-  while ((got = std::fread(chunk, 1, sizeof chunk, file)) > 0) content.append(chunk, got);
-  const bool failed = std::ferror(file) != 0;
-  std::fclose(file);
-  require(!failed, "cannot read '{}': read error", path.string());
-  return content;
 }
 
 }  // namespace blastgran::io

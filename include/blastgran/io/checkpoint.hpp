@@ -4,9 +4,11 @@
 //   "BLASTGRAN-CHECKPOINT\n" | u32 format version | u64 payload bytes | u64 FNV-1a of payload | payload
 //
 // Written atomically (temporary file + rename). A file with another magic, a newer version, a
-// size that does not match or a wrong checksum is refused with a one-line InputError.
+// size that does not match or a wrong checksum is refused with a one-line InputError; so is a
+// path that is not a regular file (/dev/zero, a FIFO) or a file above max_checkpoint_bytes.
 #include <blastgran/core/error.hpp>
 #include <blastgran/io/atomic_file.hpp>
+#include <blastgran/io/read_file.hpp>
 
 #include <Eigen/Core>
 
@@ -16,12 +18,16 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace blastgran::io {
 
 inline constexpr std::string_view checkpoint_magic = "BLASTGRAN-CHECKPOINT\n";
 inline constexpr std::uint32_t checkpoint_version = 2;  // 2: charge mesh inner fraction and grading
+/// Largest checkpoint file read [bytes]: far above the largest scene the driver runs (a scene
+/// checkpoint takes a few hundred bytes per grain and contact).
+inline constexpr std::uint64_t max_checkpoint_bytes = 4 * gib;
 
 /// Types stored as raw bytes: trivially copyable ones and fixed-size Eigen matrices (whose copy
 /// is a plain copy of their coefficients, though the standard trait does not say so).
@@ -130,7 +136,7 @@ inline void write_checkpoint(const std::filesystem::path& path, const BinaryWrit
 
 /// Checks the header, size and checksum of a checkpoint's bytes; `name` names it in errors.
 /// Pure (no I/O), so that it can be fuzzed.
-inline BinaryReader parse_checkpoint(const std::string& file, const std::string& name) {
+inline BinaryReader parse_checkpoint(std::string file, const std::string& name) {
   require(file.size() >= checkpoint_magic.size() + 20 &&
               file.compare(0, checkpoint_magic.size(), checkpoint_magic) == 0,
           "'{}' is not a blastgran checkpoint (no BLASTGRAN-CHECKPOINT header)", name);
@@ -141,15 +147,18 @@ inline BinaryReader parse_checkpoint(const std::string& file, const std::string&
   require(version == checkpoint_version,
           "checkpoint '{}' has format version {}; this blastgran reads version {}", name, version,
           checkpoint_version);
-  std::string body = file.substr(checkpoint_magic.size() + 20);
+  std::string body = std::move(file);  // (no copy of a file of gigabytes)
+  body.erase(0, checkpoint_magic.size() + 20);
   require(body.size() == size, "checkpoint '{}' is truncated: {} payload bytes of {}", name, body.size(),
           size);
   require(fnv1a64(body) == sum, "checkpoint '{}' is corrupt: checksum mismatch", name);
   return BinaryReader(std::move(body), name);
 }
 
-inline BinaryReader read_checkpoint(const std::filesystem::path& path) {
-  return parse_checkpoint(read_file(path), path.string());
+/// Reads and checks the checkpoint file at `path` (a regular file of at most `max_bytes`).
+inline BinaryReader read_checkpoint(const std::filesystem::path& path,
+                                    std::uint64_t max_bytes = max_checkpoint_bytes) {
+  return parse_checkpoint(read_regular_file(path, max_bytes, "checkpoint"), path.string());
 }
 
 }  // namespace blastgran::io

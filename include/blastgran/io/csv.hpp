@@ -13,6 +13,7 @@
 #include <blastgran/core/error.hpp>
 #include <blastgran/io/atomic_file.hpp>
 #include <blastgran/io/printable.hpp>
+#include <blastgran/io/read_file.hpp>
 
 #include <fmt/core.h>
 
@@ -21,6 +22,8 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace blastgran::io {
@@ -39,20 +42,16 @@ class CsvTable {
     require(!has_column(name), "csv: duplicate column name '{}'", name);
     require(columns_.empty() || values.size() == rows(), "csv: column '{}' has {} rows, the table has {}",
             name, values.size(), rows());
+    index_.emplace(name, names_.size());
     names_.push_back(std::move(name));
     columns_.push_back(std::move(values));
   }
 
-  bool has_column(std::string_view name) const {
-    for (const auto& n : names_)
-      if (n == name) return true;
-    return false;
-  }
+  bool has_column(std::string_view name) const { return index_.count(std::string(name)) != 0; }
 
   /// The column called `name`; InputError listing the available names if absent.
   std::span<const double> column(std::string_view name) const {
-    for (std::size_t k = 0; k < names_.size(); ++k)
-      if (names_[k] == name) return columns_[k];
+    if (const auto it = index_.find(std::string(name)); it != index_.end()) return columns_[it->second];
     fail("csv{}: no column '{}' (columns: {})", source_.empty() ? "" : " '" + source_ + "'", name,
          joined_names());
   }
@@ -87,6 +86,7 @@ class CsvTable {
 
   std::vector<std::string> names_;
   std::vector<std::vector<double>> columns_;
+  std::unordered_map<std::string, std::size_t> index_;  // name -> column (O(1) lookups, wide tables)
   std::string source_;
 };
 
@@ -122,6 +122,7 @@ inline std::vector<std::string_view> split_fields(std::string_view line) {
 /// Parses CSV text; `source` names it in errors ("file 'a.csv', line 7, column 3 (r_m): ...").
 inline CsvTable parse_csv(std::string_view text, const std::string& source = "<memory>") {
   std::vector<std::string> names;
+  std::unordered_set<std::string_view> seen;  // header names (a set: a header of 100k names is linear)
   std::vector<std::vector<double>> columns;
   std::size_t line_number = 0;
   bool header_seen = false;
@@ -142,9 +143,8 @@ inline CsvTable parse_csv(std::string_view text, const std::string& source = "<m
       for (std::size_t k = 0; k < fields.size(); ++k) {
         require(!fields[k].empty(), "csv file '{}', line {}, column {}: empty column name in the header",
                 source, line_number, k + 1);
-        for (const auto& n : names)
-          require(n != fields[k], "csv file '{}', line {}: duplicate column name '{}'", source, line_number,
-                  printable(fields[k]));
+        require(seen.insert(fields[k]).second, "csv file '{}', line {}: duplicate column name '{}'", source,
+                line_number, printable(fields[k]));
         names.emplace_back(fields[k]);
       }
       columns.resize(names.size());
@@ -174,9 +174,14 @@ inline CsvTable parse_csv(std::string_view text, const std::string& source = "<m
   return table;
 }
 
-/// Reads a CSV file; InputError naming file, line and column on any malformed field.
-inline CsvTable read_csv(const std::filesystem::path& path) {
-  return parse_csv(read_file(path), path.string());
+/// Largest CSV file read [bytes]: a packing takes about 100 bytes per grain, so this is about
+/// ten million grains.
+inline constexpr std::uint64_t max_csv_bytes = 1 * gib;
+
+/// Reads a CSV file (a regular file of at most `max_bytes`); InputError naming file, line and
+/// column on any malformed field.
+inline CsvTable read_csv(const std::filesystem::path& path, std::uint64_t max_bytes = max_csv_bytes) {
+  return parse_csv(read_regular_file(path, max_bytes, "csv file"), path.string());
 }
 
 }  // namespace blastgran::io

@@ -1,0 +1,70 @@
+// libFuzzer target: the scene checkpoint, i.e. what `blastgran resume DIR` reads from
+// DIR/checkpoint.bin, through the library's own readers: the container (io::parse_checkpoint, as
+// io::read_checkpoint calls it), the run header, the scene (scene::BuriedBlast<D>(BinaryReader&,
+// threads)) and the observer (diag::RunObserver<D>::load). The run header (tag, format,
+// dimension, run options) is private to src/driver/cmd_run.cpp (resume_run); it is mirrored here
+// field by field. The first byte picks the mode, as in fuzz_checkpoint: even - the input is a
+// whole checkpoint file; odd - the rest is a payload wrapped in a valid header, so that the
+// fuzzer gets past the checksum. A scene that loads takes one step: garbage must end in an
+// InputError or a NumericalError, never in a crash, a hang or an allocation beyond the input.
+#include <blastgran/diag/run_observer.hpp>
+#include <blastgran/io/checkpoint.hpp>
+#include <blastgran/scene/buried_blast.hpp>
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace {
+
+using namespace blastgran;
+
+// Mirrors of src/driver/cmd_run.cpp: run_tag, run_format and read_run_options.
+constexpr std::string_view run_tag = "blastgran-run";
+constexpr std::uint32_t run_format = 1;
+
+/// Reads the run header as resume_run does; false where resume_run would refuse the file.
+bool read_run_header(io::BinaryReader& in, std::uint32_t& dimension) {
+  if (in.string() != run_tag || in.value<std::uint32_t>() != run_format) return false;
+  dimension = in.value<std::uint32_t>();
+  if (dimension != 2 && dimension != 3) return false;
+  const double vtk_every_tau = in.value<double>();
+  (void)in.value<bool>();  // plot
+  const double checkpoint_every_tau = in.value<double>();
+  return vtk_every_tau >= 0.0 && checkpoint_every_tau >= 0.0 && checkpoint_every_tau <= 100.0;
+}
+
+/// What Run<D>'s resume constructor reads after the header (its LoopState is driver-private).
+template <int D>
+void load_scene(io::BinaryReader& in) {
+  scene::BuriedBlast<D> blast(in, /*threads=*/1);
+  diag::RunObserver<D> observer(blast);
+  observer.load(in);
+  blast.step();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
+  if (data[0] & 1) {
+    io::BinaryWriter header;
+    header.value(io::checkpoint_version);
+    header.value<std::uint64_t>(bytes.size());
+    header.value(io::fnv1a64(bytes));
+    bytes = std::string(io::checkpoint_magic) + header.bytes() + bytes;
+  }
+  try {
+    auto in = io::parse_checkpoint(std::move(bytes), "fuzz-run/checkpoint.bin");
+    std::uint32_t dimension = 0;
+    if (!read_run_header(in, dimension)) return 0;
+    if (dimension == 2)
+      load_scene<2>(in);
+    else
+      load_scene<3>(in);
+  } catch (const InputError&) {
+  } catch (const NumericalError&) {
+  }
+  return 0;
+}
