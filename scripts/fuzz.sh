@@ -7,7 +7,7 @@
 #      checkpoint target, whose seed is a real run's checkpoint, at least its largest seed);
 #   2. large inputs: the config, CSV and LAMMPS targets with inputs up to FUZZ_LARGE_MAX_LEN
 #      bytes (default 1 MiB, the config file limit) for FUZZ_LARGE_SECONDS (default: the same
-#      seconds), from generated seeds of tens of thousands of keys, columns and atoms, so that
+#      seconds), from generated seeds of 10^4-10^5 keys, columns and atoms, so that
 #      quadratic checks and unbounded reads are reachable (an input slower than -timeout fails).
 #      FUZZ_LARGE_SECONDS=0 skips this pass.
 # New inputs go to FUZZ_BUILD_DIR/corpus/<target>/ (the seeds stay untouched); a crash leaves
@@ -73,11 +73,12 @@ done
 if [ "$large_seconds" != 0 ]; then
   seeds="$build/seeds-large"
   rm -rf "$seeds"; mkdir -p "$seeds/config" "$seeds/csv" "$seeds/lammps"
-  # 60,000 distinct keys, the last repeating the first: the repeated-key check over all of them
-  seq 1 60000 | awk '{print "key" $1 " = 1"} END {print "key1 = 2"}' > "$seeds/config/many-keys.ini"
-  # a header of 60,000 column names and one row: the duplicate-name check over all of them
-  seq 1 60000 | awk '{printf "%sc%d", (NR > 1 ? "," : ""), $1} END {print ""}' > "$seeds/csv/wide.csv"
-  seq 1 60000 | awk '{printf "%s1", (NR > 1 ? "," : "")} END {print ""}' >> "$seeds/csv/wide.csv"
+  # 116,000 distinct keys (just under 1 MiB), the last repeating the first: the repeated-key
+  # check over all of them (a pairwise check needs 14 s here, more than -timeout)
+  awk 'BEGIN {for (k = 0; k < 116000; ++k) printf "k%05x=1\n", k; print "k00000=2"}' > "$seeds/config/many-keys.ini"
+  # a header of 100,000 column names and one row: the duplicate-name check over all of them
+  awk 'BEGIN {for (k = 0; k < 100000; ++k) printf "%sc%d", (k ? "," : ""), k; print ""
+    for (k = 0; k < 100000; ++k) printf "%s1", (k ? "," : ""); print ""}' > "$seeds/csv/wide.csv"
   # 10,000 atoms in a 0.1 m box, with velocities
   awk 'BEGIN {n = 10000; print "generated"; print ""; print n " atoms"; print "1 atom types"
     for (a = 0; a < 3; ++a) print "0 0.1 " substr("xyz", a + 1, 1) "lo " substr("xyz", a + 1, 1) "hi"
