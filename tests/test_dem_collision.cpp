@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 using namespace blastgran;
@@ -90,4 +91,62 @@ TEST_CASE("contact time of two 400 um grains matches the reference table", "[dem
   CHECK(r2.contact_time_s == Approx(149.53e-9).epsilon(1e-2));
   CHECK(r3.contact_time_s == Approx(122.09e-9).epsilon(1e-2));
   CHECK(r2.restitution == Approx(0.5266).epsilon(1e-2));
+}
+
+TEMPLATE_TEST_CASE_SIG("a grain falling onto a fixed grain bounces with the law's restitution",
+                       "[dem][collision][fixed]", ((int D), D), 2, 3) {
+  // A fixed grain (infinite mass, documented in ParticleSet::add) at the origin, a free one above
+  // it falling at 1 m/s under gravity: the pair's m_eff is the free grain's mass, so it rebounds
+  // with e = exp(-pi xi / sqrt(1 - xi^2)); the fixed grain stays exactly put (its gravity force
+  // would be inf * 0 = NaN).
+  const double r = 250e-6, xi = 0.2, g = 9.81, speed_m_s = 1.0;
+  const auto law = [&] {
+    LinearContactParams params;
+    params.damping_ratio = xi;
+    params.friction = 0.7;
+    return LinearSpringDashpot<D>(params);
+  }();
+  ParticleSet<D> grains;
+  Vec<D> x = Vec<D>::Zero(), v = Vec<D>::Zero();
+  grains.add(x, v, r, std::numeric_limits<double>::infinity());  // id 0: fixed
+  x[1] = 2.0 * r + 1e-6;
+  v[1] = -speed_m_s;
+  grains.add(x, v, r, grain_mass<D>(r, 2700.0));  // id 1: falling
+  REQUIRE(grains.inv_mass[0] == 0.0);
+  const double m = grains.mass[1];
+  const double t_c =
+      std::numbers::pi / (std::sqrt(law.normal_stiffness(r, r) / m) * std::sqrt(1.0 - xi * xi));
+  EngineSettings settings;
+  // 200 steps per contact: the dissipation integral of a single collision converges at first
+  // order in dt (its onset is a jump of the dashpot force): 2.5 % of the dissipated energy at 50
+  // steps per contact, 0.64 % at 200, the same for two free grains of this m_eff.
+  settings.dt_s = t_c / 200.0;
+  settings.skin_m = 0.2 * r;
+  Engine<D> engine(grains, law, settings);
+  Vec<D> gravity = Vec<D>::Zero();
+  gravity[1] = -g;
+  engine.set_gravity(gravity);
+  CHECK(engine.critical_time_step() > settings.dt_s);  // the limit of the free grain on the fixed one
+  const double e0 = engine.energy().total();
+  const auto slot = [&](std::int64_t id) { return engine.particles().id[0] == id ? 0u : 1u; };
+  bool touched = false;
+  for (int step = 0; step < 20000; ++step) {
+    engine.step();
+    const auto& p = engine.particles();
+    const double gap = (p.position[slot(1)] - p.position[slot(0)]).norm() - 2.0 * r;
+    touched = touched || gap < 0.0;
+    if (touched && gap > 0.0) break;
+  }
+  const auto& p = engine.particles();
+  REQUIRE(touched);
+  CHECK(p.position[slot(0)] == Vec<D>::Zero());  // exactly put
+  CHECK(p.velocity[slot(0)] == Vec<D>::Zero());
+  CHECK(p.force[slot(0)].allFinite());
+  const double rebound = p.velocity[slot(1)][1] / speed_m_s;  // gravity changes it by g t_c ~ 1e-6
+  CHECK(rebound == Approx(std::exp(-std::numbers::pi * xi / std::sqrt(1.0 - xi * xi))).epsilon(1e-3));
+  const auto e = engine.energy();
+  INFO("energy balance error " << (e.total() - e0) / e0);
+  // kinetic + potential + dissipated (the fixed grain has none) within 1 % of the dissipated energy
+  CHECK(std::abs(e.total() - e0) < 0.01 * e.dissipated());
+  CHECK(e.dissipated_damping == Approx((1.0 - rebound * rebound) * e0).epsilon(1e-2));
 }

@@ -219,3 +219,37 @@ TEST_CASE("packing CSV round trip into a ParticleSet") {
   }
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("the progress callback reports, can cancel and leaves the packing bit-identical",
+          "[pack][progress]") {
+  const auto sector = Domain<2>::ring_sector(12 * mm, 30 * mm, 45 * deg);
+  pack::PackingOptions options;
+  options.phi_target = 0.8;
+  options.seed = 3;
+  const auto plain = pack::pack_radius_expansion<2>(sector, pack::SizeDistribution::paper(), options);
+  std::vector<pack::PackProgress> reports;
+  options.progress = [&](const pack::PackProgress& p) { reports.push_back(p); };
+  options.progress_interval_s = 0.0;  // every look at the clock
+  const auto watched = pack::pack_radius_expansion<2>(sector, pack::SizeDistribution::paper(), options);
+  CHECK(watched.position == plain.position);  // bit for bit
+  CHECK(watched.radius == plain.radius);
+  CHECK(watched.iterations == plain.iterations);
+  REQUIRE(reports.size() == plain.iterations / options.progress_check_steps);
+  for (std::size_t k = 1; k < reports.size(); ++k) {
+    CHECK(reports[k].steps > reports[k - 1].steps);
+    CHECK(reports[k].phi >= reports[k - 1].phi);
+  }
+  CHECK(reports.back().grains == plain.size());
+  CHECK(reports.back().phi_target == 0.8);
+  CHECK(reports.back().phi <= 0.8 + 1e-12);
+  // A callback that throws ends the packing with its exception.
+  options.progress = [](const pack::PackProgress& p) {
+    if (p.steps >= 160) throw Interrupted(15, "stop");
+  };
+  try {
+    pack::pack_radius_expansion<2>(sector, pack::SizeDistribution::paper(), options);
+    FAIL("the packing was not cancelled");
+  } catch (const Interrupted& stop) {
+    CHECK(stop.exit_code() == 143);
+  }
+}

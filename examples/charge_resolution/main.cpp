@@ -117,7 +117,8 @@ int main(int argc, char** argv) try {
     if (!quick || sector == 90.0) meshes.push_back({"auto", 0, 0.0, 1.0, sector});
   if (!quick)
     for (int N : {5, 20})
-      for (double sector : {22.5, 45.0}) meshes.push_back({"wedge", N, 0.5, 1.0, sector});
+      for (double sector : {22.5, 45.0})  // a polar wedge has no core block: no inner fraction
+        meshes.push_back({"wedge", N, scene::polar_charge_wedge(sector) ? 0.0 : 0.5, 1.0, sector});
 
   const std::vector<double> report_tau{1.0, 2.0, 3.0, 5.0, t_end_tau};
   std::filesystem::create_directories(out);

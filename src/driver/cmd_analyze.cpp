@@ -9,6 +9,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -19,6 +20,30 @@ namespace {
 using namespace blastgran;
 namespace fs = std::filesystem;
 
+/// Largest moving-average window [samples] a field of `samples` samples supports: a quarter of
+/// them (odd, >= 1); a wider window flattens every front into the series' ends.
+int max_smoothing_samples(std::size_t samples) {
+  const int quarter = static_cast<int>(std::min<std::size_t>(samples / 4, 1'000'001));
+  return std::max(1, quarter % 2 == 1 ? quarter : quarter - 1);
+}
+
+/// The options against what the field can support (the value ranges: WaveTrackingOptions::validate).
+void check_against_field(const diag::SpaceTimeField& field, const diag::WaveTrackingOptions& o,
+                         double r_max) {
+  const int widest = max_smoothing_samples(field.samples());
+  require(o.smoothing_samples <= widest,
+          "analyze: --smoothing {} samples must be at most {} (a quarter of the {} samples in field.csv)",
+          o.smoothing_samples, widest, field.samples());
+  std::size_t tracked = 0;
+  for (double r : field.r) tracked += r <= r_max + 1e-12 ? 1 : 0;
+  const std::size_t needed = std::min<std::size_t>(2, field.bands());
+  require(
+      tracked >= needed,
+      "analyze: --r-max {} keeps {} of the {} bands of field.csv (at least {} needed to track a wave; the "
+      "second band lies at r~ = {:.4g})",
+      r_max, tracked, field.bands(), needed, needed > 0 ? field.r[needed - 1] : 0.0);
+}
+
 int analyze(const std::vector<std::string>& args) {
   namespace po = cli::po;
   std::string folder;
@@ -28,9 +53,10 @@ int analyze(const std::vector<std::string>& args) {
   po::options_description described("analyze");
   described.add_options()("dir", po::value(&folder), "run folder holding field.csv")(
       "out", po::value(&out), "where to write the analysis (default: the run folder)")(
-      "r-max", po::value(&r_max)->default_value(r_max), "track waves on the bands with r~ <= this")(
+      "r-max", po::value(&r_max)->default_value(r_max),
+      "track waves on the bands with r~ <= this (0, 10]; at least 2 bands")(
       "smoothing", po::value(&o.smoothing_samples)->default_value(o.smoothing_samples),
-      "moving-average window [samples, odd]")(
+      "moving-average window [samples, odd, at most a quarter of the field's samples]")(
       "arrival-fraction", po::value(&o.arrival_fraction)->default_value(o.arrival_fraction),
       "BW arrival: crossing of this fraction of a band's peak")(
       "release-fraction", po::value(&o.release_fraction)->default_value(o.release_fraction),
@@ -52,6 +78,7 @@ int analyze(const std::vector<std::string>& args) {
   const fs::path target = out.empty() ? fs::path(folder) : fs::path(out);
   io::ensure_folder(target);  // fail on an unwritable folder before the analysis
   const auto field = diag::read_field_csv(field_path.string());
+  check_against_field(field, o, r_max);
   const auto analysis = diag::analyze_field(field, o, r_max);
   auto summary = io::Json::object();
   summary["source"] = field_path.string();

@@ -183,7 +183,6 @@ ChargeRun run_mesh(const Inputs& in) {
   if (in.geometry == "sphere") {
     require(in.sector_deg == 90.0 || in.sector_deg == 360.0,
             "--sector {} deg: a sphere mesh is an octant (90) or the full ball (360)", in.sector_deg);
-    require(in.cells <= 400, "--cells {} is too many for a 3D mesh (limit 400 per radius)", in.cells);
     BallMeshOptions mo;
     mo.radius_m = in.radius_m;
     mo.cells_per_radius = in.cells;
@@ -211,6 +210,28 @@ ChargeRun run_mesh(const Inputs& in) {
   return run_solver(solver, in);
 }
 
+/// Cells per radius each model runs: the 1D radial model up to 1e5 zones; the 2D disc mesh up to
+/// 2000 (about 3 million elements on a 90 deg wedge, 12 million on the full disc); the 3D ball
+/// mesh up to 400 (about 50 million elements on the octant).
+struct CellRange {
+  int min = 4, max = 100000;
+  const char* mesh = "the 1D radial model";
+};
+
+CellRange cell_range(const Inputs& in) {
+  if (in.model == "radial") return {};
+  if (in.geometry == "sphere") return {4, 400, "the 3D ball mesh"};
+  return {4, 2000, "the 2D disc mesh"};
+}
+
+void check_cells(const Inputs& in) {
+  const CellRange range = cell_range(in);
+  require(in.cells >= range.min && in.cells <= range.max,
+          "--cells {} must lie in [{}, {}] for {} (--model radial: [4, 100000]; mesh: disc [4, 2000], ball "
+          "[4, 400])",
+          in.cells, range.min, range.max, range.mesh);
+}
+
 int run_charge(const std::vector<std::string>& args) {
   namespace po = blastgran::cli::po;
   Inputs in;
@@ -220,7 +241,8 @@ int run_charge(const std::vector<std::string>& args) {
       "model", po::value(&in.model)->default_value("mesh"), "mesh (2D disc / 3D ball FEM) | radial (1D)")(
       "boundary", po::value(&in.boundary)->default_value("free"), "free | rigid outer surface")(
       "radius", po::value(&radius_mm)->default_value(12.0), "charge radius [mm]")(
-      "cells", po::value(&in.cells)->default_value(100), "cells per radius")(
+      "cells", po::value(&in.cells)->default_value(100),
+      "cells per radius: [4, 2000] disc mesh, [4, 400] ball mesh, [4, 100000] radial")(
       "t-end", po::value(&t_end_us),
       "end time [us] (default: the front at 0.9 R, where the Taylor wave applies)")(
       "grading", po::value(&in.grading)->default_value(1.0),
@@ -241,7 +263,7 @@ int run_charge(const std::vector<std::string>& args) {
   require(in.boundary == "free" || in.boundary == "rigid", "--boundary '{}' must be free or rigid",
           in.boundary);
   require(radius_mm > 0.0 && radius_mm <= 1000.0, "--radius {} mm must lie in (0, 1000]", radius_mm);
-  require(in.cells >= 4 && in.cells <= 100000, "--cells {} must lie in [4, 100000]", in.cells);
+  check_cells(in);
   require(in.cfl > 0.0 && in.cfl <= 1.0, "--cfl {} must lie in (0, 1]", in.cfl);
   require(in.threads >= 1 && in.threads <= 1024, "--threads {} must lie in [1, 1024]", in.threads);
   in.radius_m = radius_mm * units::mm;

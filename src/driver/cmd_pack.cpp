@@ -8,12 +8,18 @@
 #include <blastgran/pack/packing_io.hpp>
 #include <blastgran/pack/radius_expansion.hpp>
 #include <blastgran/scene/label.hpp>
+#include <blastgran/scene/sector.hpp>
 
 #include <fmt/core.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,20 +32,45 @@ namespace po = boost::program_options;
 
 using SystemLabel = scene::SystemLabel;
 
+/// The reduced domain asked for: --sector (given or not), --mirror, --domain (given or not).
+struct DomainChoice {
+  std::optional<double> sector_deg;
+  bool mirror = false;
+  std::string domain = "full";
+  bool domain_given = false;
+};
+
+DomainChoice domain_choice(const po::variables_map& values) {
+  DomainChoice c;
+  if (values.count("sector")) c.sector_deg = values["sector"].as<double>();
+  c.mirror = values.count("mirror") > 0;
+  c.domain = values["domain"].as<std::string>();
+  c.domain_given = !values["domain"].defaulted();
+  require(!c.mirror || c.sector_deg,
+          "pack: --mirror needs --sector 180/n deg (the wedge between the two mirror lines)");
+  require(!c.sector_deg || !c.domain_given, "pack: give either --sector or --domain, not both");
+  return c;
+}
+
+/// A sector of the ring (2D) or about the z axis of the shell (3D): 360/n periodic, or 180/n
+/// between mirror lines (2D), scene::check_sector_angle; 360 is the whole body.
 template <int D>
-pack::Domain<D> make_domain(const SystemLabel& s, double sector_deg, bool mirror, const std::string& domain) {
+pack::Domain<D> sector_domain(const SystemLabel& s, double sector_deg, bool mirror) {
   constexpr double deg = std::numbers::pi / 180.0;
-  if (sector_deg > 0.0) {
-    require(domain == "full", "pack: give either --sector or --domain, not both");
-    require(sector_deg <= 180.0, "pack: --sector {} deg must lie in (0, 180]", sector_deg);
-    if constexpr (D == 2)
-      return pack::Domain<2>::ring_sector(s.R_in_m, s.R_out_m, sector_deg * deg, mirror);
-    else {
-      require(!mirror, "pack: --mirror sectors are 2D only; use --domain octant or 1/48 for a shell");
-      return pack::Domain<3>::annulus(s.R_in_m, s.R_out_m,
-                                      dem::Symmetry<3>::rotational_sector(sector_deg * deg));
-    }
-  }
+  require(D == 2 || !mirror, "pack: --mirror sectors are 2D only; use --domain octant or 1/48 for a shell");
+  const int copies = scene::check_sector_angle(sector_deg, scene::pack_sector_rule(mirror), "pack: --sector");
+  if (copies == 1) return pack::Domain<D>::annulus(s.R_in_m, s.R_out_m);
+  if constexpr (D == 2)
+    return pack::Domain<2>::ring_sector(s.R_in_m, s.R_out_m, sector_deg * deg, mirror);
+  else
+    return pack::Domain<3>::annulus(s.R_in_m, s.R_out_m,
+                                    dem::Symmetry<3>::rotational_sector(sector_deg * deg));
+}
+
+template <int D>
+pack::Domain<D> make_domain(const SystemLabel& s, const DomainChoice& c) {
+  if (c.sector_deg) return sector_domain<D>(s, *c.sector_deg, c.mirror);
+  const std::string& domain = c.domain;
   if (domain == "full") return pack::Domain<D>::annulus(s.R_in_m, s.R_out_m);
   if constexpr (D == 3) {
     if (domain == "octant") return pack::Domain<3>::shell_octant(s.R_in_m, s.R_out_m);
@@ -49,19 +80,62 @@ pack::Domain<D> make_domain(const SystemLabel& s, double sector_deg, bool mirror
        D == 2 ? "cylindrical (C)" : "spherical (S)");
 }
 
+// ---- SIGINT / SIGTERM: the handler sets a flag, the packer's progress callback throws ----------
+volatile std::sig_atomic_t stop_signal = 0;
+
+extern "C" void on_pack_stop_signal(int signal) {
+  stop_signal = signal;
+}
+
+/// The first SIGINT / SIGTERM asks the packing to stop (SA_RESETHAND restores the default
+/// action on entry), so a second one ends the program at once.
+void catch_stop_signals() {
+  struct sigaction action {};
+  action.sa_handler = on_pack_stop_signal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+void release_stop_signals() {
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+const char* signal_name(int signal) {
+  return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal";
+}
+
+/// Progress line on a terminal ("\r", rewritten in place) and the stop request of a signal.
+pack::PackProgressCallback pack_progress(const std::string& label, bool tty) {
+  return [label, tty](const pack::PackProgress& p) {
+    if (const int signal = stop_signal) {
+      if (tty) fmt::print(stderr, "\r\033[K");
+      throw Interrupted(signal, fmt::format("pack: interrupted by {} at relaxation step {} (phi {:.4f} of "
+                                            "{}, {:.1f} s); nothing written",
+                                            signal_name(signal), p.steps, p.phi, p.phi_target, p.wall_s));
+    }
+    if (!tty) return;
+    fmt::print(stderr, "\r\033[K{}: phi {:.4f} of {}, {} grains, step {}, {:.0f} s", label, p.phi,
+               p.phi_target, p.grains, p.steps, p.wall_s);
+    std::fflush(stderr);
+  };
+}
+
 template <int D>
 int run_pack(const SystemLabel& s, const std::string& label, const po::variables_map& values) {
   const auto out = std::filesystem::path(values["out"].as<std::string>());
   const double sigma_um = values["sigma-um"].as<double>();
-  require(sigma_um > 0.0 && sigma_um < 1e6, "pack: --sigma-um {} must lie in (0, 1e6)", sigma_um);
-  const double sector_deg = values["sector"].as<double>();
-  require(sector_deg >= 0.0 && sector_deg <= 180.0, "pack: --sector {} deg must lie in (0, 180] (0: none)",
-          sector_deg);
+  const double min_sigma_um = pack::SizeDistribution::paper_min_sigma_m() / units::um;
+  require(sigma_um >= min_sigma_um && sigma_um < 1e6,
+          "pack: --sigma-um {} must lie in [{}, 1e6) (the sizes' moments resolve 1/1000 of the 400-800 um "
+          "window)",
+          sigma_um, min_sigma_um);
   const double phi_tolerance = values["phi-tolerance"].as<double>();
   require(phi_tolerance >= 0.0 && phi_tolerance < s.phi0,
           "pack: --phi-tolerance {} must lie in [0, phi0 = {})", phi_tolerance, s.phi0);
-  const auto domain =
-      make_domain<D>(s, sector_deg, values.count("mirror") > 0, values["domain"].as<std::string>());
+  const auto domain = make_domain<D>(s, domain_choice(values));
   const auto sizes = pack::SizeDistribution::paper(sigma_um * units::um);
   const auto seed = values["seed"].as<std::uint64_t>();
   auto options =
@@ -71,8 +145,16 @@ int run_pack(const SystemLabel& s, const std::string& label, const po::variables
   options.phi_tolerance = phi_tolerance;
   io::ensure_folder(out);
 
+  const bool tty = isatty(fileno(stderr)) != 0;
+  options.progress = pack_progress(label, tty);
   WallTimer timer;
+  catch_stop_signals();
   const auto packing = pack::pack_radius_expansion<D>(domain, sizes, options);
+  release_stop_signals();
+  if (const int signal = stop_signal)  // came as the packing finished: stop all the same
+    throw Interrupted(signal, fmt::format("pack: interrupted by {} as the packing finished; nothing written",
+                                          signal_name(signal)));
+  if (tty) fmt::print(stderr, "\r\033[K");
   const double wall_s = timer.seconds();
 
   const std::string command = fmt::format("blastgran pack --system {} --seed {}", label, options.seed);
@@ -109,9 +191,9 @@ int pack_command(const std::vector<std::string>& args) {
   po::options_description options("pack options");
   options.add_options()("system", po::value<std::string>()->required(),
                         "system label C|S-Rin_mm-Rout_mm-phi0")(
-      "sector", po::value<double>()->default_value(0.0),
-      "pack a sector of this angle [deg] (rotationally periodic)")(
-      "mirror", "with --sector (2D): bound the sector by mirror lines instead (angle 180/n)")(
+      "sector", po::value<double>(),
+      "pack a rotationally periodic sector of 360/n deg, n in [1, 64] (360 the whole body; 3D: about z)")(
+      "mirror", "with --sector (2D): bound the sector by mirror lines instead (180/n deg, n in [1, 64])")(
       "domain", po::value<std::string>()->default_value("full"), "full | octant | 1/48 (shells)")(
       "seed", po::value<std::uint64_t>()->default_value(1), "random seed (same seed, same packing)")(
       "sigma-um", po::value<double>()->default_value(50.0), "std. deviation of the Gaussian sizes [um]")(
@@ -124,7 +206,12 @@ int pack_command(const std::vector<std::string>& args) {
     return 0;
   const auto label = values["system"].as<std::string>();
   const auto system = scene::parse_label(label);
-  return system.dimension == 2 ? run_pack<2>(system, label, values) : run_pack<3>(system, label, values);
+  try {
+    return system.dimension == 2 ? run_pack<2>(system, label, values) : run_pack<3>(system, label, values);
+  } catch (const Interrupted& stop) {
+    fmt::print(stderr, "{}\n", stop.what());
+    return stop.exit_code();
+  }
 }
 
 }  // namespace

@@ -27,6 +27,21 @@ class NumericalError : public Error {
   using Error::Error;
 };
 
+/// The user stopped the program (SIGINT, SIGTERM): thrown from a progress callback or a step
+/// loop to unwind a long computation cleanly. Not an Error (no failure of the input or the
+/// numerics): whoever catches it prints its one-line message and exits with exit_code().
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted(int signal_number, const std::string& message)
+      : std::runtime_error(message), signal_(signal_number) {}
+  int signal_number() const { return signal_; }
+  /// The shell's convention for a program ended by signal s: 128 + s (130 SIGINT, 143 SIGTERM).
+  int exit_code() const { return 128 + signal_; }
+
+ private:
+  int signal_;
+};
+
 template <class E = InputError, class... Args>
 [[noreturn]] void fail(fmt::format_string<Args...> format, Args&&... args) {
   throw E(fmt::format(format, std::forward<Args>(args)...));

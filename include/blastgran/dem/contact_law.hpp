@@ -126,6 +126,8 @@ class LinearSpringDashpot {
   ContactForce<D> evaluate(const Vec<D>& normal, double overlap, const Vec<D>& v_rel, double r_i, double r_j,
                            double inv_mass_sum, Vec<D>& history, double dt) const {
     // inv_mass_sum = 1/m_i + 1/m_j = 1/m_eff; written so that a contact costs one division.
+    // Two fixed grains (both masses infinite, inv_mass_sum 0): no force, neither can move.
+    if (inv_mass_sum <= 0.0) return {Vec<D>::Zero(), 0.0, 0.0};
     const double k_n = normal_stiffness(r_i, r_j);
     const double h = 0.5 * dt * inv_mass_sum;  // (dt/2) / m_eff [s/kg]
     const double m_eff = 1.0 / inv_mass_sum;   // kg

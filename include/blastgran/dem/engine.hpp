@@ -407,7 +407,8 @@ class Engine {
     }
     PairLimit worst{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), 0, 0};
     auto consider = [&](double r_a, double m_a, double r_b, double m_b) {
-      const double m_eff = std::isinf(m_b) ? m_a : m_a * m_b / (m_a + m_b);
+      if (std::isinf(m_a) && std::isinf(m_b)) return;  // two fixed grains: nothing moves
+      const double m_eff = std::isinf(m_b) ? m_a : std::isinf(m_a) ? m_b : m_a * m_b / (m_a + m_b);
       const double k = law_.normal_stiffness(r_a, r_b);
       const double omega = std::sqrt(k / m_eff);
       const double xi = std::min(law_.damping_ratio(k, m_eff), 0.999999);
@@ -691,7 +692,10 @@ class Engine {
     auto& p = particles_;
     const std::size_t n = p.size();
     require(std::isfinite(gravity_.squaredNorm()), "gravity must be finite");
-    for (std::size_t i = 0; i < n; ++i) p.force[i] = p.mass[i] * gravity_;
+    // Gravity on the free grains only: a fixed grain (infinite mass, inv_mass 0) would get
+    // inf * 0 = NaN; it takes contact forces (never applied: its kicks are inv_mass * F = 0).
+    for (std::size_t i = 0; i < n; ++i)
+      p.force[i] = p.inv_mass[i] > 0.0 ? VecD(p.mass[i] * gravity_) : VecD::Zero();
     // Rows are split into contiguous blocks, one per thread; a thread's reactions on grains of
     // other blocks go to its own buffer, summed in thread order afterwards (deterministic for a
     // given thread count).

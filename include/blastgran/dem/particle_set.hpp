@@ -61,7 +61,9 @@ struct ParticleSet {
     id.reserve(n);
   }
 
-  /// Appends a grain; returns its index. Mass must be positive (or +inf for a fixed grain).
+  /// Appends a grain; returns its index. Mass must be positive (or +inf for a fixed grain: inverse
+  /// mass 0, no gravity, never accelerated by a contact, so it keeps its velocity; at rest it stays
+  /// exactly put, an obstacle for the others).
   std::size_t add(const VecD& x, const VecD& v, double radius_m, double mass_kg, std::int64_t identity = -1) {
     require(radius_m > 0.0 && std::isfinite(radius_m), "particle radius {} m must be positive and finite",
             radius_m);

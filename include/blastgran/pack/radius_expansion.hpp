@@ -56,6 +56,20 @@
 
 namespace blastgran::pack {
 
+/// Where a packing stands, for a progress display (PackingOptions::progress).
+struct PackProgress {
+  std::size_t steps = 0;       // relaxation steps so far (Packing::iterations at the end)
+  std::size_t expansions = 0;  // expansion steps so far
+  double phi = 0.0;            // packing fraction at the current radius scale
+  double phi_target = 0.0;     // phi0
+  std::size_t grains = 0;
+  double wall_s = 0.0;  // since the packing started [s]
+};
+
+/// Called during a packing about every PackingOptions::progress_interval_s of wall time; it may
+/// throw (e.g. blastgran::Interrupted) to cancel the packing, which then ends by that exception.
+using PackProgressCallback = std::function<void(const PackProgress&)>;
+
 struct PackingOptions {
   double phi_target = 0.6;  // grain volume / domain volume
   std::uint64_t seed = 1;
@@ -80,8 +94,11 @@ struct PackingOptions {
   double max_growth = 0.01;      // largest relative radius increase per expansion
   std::size_t easy_steps = 50;   // a relaxation this short speeds the expansion up
   std::size_t hard_steps = 500;  // one this long slows it down
-  /// Called after each expansion step with (phi reached, relaxation steps so far).
-  std::function<void(double, std::size_t)> progress;
+  /// Progress report, called from the relaxation loop (the clock is read every
+  /// progress_check_steps steps); nothing it does changes the packing, bit for bit.
+  PackProgressCallback progress;
+  double progress_interval_s = 0.5;       // wall time between two calls [s]
+  std::size_t progress_check_steps = 16;  // relaxation steps between two looks at the clock
 
   /// Quasi-static preset: every expansion relaxed until the largest overlap (not the rms) is
   /// below 2e-3 d_mean, longer final relaxation. C-12-50-0.84 (1/16 sector, 6 seeds): phi0
@@ -152,7 +169,6 @@ class RadiusExpansion {
           last ? relax(options_.relax_tolerance, false, options_.final_stall_iterations,
                        options_.final_iterations)
                : relax(options_.stage_tolerance, options_.stage_rms, options_.stage_iterations);
-      if (options_.progress) options_.progress(phi_at_scale(), iterations_);
       if (!converged) {
         // Jammed. At full size with small overlaps left, shrinking finishes the packing.
         if (last && finish_acceptable()) break;
@@ -221,7 +237,8 @@ class RadiusExpansion {
             "packing: phi_start = {} must lie in (0, phi0 = {}]", options_.phi_start, options_.phi_target);
     const double target_volume = options_.phi_target * domain_.volume();
     const double expected = target_volume / sizes.mean_grain_volume<D>();
-    require(expected <= double(options_.max_particles),
+    require(options_.progress_check_steps >= 1, "packing: progress_check_steps must be >= 1");
+    require(std::isfinite(expected) && expected <= double(options_.max_particles),
             "packing: about {:.0f} grains needed in {}, above the limit of {}", expected, domain_.describe(),
             options_.max_particles);
     target_radius_.reserve(std::size_t(expected * 1.01) + 8);
@@ -554,6 +571,7 @@ class RadiusExpansion {
       if (step - best_step > stall_steps || step >= max_steps || iterations_ >= options_.max_iterations)
         return {false, step};
       ++iterations_;
+      if (options_.progress && iterations_ % options_.progress_check_steps == 0) report_progress();
       const double power = sums.power, f2 = sums.f2, v2 = sums.v2;
       double keep = 1.0 - alpha, mix = f2 > 0.0 ? alpha * std::sqrt(v2 / f2) : 0.0;
       if (power > 0.0) {
@@ -571,6 +589,16 @@ class RadiusExpansion {
       // sweep, which also tracks how far the grains moved since the list was built.
       move = {keep, mix, dt};
     }
+  }
+
+  // ---- progress -------------------------------------------------------------------------
+  /// Calls options_.progress if progress_interval_s passed since the last call (or the start).
+  void report_progress() {
+    const double now_s = clock_.seconds();
+    if (now_s < next_report_s_) return;
+    next_report_s_ = now_s + options_.progress_interval_s;
+    options_.progress(
+        PackProgress{iterations_, expansions_, phi_at_scale(), options_.phi_target, x_.size(), now_s});
   }
 
   // ---- finishing --------------------------------------------------------------------------
@@ -705,6 +733,8 @@ class RadiusExpansion {
   bool stale_ = true;     // the neighbour list must be rebuilt before use
   double d_mean_ = 0.0, r_max_target_ = 0.0, nominal_phi_ = 0.0;
   std::size_t iterations_ = 0, expansions_ = 0, builds_ = 0, shakes_ = 0;
+  WallTimer clock_;             // since construction, for the progress reports
+  double next_report_s_ = 0.0;  // first report at the first look at the clock
 };
 
 }  // namespace detail

@@ -43,7 +43,12 @@ class SizeDistribution {
   static SizeDistribution truncated_gaussian(double mu_m, double sigma_m, double d_min_m, double d_max_m) {
     require(d_min_m > 0.0 && d_max_m > d_min_m, "truncated Gaussian needs 0 < d_min ({} m) < d_max ({} m)",
             d_min_m, d_max_m);
-    require(sigma_m > 0.0, "truncated Gaussian sigma {} m must be positive", sigma_m);
+    const double min_sigma_m = min_sigma_of_window * (d_max_m - d_min_m);
+    require(
+        sigma_m >= min_sigma_m && std::isfinite(sigma_m),
+        "truncated Gaussian sigma {} m must be finite and at least {} m (1/1000 of the window [{}, {}] m, "
+        "which the size moments resolve)",
+        sigma_m, min_sigma_m, d_min_m, d_max_m);
     SizeDistribution s(Kind::truncated_gaussian, d_min_m, d_max_m);
     s.mu_ = mu_m;
     s.sigma_ = sigma_m;
@@ -67,9 +72,18 @@ class SizeDistribution {
     return truncated_gaussian(0.5 * (lo + hi), sigma_m, d_min_m, d_max_m);
   }
 
+  /// Narrowest truncated Gaussian, as a fraction of its window d_max - d_min: moment() integrates
+  /// with 4000 Simpson panels, 4 per sigma at this width (a narrower spike falls between nodes).
+  static constexpr double min_sigma_of_window = 1e-3;
+
   /// The paper's sand: 400-800 um, truncated mean 550 um, sigma 50 um (see the file comment).
+  static constexpr double paper_d_min_m = 400.0 * units::um, paper_d_max_m = 800.0 * units::um;
   static SizeDistribution paper(double sigma_m = 50.0 * units::um) {
-    return truncated_gaussian_with_mean(550.0 * units::um, sigma_m, 400.0 * units::um, 800.0 * units::um);
+    return truncated_gaussian_with_mean(550.0 * units::um, sigma_m, paper_d_min_m, paper_d_max_m);
+  }
+  /// Smallest sigma paper() takes [m] (0.4 um).
+  static constexpr double paper_min_sigma_m() {
+    return min_sigma_of_window * (paper_d_max_m - paper_d_min_m);
   }
 
   /// Draws uniformly from a given list of diameters (the empirical distribution).

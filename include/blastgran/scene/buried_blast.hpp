@@ -29,10 +29,12 @@
 #include <blastgran/pack/radius_expansion.hpp>
 #include <blastgran/pack/size_distribution.hpp>
 #include <blastgran/scene/label.hpp>
+#include <blastgran/scene/sector.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -42,6 +44,14 @@ namespace blastgran::scene {
 /// Target length of the charge's surface facets in mean grain diameters when the mesh is chosen
 /// automatically: inside the paper's converged range 3-10 (section 2), near its fine end.
 inline constexpr double auto_charge_facet_diameters = 4.0;
+
+/// 2D charge wedges narrower than this [deg] get the polar mesh (fem/mesh_generators.hpp), which
+/// has no core block: SceneOptions::charge_inner_fraction does not apply to them.
+inline constexpr double polar_wedge_below_deg = 45.0;
+
+inline bool polar_charge_wedge(double sector_deg) {
+  return sector_deg < polar_wedge_below_deg;
+}
 
 struct SceneOptions {
   std::string label = "C-12-50-0.84";
@@ -84,26 +94,85 @@ struct SceneOptions {
   double max_energy_error = 0.05;
   int threads = 0;  // OpenMP threads (0: the DEM's default); not physics: results on 1 thread are reference
 
+  /// Checks every field for finiteness and a physical range; the message names the option, the
+  /// value and the limit. The sector angle is checked as the 2D scene takes it (360 or a mirror
+  /// wedge 180/n, scene_sector_rule) and the domain as the 3D scene does, whatever the dimension
+  /// (the defaults are valid for both; check_domain_options refuses one given for the wrong one).
   void validate() const {
-    require(grain_density > 0.0, "grain density {} kg/m^3 must be positive", grain_density);
+    check_sector_angle(sector_deg, scene_sector_rule);
+    require(domain == "octant" || domain == "1/48" || domain == "full",
+            "3D domain '{}' must be octant, 1/48 or full", domain);
+    check_materials();
+    require(psd_sigma_m >= pack::SizeDistribution::paper_min_sigma_m() && psd_sigma_m < 1.0,
+            "grain size sigma {} m must lie in [{}, 1) m", psd_sigma_m,
+            pack::SizeDistribution::paper_min_sigma_m());
+    check_charge_mesh();
+    require(dt_fraction > 0.0 && dt_fraction <= 0.2,
+            "dt fraction {} of the contact time must lie in (0, 0.2]", dt_fraction);
+    require(t_end_tau > 0.0 && t_end_tau <= 100.0, "t_end = {} tau must lie in (0, 100]", t_end_tau);
+    require(penalty_factor > 0.0 && penalty_factor <= 100.0,
+            "penalty factor {} must be positive and at most 100", penalty_factor);
+    require(skin_m > 0.0 && skin_m <= 1e-2, "skin {} m must be positive and at most 0.01 m", skin_m);
+    require(max_overlap_fraction > 0.0 && max_overlap_fraction <= 1.0,
+            "overlap limit {} of the smaller radius must lie in (0, 1]", max_overlap_fraction);
+    require(max_energy_error > 0.0 && max_energy_error <= 1e3,
+            "energy balance limit {} must be positive and at most 1000", max_energy_error);
+    require(threads >= 0 && threads <= 1024, "threads = {} must lie in [0, 1024]", threads);
+  }
+
+ private:
+  /// Grain material and contact law: finite, in ranges that real grains span with room to spare.
+  void check_materials() const {
+    require(grain_density > 0.0 && grain_density <= 1e5,
+            "grain density {} kg/m^3 must be positive and at most 1e5 (range (0, 1e5])", grain_density);
+    require(youngs_modulus > 0.0 && youngs_modulus <= 1e13,
+            "Young's modulus {} Pa must be positive and at most 1e13 Pa (range (0, 1e13])", youngs_modulus);
+    require(shear_modulus >= 0.0 && shear_modulus <= 1e13, "shear modulus {} Pa must lie in [0, 1e13] Pa",
+            shear_modulus);
     require(damping_ratio >= 0.0 && damping_ratio < 1.0, "damping ratio xi = {} must lie in [0, 1)",
             damping_ratio);
-    require(friction >= 0.0, "friction mu = {} must be >= 0", friction);
+    require(friction >= 0.0 && friction <= 100.0, "friction mu = {} must be >= 0 and finite (range [0, 100])",
+            friction);
+  }
+
+  void check_charge_mesh() const {
     require(charge_cells == 0 || (charge_cells >= 2 && charge_cells <= 2000),
             "charge cells per radius {} must be 0 (auto) or lie in [2, 2000]", charge_cells);
     require(charge_inner_fraction == 0.0 || (charge_inner_fraction >= 0.05 && charge_inner_fraction <= 0.8),
             "charge inner fraction {} must be 0 (auto) or lie in [0.05, 0.8]", charge_inner_fraction);
     require(charge_grading >= 0.1 && charge_grading <= 10.0, "charge grading {} must lie in [0.1, 10]",
             charge_grading);
-    require(dt_fraction > 0.0 && dt_fraction <= 0.2,
-            "dt fraction {} of the contact time must lie in (0, 0.2]", dt_fraction);
-    require(t_end_tau > 0.0 && t_end_tau <= 100.0, "t_end = {} tau must lie in (0, 100]", t_end_tau);
-    require(penalty_factor > 0.0, "penalty factor {} must be positive", penalty_factor);
-    require(skin_m > 0.0, "skin {} m must be positive", skin_m);
-    require(max_energy_error > 0.0, "energy balance limit {} must be positive", max_energy_error);
-    require(threads >= 0 && threads <= 1024, "threads = {} must lie in [0, 1024]", threads);
   }
 };
+
+/// Refuses a charge inner fraction (core block size) for a 2D polar wedge (< 45 deg), whose mesh
+/// has no core block (its tangential facets follow the grains through the arc width instead).
+inline void check_charge_inner_fraction_applies(const SceneOptions& o) {
+  require(o.charge_inner_fraction == 0.0 || !polar_charge_wedge(o.sector_deg),
+          "charge inner fraction {} is not used by the polar charge mesh of a {} deg wedge (below {} deg the "
+          "mesh has no core block): leave it 0 (auto) or use a wedge of at least {} deg",
+          o.charge_inner_fraction, o.sector_deg, polar_wedge_below_deg, polar_wedge_below_deg);
+}
+
+/// Refuses domain options that do not apply to the system instead of ignoring them: a sector
+/// (`sector_given`) for a spherical (S) system, a domain (`domain_given`) for a cylindrical (C)
+/// one, and a charge inner fraction on a polar wedge (< 45 deg), whose mesh has no core block.
+/// `given` means set by the user (the driver knows; SceneOptions holds defaults for both).
+inline void check_domain_options(const SceneOptions& o, const SystemLabel& label, bool sector_given,
+                                 bool domain_given) {
+  if (label.dimension == 3)
+    require(!sector_given,
+            "--sector {} deg applies to cylindrical (C) systems only; {} is spherical (S): give --domain "
+            "octant, 1/48 or full",
+            o.sector_deg, o.label);
+  else
+    require(!domain_given,
+            "--domain '{}' applies to spherical (S) systems only; {} is cylindrical (C): give --sector (360 "
+            "or 180/n deg)",
+            o.domain, o.label);
+  o.validate();
+  if (label.dimension == 2) check_charge_inner_fraction_applies(o);
+}
 
 /// One sample of the run's time series (SI; 2D extensive values per metre of depth).
 struct Sample {
@@ -120,8 +189,12 @@ struct Sample {
 template <int D>
 class BuriedBlast {
  public:
-  explicit BuriedBlast(const SceneOptions& options)
-      : BuriedBlast(options, make_packing(options, parse_label(options.label)), nullptr) {}
+  /// Packs the grains and builds the scene. `progress` (optional) is called during the packing
+  /// (pack::PackProgress; it may throw to cancel, e.g. blastgran::Interrupted); the packing is
+  /// the same bit for bit with or without it.
+  explicit BuriedBlast(const SceneOptions& options, pack::PackProgressCallback progress = {})
+      : BuriedBlast(options, make_packing(options, parse_label(options.label), std::move(progress)),
+                    nullptr) {}
 
   /// Rebuilds a scene from what save() wrote (options, packing, state) without packing again;
   /// `threads` >= 0 replaces the stored thread count (results on one thread are bitwise the same).
@@ -261,8 +334,23 @@ class BuriedBlast {
   /// Charge cells per radius N of the mesh in use (SceneOptions::charge_cells resolved).
   int charge_cells() const { return charge_cells_per_radius(options_, label_); }
 
-  /// Core block fraction a/R of the mesh in use (SceneOptions::charge_inner_fraction resolved).
-  double charge_inner_fraction() const { return charge_core_fraction(options_, label_, charge_cells()); }
+  /// Core block fraction a/R of the mesh in use (SceneOptions::charge_inner_fraction resolved);
+  /// NaN where the mesh has none: a 2D polar wedge (< polar_wedge_below_deg), whose tangential
+  /// cells follow from the arc width (charge_polar_arc_width()) instead.
+  double charge_inner_fraction() const {
+    if (polar_mesh()) return std::numeric_limits<double>::quiet_NaN();
+    return charge_core_fraction(options_, label_, charge_cells());
+  }
+
+  /// Arc width of the polar wedge's cells [radial cell sizes] (fem::DiscMeshOptions::
+  /// polar_min_arc_width); NaN for a mesh with a core block.
+  double charge_polar_arc_width() const {
+    if (!polar_mesh()) return std::numeric_limits<double>::quiet_NaN();
+    return polar_arc_width(options_, label_, charge_cells());
+  }
+
+  /// The charge mesh is a 2D polar wedge (no core block).
+  bool polar_mesh() const { return D == 2 && polar_charge_wedge(options_.sector_deg); }
 
   /// Boundary facet size over the mean grain diameter (the paper's converged range is 3-10).
   double facet_to_grain_ratio() const {
@@ -427,25 +515,23 @@ class BuriedBlast {
     }
   }
 
-  static pack::Packing<D> make_packing(const SceneOptions& o, const SystemLabel& label) {
+  static pack::Packing<D> make_packing(const SceneOptions& o, const SystemLabel& label,
+                                       pack::PackProgressCallback progress) {
     o.validate();
+    if constexpr (D == 2) check_charge_inner_fraction_applies(o);
     const auto sizes = pack::SizeDistribution::paper(o.psd_sigma_m);
     pack::PackingOptions p;
     p.phi_target = label.phi0;
     p.seed = o.seed;
+    p.progress = std::move(progress);
     return pack::pack_radius_expansion(
         pack::Domain<D>::annulus(label.R_in_m, label.R_out_m, grain_symmetry(o)), sizes, p);
   }
 
   static dem::Symmetry<D> grain_symmetry(const SceneOptions& o) {
     if constexpr (D == 2) {
-      if (o.sector_deg >= 360.0) return dem::Symmetry<D>::none();
-      require(o.sector_deg >= 1.0 && o.sector_deg <= 90.0,
-              "sector angle {} deg must be 360 or lie in [1, 90] (the charge wedge mesh's range)",
-              o.sector_deg);
-      const double copies = 180.0 / o.sector_deg;
-      require(std::abs(copies - std::round(copies)) < 1e-9,
-              "sector angle {} deg must be 180/n (90, 60, 45, 36, 30, 22.5, ...)", o.sector_deg);
+      // 360 or 180/n, n in [2, 64] (the charge wedge mesh takes at most 90 deg)
+      if (check_sector_angle(o.sector_deg, scene_sector_rule) == 1) return dem::Symmetry<D>::none();
       // Mirror lines, not a rotationally periodic seam: the charge wedge has rollers on its
       // straight edges (a mirror condition), and only mirrors keep the two consistent. With a
       // periodic seam the wedge's two edge nodes, loaded by different grains, drift apart and
@@ -508,6 +594,14 @@ class BuriedBlast {
     return std::clamp(nc / N, 0.05, 0.8);
   }
 
+  /// Polar wedges: arcs in [w, 3 w] h around the facet target (geometric mean sqrt(3) w). A
+  /// polar wedge has no core block, so a charge inner fraction is refused there; checkpoints of
+  /// runs made before that kept the mesh's default width with one, and resume with it.
+  static double polar_arc_width(const SceneOptions& o, const SystemLabel& label, int N) {
+    if (o.charge_inner_fraction != 0.0) return fem::DiscMeshOptions{}.polar_min_arc_width;
+    return std::clamp(auto_facet_m(o) * N / (std::sqrt(3.0) * label.R_in_m), 0.55, 10.0);
+  }
+
   static fem::Solver<D> make_fem(const SceneOptions& o, const SystemLabel& label) {
     fem::SolverOptions<D> s;
     s.threads = std::max(1, o.threads);
@@ -515,12 +609,9 @@ class BuriedBlast {
       fem::DiscMeshOptions m;
       m.radius_m = label.R_in_m;
       m.cells_per_radius = charge_cells_per_radius(o, label);
-      m.sector_angle_deg = o.sector_deg >= 360.0 ? 360.0 : o.sector_deg;
+      m.sector_angle_deg = o.sector_deg;  // 360 or 180/n <= 90 (validated)
       m.inner_fraction = charge_core_fraction(o, label, m.cells_per_radius);
-      // polar wedges: arcs in [w, 3 w] h around the facet target (geometric mean sqrt(3) w)
-      if (o.charge_inner_fraction == 0.0)
-        m.polar_min_arc_width =
-            std::clamp(auto_facet_m(o) * m.cells_per_radius / (std::sqrt(3.0) * label.R_in_m), 0.55, 10.0);
+      m.polar_min_arc_width = polar_arc_width(o, label, m.cells_per_radius);
       m.radial_grading = o.charge_grading;
       return fem::Solver<D>(fem::disc_mesh(m), s);
     } else {
