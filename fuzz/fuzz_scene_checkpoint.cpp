@@ -2,14 +2,16 @@
 // DIR/checkpoint.bin, through the library's own readers: the container (io::parse_checkpoint, as
 // io::read_checkpoint calls it), the run header, the scene (scene::BuriedBlast<D>(BinaryReader&,
 // threads)) and the observer (diag::RunObserver<D>::load). The run header (tag, format,
-// dimension, run options) is private to src/driver/cmd_run.cpp (resume_run); it is mirrored here
-// field by field. The first byte picks the mode, as in fuzz_checkpoint: even - the input is a
-// whole checkpoint file; odd - the rest is a payload wrapped in a valid header, so that the
-// fuzzer gets past the checksum. A scene that loads takes one step: garbage must end in an
-// InputError or a NumericalError, never in a crash, a hang or an allocation beyond the input.
+// dimension, run options) comes from the driver's src/driver/run_options.hpp, as resume_run reads it. The
+// first byte picks the mode, as in fuzz_checkpoint: even - the input is a whole checkpoint file; odd - the
+// rest is a payload wrapped in a valid header, so that the fuzzer gets past the checksum. A scene that loads
+// takes one step: garbage must end in an InputError or a NumericalError, never in a crash, a hang or an
+// allocation beyond the input.
 #include <blastgran/diag/run_observer.hpp>
 #include <blastgran/io/checkpoint.hpp>
 #include <blastgran/scene/buried_blast.hpp>
+
+#include "../src/driver/run_options.hpp"
 
 #include <cstdint>
 #include <string>
@@ -19,19 +21,13 @@ namespace {
 
 using namespace blastgran;
 
-// Mirrors of src/driver/cmd_run.cpp: run_tag, run_format and read_run_options.
-constexpr std::string_view run_tag = "blastgran-run";
-constexpr std::uint32_t run_format = 1;
-
-/// Reads the run header as resume_run does; false where resume_run would refuse the file.
+/// Reads the run header and options as resume_run does (the driver's own code); false where
+/// resume_run would refuse the file.
 bool read_run_header(io::BinaryReader& in, std::uint32_t& dimension) {
-  if (in.string() != run_tag || in.value<std::uint32_t>() != run_format) return false;
-  dimension = in.value<std::uint32_t>();
-  if (dimension != 2 && dimension != 3) return false;
-  const double vtk_every_tau = in.value<double>();
-  (void)in.value<bool>();  // plot
-  const double checkpoint_every_tau = in.value<double>();
-  return vtk_every_tau >= 0.0 && checkpoint_every_tau >= 0.0 && checkpoint_every_tau <= 100.0;
+  dimension = driver::read_run_header(in, "fuzz-run/checkpoint.bin");
+  driver::RunOptions options;
+  driver::read_run_options(in, options);
+  return true;
 }
 
 /// What Run<D>'s resume constructor reads after the header (its LoopState is driver-private).

@@ -7,6 +7,7 @@
 #include <blastgran/core/error.hpp>
 #include <blastgran/io/printable.hpp>
 
+#include <fmt/core.h>
 #include <boost/program_options.hpp>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -30,6 +32,16 @@ struct Command {
 
 std::map<std::string, Command>& command_table();
 bool register_command(Command command);
+
+/// A value option whose default is `*target`, shown in --help as the shortest text that reads
+/// back to the same number (0.2, not Boost's 0.20000000000000001).
+template <class T>
+po::typed_value<T>* with_default(T* target) {
+  if constexpr (std::is_floating_point_v<T>)
+    return po::value(target)->default_value(*target, fmt::format("{}", *target));
+  else
+    return po::value(target)->default_value(*target);
+}
 
 /// Parses `args` against `options` (plus --help and --config). Returns false if --help was
 /// given (usage has then been printed); throws InputError with a one-line message otherwise.

@@ -53,15 +53,15 @@ int analyze(const std::vector<std::string>& args) {
   po::options_description described("analyze");
   described.add_options()("dir", po::value(&folder), "run folder holding field.csv")(
       "out", po::value(&out), "where to write the analysis (default: the run folder)")(
-      "r-max", po::value(&r_max)->default_value(r_max),
+      "r-max", cli::with_default(&r_max),
       "track waves on the bands with r~ <= this (0, 10]; at least 2 bands")(
-      "smoothing", po::value(&o.smoothing_samples)->default_value(o.smoothing_samples),
+      "smoothing", cli::with_default(&o.smoothing_samples),
       "moving-average window [samples, odd, at most a quarter of the field's samples]")(
-      "arrival-fraction", po::value(&o.arrival_fraction)->default_value(o.arrival_fraction),
+      "arrival-fraction", cli::with_default(&o.arrival_fraction),
       "BW arrival: crossing of this fraction of a band's peak")(
-      "release-fraction", po::value(&o.release_fraction)->default_value(o.release_fraction),
+      "release-fraction", cli::with_default(&o.release_fraction),
       "RW arrival: fall below this fraction of the peak")(
-      "min-peak-fraction", po::value(&o.min_peak_fraction)->default_value(o.min_peak_fraction),
+      "min-peak-fraction", cli::with_default(&o.min_peak_fraction),
       "ignore bands whose peak is below this fraction of the largest");
   po::positional_options_description positional;
   positional.add("dir", 1);

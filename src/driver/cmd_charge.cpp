@@ -13,6 +13,7 @@
 #include <blastgran/fem/solver.hpp>
 #include <blastgran/fem/taylor_wave.hpp>
 #include <blastgran/io/atomic_file.hpp>
+#include <blastgran/io/output_folder.hpp>
 
 #include <fmt/core.h>
 #include <fmt/os.h>
@@ -236,6 +237,7 @@ int run_charge(const std::vector<std::string>& args) {
   namespace po = blastgran::cli::po;
   Inputs in;
   double radius_mm = 0, t_end_us = 0;
+  double max_steps = 1e7;
   po::options_description options("charge options");
   options.add_options()("geometry", po::value(&in.geometry)->default_value("cylinder"), "cylinder | sphere")(
       "model", po::value(&in.model)->default_value("mesh"), "mesh (2D disc / 3D ball FEM) | radial (1D)")(
@@ -252,6 +254,8 @@ int run_charge(const std::vector<std::string>& args) {
       "cfl", po::value(&in.cfl)->default_value(0.5), "fraction of the stable time step")(
       "sector", po::value(&in.sector_deg)->default_value(90.0),
       "mesh sector [deg]: disc 360, 180 or 45-90; ball 90 (octant) or 360 (symmetric sectors are exact)")(
+      "max-steps", po::value(&max_steps)->default_value(max_steps, "1e7"),
+      "refuse a run estimated to need more steps than this")(
       "threads", po::value(&in.threads)->default_value(1),
       "OpenMP threads of the mesh solver (bitwise identical results)")("out", po::value(&in.out)->required(),
                                                                        "output folder");
@@ -273,8 +277,17 @@ int run_charge(const std::vector<std::string>& args) {
   if (values.count("t-end") == 0) t_end_us = 0.9 * in.radius_m / cj.D_m_s / units::us;
   require(t_end_us > 0.0 && t_end_us <= 1e4, "--t-end {} us must lie in (0, 1e4]", t_end_us);
   in.t_end_s = t_end_us * units::us;
+  // Step count before the run: the stable step is about cfl * (R / N) / D (no wave in the
+  // products outruns the detonation front, c + |u| <= D), so a run needs about this many.
+  require(max_steps >= 1.0 && max_steps <= 1e15, "--max-steps {} must lie in [1, 1e15]", max_steps);
+  const double steps = in.t_end_s * cj.D_m_s * double(in.cells) / (in.cfl * in.radius_m);
+  require(
+      steps <= max_steps,
+      "charge: the run needs about {:.3g} steps (--t-end {} us, --cells {}, --cfl {}, --radius {} mm), more "
+      "than --max-steps {:.3g}; raise --max-steps to allow it",
+      steps, t_end_us, in.cells, in.cfl, radius_mm, max_steps);
 
-  io::ensure_folder(in.out);  // before the run: an unwritable folder fails now, not after it
+  const io::FolderLock lock(in.out);  // before the run: an unwritable or busy folder fails now
 
   WallTimer timer;
   const ChargeRun run = in.model == "mesh" ? run_mesh(in) : run_radial(in);

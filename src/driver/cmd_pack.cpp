@@ -5,6 +5,7 @@
 #include <blastgran/core/units.hpp>
 #include <blastgran/io/atomic_file.hpp>
 #include <blastgran/io/json.hpp>
+#include <blastgran/io/output_folder.hpp>
 #include <blastgran/pack/packing_io.hpp>
 #include <blastgran/pack/radius_expansion.hpp>
 #include <blastgran/scene/label.hpp>
@@ -24,6 +25,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "stop_signals.hpp"
 
 namespace {
 
@@ -80,49 +82,6 @@ pack::Domain<D> make_domain(const SystemLabel& s, const DomainChoice& c) {
        D == 2 ? "cylindrical (C)" : "spherical (S)");
 }
 
-// ---- SIGINT / SIGTERM: the handler sets a flag, the packer's progress callback throws ----------
-volatile std::sig_atomic_t stop_signal = 0;
-
-extern "C" void on_pack_stop_signal(int signal) {
-  stop_signal = signal;
-}
-
-/// The first SIGINT / SIGTERM asks the packing to stop (SA_RESETHAND restores the default
-/// action on entry), so a second one ends the program at once.
-void catch_stop_signals() {
-  struct sigaction action {};
-  action.sa_handler = on_pack_stop_signal;
-  sigemptyset(&action.sa_mask);
-  action.sa_flags = SA_RESETHAND;
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
-
-void release_stop_signals() {
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-}
-
-const char* signal_name(int signal) {
-  return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal";
-}
-
-/// Progress line on a terminal ("\r", rewritten in place) and the stop request of a signal.
-pack::PackProgressCallback pack_progress(const std::string& label, bool tty) {
-  return [label, tty](const pack::PackProgress& p) {
-    if (const int signal = stop_signal) {
-      if (tty) fmt::print(stderr, "\r\033[K");
-      throw Interrupted(signal, fmt::format("pack: interrupted by {} at relaxation step {} (phi {:.4f} of "
-                                            "{}, {:.1f} s); nothing written",
-                                            signal_name(signal), p.steps, p.phi, p.phi_target, p.wall_s));
-    }
-    if (!tty) return;
-    fmt::print(stderr, "\r\033[K{}: phi {:.4f} of {}, {} grains, step {}, {:.0f} s", label, p.phi,
-               p.phi_target, p.grains, p.steps, p.wall_s);
-    std::fflush(stderr);
-  };
-}
-
 template <int D>
 int run_pack(const SystemLabel& s, const std::string& label, const po::variables_map& values) {
   const auto out = std::filesystem::path(values["out"].as<std::string>());
@@ -143,17 +102,17 @@ int run_pack(const SystemLabel& s, const std::string& label, const po::variables
   options.phi_target = s.phi0;
   options.seed = seed;
   options.phi_tolerance = phi_tolerance;
-  io::ensure_folder(out);
+  const io::FolderLock lock(out);  // one writer per folder
 
   const bool tty = isatty(fileno(stderr)) != 0;
-  options.progress = pack_progress(label, tty);
+  options.progress = driver::packing_progress("pack", label, tty, "nothing written");
   WallTimer timer;
-  catch_stop_signals();
+  driver::install_stop_handlers();
   const auto packing = pack::pack_radius_expansion<D>(domain, sizes, options);
-  release_stop_signals();
-  if (const int signal = stop_signal)  // came as the packing finished: stop all the same
+  for (int signal : {SIGINT, SIGTERM, SIGHUP}) std::signal(signal, SIG_DFL);
+  if (const int signal = driver::stop_signal)  // came as the packing finished: stop all the same
     throw Interrupted(signal, fmt::format("pack: interrupted by {} as the packing finished; nothing written",
-                                          signal_name(signal)));
+                                          driver::signal_name(signal)));
   if (tty) fmt::print(stderr, "\r\033[K");
   const double wall_s = timer.seconds();
 
@@ -196,8 +155,9 @@ int pack_command(const std::vector<std::string>& args) {
       "mirror", "with --sector (2D): bound the sector by mirror lines instead (180/n deg, n in [1, 64])")(
       "domain", po::value<std::string>()->default_value("full"), "full | octant | 1/48 (shells)")(
       "seed", po::value<std::uint64_t>()->default_value(1), "random seed (same seed, same packing)")(
-      "sigma-um", po::value<double>()->default_value(50.0), "std. deviation of the Gaussian sizes [um]")(
-      "phi-tolerance", po::value<double>()->default_value(0.005), "accepted shortfall of phi0")(
+      "sigma-um", po::value<double>()->default_value(50.0, "50.0"),
+      "std. deviation of the Gaussian sizes [um]")(
+      "phi-tolerance", po::value<double>()->default_value(0.005, "0.005"), "accepted shortfall of phi0")(
       "careful", "quasi-static expansion: about 4x slower, phi0 about 0.002 closer near close packing")(
       "out", po::value<std::string>()->required(), "output folder");
   po::variables_map values;

@@ -30,28 +30,14 @@
 
 #include "cli.hpp"
 #include "run_loop.hpp"
+#include "run_options.hpp"
+#include "stop_signals.hpp"
 
 namespace {
 
 using namespace blastgran;
+using namespace blastgran::driver;
 namespace fs = std::filesystem;
-
-// ---- signals: the handler only sets a flag; the step loop notices it ---------------------------
-volatile std::sig_atomic_t stop_signal = 0;
-
-extern "C" void on_stop_signal(int signal) {
-  stop_signal = signal;
-}
-
-/// SIGINT, SIGTERM and SIGHUP (a closed terminal) finish the step, checkpoint and exit; the
-/// handler is reset by the first delivery (SA_RESETHAND), so a second ^C ends the program at once.
-void install_stop_handlers() {
-  struct sigaction action {};
-  action.sa_handler = on_stop_signal;
-  sigemptyset(&action.sa_mask);
-  action.sa_flags = SA_RESTART | SA_RESETHAND;  // an interrupted write or fsync resumes
-  for (int signal : {SIGINT, SIGTERM, SIGHUP}) sigaction(signal, &action, nullptr);
-}
 
 /// A plot script: installed next to the driver (PREFIX/bin/blastgran ->
 /// PREFIX/share/blastgran/scripts), else in the source tree the driver was built from.
@@ -92,37 +78,6 @@ std::string folder_run_id(const fs::path& folder) {
   return std::regex_search(text, match, id) ? match[1].str() : std::string();
 }
 
-// Output intervals below this many tau are refused: a ParaView frame or a checkpoint every
-// 1e-300 tau would mean one per step (or, added to the schedule's mark, no progress at all).
-constexpr double min_output_interval_tau = 0.01;
-
-struct RunOptions {
-  scene::SceneOptions scene;
-  std::string out = "out/run";
-  double vtk_every_tau = 0.5;
-  bool plot = true;
-  double checkpoint_every_tau = 1.0;  // periodic DIR/checkpoint.bin [tau]; 0 = none
-  std::string run_id;                 // new_run_id() of the fresh run; a resume keeps it
-  double max_steps = 1e7;             // refuse runs estimated to need more steps (--max-steps)
-  std::int64_t thermo_every = 500;    // a thermo line every this many steps (0: only first and last)
-
-  void validate() const {
-    require(vtk_every_tau == 0.0 || (vtk_every_tau >= min_output_interval_tau && vtk_every_tau <= 100.0),
-            "--vtk-every {} tau must be 0 (none) or lie in [{}, 100]", vtk_every_tau,
-            min_output_interval_tau);
-    require(checkpoint_every_tau == 0.0 ||
-                (checkpoint_every_tau >= min_output_interval_tau && checkpoint_every_tau <= 100.0),
-            "--checkpoint-every {} tau must be 0 (no periodic checkpoints) or lie in [{}, 100]",
-            checkpoint_every_tau, min_output_interval_tau);
-    require(max_steps >= 1.0 && max_steps <= 1e15, "--max-steps {} must lie in [1, 1e15]", max_steps);
-    require(thermo_every >= 0 && thermo_every <= 1000000000, "--thermo {} steps must lie in [0, 1e9]",
-            thermo_every);
-  }
-};
-
-// Checkpoint payload: run tag | format | D | run options | scene | observer | loop state.
-constexpr std::string_view run_tag = "blastgran-run";
-constexpr std::uint32_t run_format = 2;  // 2: run id and step limit in the run options
 // The last good state is also kept in memory every this many tau (a serialised copy, ~1.7 ms
 // for the default scene, ~1 % of its loop): a numerical failure writes it as the checkpoint, so
 // that at most 0.2 tau is lost whatever --checkpoint-every says.
@@ -155,27 +110,6 @@ struct LoopState {
     require(in.done(), "checkpoint '{}' is corrupt: unread bytes after the run state", in.source());
   }
 };
-
-void write_run_options(io::BinaryWriter& out, const RunOptions& o) {
-  out.value(o.vtk_every_tau);
-  out.value(o.plot);
-  out.value(o.checkpoint_every_tau);
-  out.string(o.run_id);
-  out.value(o.max_steps);
-  out.value(o.thermo_every);
-}
-
-void read_run_options(io::BinaryReader& in, RunOptions& o) {
-  o.vtk_every_tau = in.value<double>();
-  o.plot = in.value<bool>();
-  o.checkpoint_every_tau = in.value<double>();
-  o.run_id = in.string();
-  o.max_steps = in.value<double>();
-  o.thermo_every = in.value<std::int64_t>();
-  require(o.run_id.size() == 16 && o.run_id.find_first_not_of("0123456789abcdef") == std::string::npos,
-          "checkpoint '{}' is corrupt: run id '{}'", in.source(), io::printable(o.run_id));
-  o.validate();
-}
 
 /// Steps a run from t/tau = `from_tau` to the options' end needs, estimated before packing from
 /// the stiffest pair the size distribution allows (two grains of d_min); the packer's final
@@ -335,7 +269,12 @@ class Run {
     prepare_folder(/*fresh=*/true);
     fmt::print("blastgran run: {} ({}D), seed {}\n", options_.scene.label, D, options_.scene.seed);
     try {
-      blast_ = std::make_unique<scene::BuriedBlast<D>>(options_.scene);
+      blast_ = std::make_unique<scene::BuriedBlast<D>>(
+          options_.scene, packing_progress("run", options_.scene.label, tty_,
+                                           "no checkpoint yet (the run had not started): start it again"));
+    } catch (const Interrupted& stop) {
+      write_status("interrupted", stop.what());
+      throw;
     } catch (const std::exception& error) {  // e.g. a phi0 the packer cannot reach
       write_status("failed", error.what());
       throw;
@@ -728,8 +667,13 @@ template <int D>
 int run_scene(const RunOptions& options) {
   install_stop_handlers();
   const io::FolderLock lock(options.out);  // held until the run has written its last file
-  Run<D> run(options);
-  return run.execute();
+  try {
+    Run<D> run(options);
+    return run.execute();
+  } catch (const Interrupted& stop) {  // during the packing: nothing to resume yet
+    fmt::print(stderr, "{}\n", stop.what());
+    return stop.exit_code();
+  }
 }
 
 template <int D>
@@ -744,40 +688,39 @@ int run(const std::vector<std::string>& args) {
   auto& s = o.scene;
   std::uint64_t seed = s.seed;
   po::options_description described("run");
-  described.add_options()("system", po::value(&s.label)->default_value(s.label),
-                          "system label, e.g. C-12-50-0.84")("seed", po::value(&seed)->default_value(seed),
-                                                             "packing seed (a realization)")(
-      "sector", po::value(&s.sector_deg)->default_value(s.sector_deg),
-      "2D: sector angle in degrees (360: full ring)")("domain", po::value(&s.domain)->default_value(s.domain),
-                                                      "3D: octant | 1/48 | full")(
-      "t-end", po::value(&s.t_end_tau)->default_value(s.t_end_tau), "run length in units of tau (Eq. 5)")(
-      "xi", po::value(&s.damping_ratio)->default_value(s.damping_ratio),
-      "damping ratio of the grain contacts")("mu", po::value(&s.friction)->default_value(s.friction),
-                                             "friction coefficient")(
-      "youngs-modulus", po::value(&s.youngs_modulus)->default_value(s.youngs_modulus), "grain Y [Pa]")(
-      "shear-modulus", po::value(&s.shear_modulus)->default_value(s.shear_modulus), "grain G [Pa]")(
-      "density", po::value(&s.grain_density)->default_value(s.grain_density), "grain density [kg/m^3]")(
-      "cells", po::value(&s.charge_cells)->default_value(s.charge_cells),
+  described.add_options()("system", cli::with_default(&s.label), "system label, e.g. C-12-50-0.84")(
+      "seed", cli::with_default(&seed), "packing seed (a realization)")(
+      "sector", cli::with_default(&s.sector_deg),
+      "2D (C systems only): sector angle [deg]: 360 (full ring) or a mirror wedge 180/n, n = 2..64 (90, 60, "
+      "45, "
+      "36, 30, 22.5, ..., 2.8125; below 45 the charge mesh is polar and --charge-inner-fraction does not "
+      "apply)")("domain", cli::with_default(&s.domain), "3D (S systems only): octant | 1/48 | full")(
+      "t-end", cli::with_default(&s.t_end_tau), "run length in units of tau (Eq. 5)")(
+      "xi", cli::with_default(&s.damping_ratio), "damping ratio of the grain contacts")(
+      "mu", cli::with_default(&s.friction), "friction coefficient")(
+      "youngs-modulus", cli::with_default(&s.youngs_modulus), "grain Y [Pa]")(
+      "shear-modulus", cli::with_default(&s.shear_modulus), "grain G [Pa]")(
+      "density", cli::with_default(&s.grain_density), "grain density [kg/m^3]")(
+      "cells", cli::with_default(&s.charge_cells),
       "charge cells per radius (0: about one grain diameter per layer)")(
-      "charge-inner-fraction", po::value(&s.charge_inner_fraction)->default_value(s.charge_inner_fraction),
+      "charge-inner-fraction", cli::with_default(&s.charge_inner_fraction),
       "charge mesh core block a/R: fewer, longer surface facets when smaller (0: facets ~4 grain diameters)")(
-      "charge-grading", po::value(&s.charge_grading)->default_value(s.charge_grading),
+      "charge-grading", cli::with_default(&s.charge_grading),
       "charge mesh: outermost / innermost radial layer outside the core (1: uniform)")(
-      "dt-fraction", po::value(&s.dt_fraction)->default_value(s.dt_fraction),
-      "DEM step / shortest contact time")(
-      "vtk-every", po::value(&o.vtk_every_tau)->default_value(o.vtk_every_tau),
-      "ParaView output interval [tau], 0: none")("no-plot", po::bool_switch(), "do not render run.png")(
-      "checkpoint-every", po::value(&o.checkpoint_every_tau)->default_value(o.checkpoint_every_tau),
+      "dt-fraction", cli::with_default(&s.dt_fraction), "DEM step / shortest contact time")(
+      "vtk-every", cli::with_default(&o.vtk_every_tau), "ParaView output interval [tau], 0: none")(
+      "no-plot", po::bool_switch(), "do not render run.png")(
+      "checkpoint-every", cli::with_default(&o.checkpoint_every_tau),
       "write OUT/checkpoint.bin every this many tau (0: only on SIGINT/SIGTERM and failures)")(
-      "threads", po::value(&s.threads)->default_value(s.threads),
+      "threads", cli::with_default(&s.threads),
       "OpenMP threads (0: default; results on 1 thread are the reference)")(
-      "penalty-factor", po::value(&s.penalty_factor)->default_value(s.penalty_factor),
+      "penalty-factor", cli::with_default(&s.penalty_factor),
       "charge-grain penalty stiffness / grain-wall stiffness")(
       "max-steps", po::value(&o.max_steps)->default_value(o.max_steps, "1e7"),
       "refuse a run estimated to need more steps than this")(
-      "thermo", po::value(&o.thermo_every)->default_value(o.thermo_every),
+      "thermo", cli::with_default(&o.thermo_every),
       "a thermo line (stdout and OUT/run.log) every this many steps (0: first and last only)")(
-      "out", po::value(&o.out)->default_value(o.out), "output folder");
+      "out", cli::with_default(&o.out), "output folder");
   po::variables_map values;
   if (!cli::parse_options("run",
                           "[--system LABEL] [--config FILE] [--seed S] [--sector DEG | --domain D] "
@@ -788,8 +731,9 @@ int run(const std::vector<std::string>& args) {
   o.plot = !values["no-plot"].as<bool>();
   o.run_id = new_run_id();
   o.validate();
-  s.validate();
   const auto label = scene::parse_label(s.label);
+  // A --sector for a shell or a --domain for a ring would be ignored: refused instead.
+  scene::check_domain_options(s, label, !values["sector"].defaulted(), !values["domain"].defaulted());
   // Found before the packing, not after the run: too short a record, too many steps.
   const double min_t_end_tau = 3.0 * diag::ObserverOptions{}.interval_tau;
   require(s.t_end_tau >= min_t_end_tau,
@@ -812,13 +756,7 @@ int resume_run(const ResumeRequest& request) {
           path.string());
   const io::FolderLock lock(request.folder);  // held until the resumed run has written its last file
   auto in = io::read_checkpoint(path);
-  require(in.string() == run_tag, "resume: '{}' is not the checkpoint of a 'blastgran run'", path.string());
-  const auto format = in.value<std::uint32_t>();
-  require(format == run_format, "resume: '{}' holds run format {}; this blastgran reads format {}",
-          path.string(), format, run_format);
-  const auto dimension = in.value<std::uint32_t>();
-  require(dimension == 2 || dimension == 3, "resume: '{}' is corrupt: dimension {}", path.string(),
-          dimension);
+  const std::uint32_t dimension = read_run_header(in, path.string());
   RunOptions options;
   options.out = request.folder.string();
   read_run_options(in, options);
