@@ -611,7 +611,7 @@ class Run {
       fmt::print(
           stderr,
           "blastgran: warning: energy balance error reached {:.3g}, above {} (normal runs: about 1e-3); "
-          "lower --dt-fraction, --xi or --penalty-factor\n",
+          "lower --dt-fraction (the step), or check --xi and --penalty-factor\n",
           worst_balance, energy_balance_warning);
     if (options_.plot) plot();
     fmt::print("  results: {} (summary.json, timeseries.csv, field.csv{})\n", out_.string(),
