@@ -10,7 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <vector>
 
 using namespace blastgran::fem;
 using blastgran::NumericalError;
@@ -188,6 +190,7 @@ TEST_CASE("Hourglass control damps the zero-energy mode of one-point quads", "[f
     SolverOptions<2> o;
     o.detonate = false;
     o.hourglass = kappa;
+    o.subzonal = 0.0;  // the viscosity alone (subzonal pressures resist the mode elastically too)
     Solver2 solver(box, o);
     solver.set_velocities(u);
     const double ke0 = solver.kinetic_energy();
@@ -201,6 +204,115 @@ TEST_CASE("Hourglass control damps the zero-energy mode of one-point quads", "[f
   // with the mode at second order; the hourglass viscosity removes 99.97 %
   CHECK(undamped > 0.8);
   CHECK(damped < 0.01);
+}
+
+// ---- issue 13: the O-grid kite corner in a long reverberation ------------------------------------
+
+namespace {
+
+/// The interior node that joins three elements only: the kite corner P2 of a quadrant O-grid.
+int kite_corner_node(const Mesh<2>& mesh) {
+  std::vector<int> valence(mesh.nodes.size(), 0);
+  for (const auto& q : mesh.elements)
+    for (int n : q) ++valence[n];
+  for (int i = 0; i < mesh.node_count(); ++i) {
+    const Vec<2>& x = mesh.nodes[i];
+    if (valence[i] == 3 && x.x() > 0.0 && x.y() > 0.0 && x.norm() < 0.99 * kRadius_m) return i;
+  }
+  return -1;
+}
+
+/// Largest radial slip |(|x_d| - |x_n|) - (|X_d| - |X_n|)| [m] between a node d on the diagonal x = y
+/// and its tangential neighbour n (the off-diagonal node of a shared edge nearest in radius).
+double diagonal_slip(const Solver2& solver) {
+  const auto& mesh = solver.mesh();
+  const auto& X = mesh.nodes;
+  const auto x = solver.positions();
+  std::vector<std::vector<int>> neighbours(X.size());
+  for (const auto& q : mesh.elements)
+    for (int a = 0; a < 4; ++a) {
+      neighbours[q[a]].push_back(q[(a + 1) % 4]);
+      neighbours[q[(a + 1) % 4]].push_back(q[a]);
+    }
+  const double tol = 1e-9 * kRadius_m;
+  double slip = 0;
+  for (int d = 0; d < mesh.node_count(); ++d) {
+    if (std::abs(X[d].x() - X[d].y()) > tol || X[d].norm() < tol) continue;
+    int best = -1;
+    for (int n : neighbours[d])
+      if (X[n].x() - X[n].y() > tol &&
+          (best < 0 || std::abs(X[n].norm() - X[d].norm()) < std::abs(X[best].norm() - X[d].norm())))
+        best = n;
+    if (best < 0) continue;
+    slip = std::max(slip, std::abs((x[d].norm() - x[best].norm()) - (X[d].norm() - X[best].norm())));
+  }
+  return slip;
+}
+
+}  // namespace
+
+// Issue 13. The quadrant's kite corner P2 (valence 3, on the diagonal) joins three non-parallelogram
+// elements. With one-point quads alone the node row on the diagonal slid outward along it on every
+// pass of the reverberating waves, at a speed independent of h, until the elements beside it
+// degenerated: with a rigid wall the old code stopped with negative internal energy at 18.07 us at
+// N = 200 (element 22001, beside the diagonal 20 layers outside P2; the stable step had fallen from
+// 8 ns to 0.7 ns; at N = 100 the slip of the diagonal row reaches 1.4 h by 16 us). The subzonal pressures
+// (fem/solver.hpp) hold the row. This is the cheapest reproduction: the quadrant at N = 200 (30 000 elements)
+// to 19 us.
+TEST_CASE("The O-grid kite corner stays regular through a long rigid-wall reverberation",
+          "[fem][solver][long][corner]") {
+  const int n = 200;
+  const double h = kRadius_m / n;
+  SolverOptions<2> o;
+  o.boundary = OuterBoundary::rigid;
+  Solver2 solver(disc(n, 90), o);
+  const int corner = kite_corner_node(solver.mesh());
+  REQUIRE(corner >= 0);
+  std::vector<int> corner_elements;
+  for (int e = 0; e < solver.element_count(); ++e)
+    for (int node : solver.mesh().elements[e])
+      if (node == corner) corner_elements.push_back(e);
+  REQUIRE(corner_elements.size() == 3);
+  // the stable step once the charge has burnt (the front has reached the wall at R/D)
+  solver.advance_to(2.0 * kRadius_m / solver.material().detonation_velocity());
+  const double dt_burnt = solver.stable_time_step();
+  const double t_end = 19e-6;
+  REQUIRE_NOTHROW(solver.advance_to(t_end));
+  const double slip = diagonal_slip(solver);
+  INFO("steps " << solver.steps() << ", stable step " << solver.stable_time_step()
+                << " s (burnt: " << dt_burnt << " s), diagonal slip " << slip / h << " h");
+  CHECK(solver.time() == Approx(t_end).epsilon(1e-12));
+  CHECK(std::abs(solver.total_energy() / solver.initial_energy() - 1.0) < 1e-12);
+  // no element has degenerated: the old code's step fell tenfold; measured 8.29 ns against 7.81 ns
+  CHECK(solver.stable_time_step() > 0.5 * dt_burnt);
+  // the diagonal row stays with its neighbours; measured 0.11 h
+  CHECK(slip < 0.5 * h);
+  // the corner elements are no outliers: their pressure against the elements at the same radius
+  // (centroids within h/2), whose spread (0.8 % measured) is set by the radial gradient across the
+  // band; the corner is within 1e-4 of the band mean (measured); 2 % is 2.5 times the band's spread
+  for (int c : corner_elements) {
+    const double r = solver.element_centroid(c).norm();
+    double sum = 0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    int count = 0;
+    for (int e = 0; e < solver.element_count(); ++e) {
+      if (std::find(corner_elements.begin(), corner_elements.end(), e) != corner_elements.end() ||
+          std::abs(solver.element_centroid(e).norm() - r) > 0.5 * h)
+        continue;
+      const double p = solver.element_pressure(e);
+      sum += p;
+      lo = std::min(lo, p);
+      hi = std::max(hi, p);
+      ++count;
+    }
+    const double mean = sum / count;
+    INFO("corner element " << c << " at r = " << r * 1e3 << " mm: p = " << solver.element_pressure(c)
+                           << " Pa, ring of " << count << " mean " << mean << " [" << lo << ", " << hi
+                           << "]");
+    REQUIRE(count > 100);
+    CHECK(solver.element_pressure(c) >= lo - 0.5 * (hi - lo));
+    CHECK(solver.element_pressure(c) <= hi + 0.5 * (hi - lo));
+    CHECK(std::abs(solver.element_pressure(c) / mean - 1.0) < 0.02);
+  }
 }
 
 TEST_CASE("External nodal forces: impulse and work are accounted for", "[fem][solver][coupling]") {

@@ -76,6 +76,43 @@ inline ElementGeometry<2> element_geometry(const std::array<Vec<2>, 4>& x) {
   return g;
 }
 
+/// The four subzones of a quad (E. J. Caramana and M. J. Shashkov, "Elimination of artificial grid
+/// distortion and hourglass-type motions by means of Lagrangian subzonal masses and pressures",
+/// J. Comput. Phys. 142, 521 (1998)): subzone a is the quadrilateral x_a, the midpoint of edge
+/// a -> a+1, the centre (node average) and the midpoint of edge a-1 -> a. The four tile the quad
+/// exactly, so their areas sum to the element area. gradient[a][b] = dA_a/dx_b.
+struct SubzoneGeometry {
+  std::array<double, 4> area{};                     ///< [m^2]
+  std::array<std::array<Vec<2>, 4>, 4> gradient{};  ///< dA_subzone/dx_node [m]
+};
+
+/// Outward-normal gradient of a polygon's area with respect to vertex k: (1/2) perp(x_next - x_prev).
+inline Vec<2> area_gradient(const Vec<2>& next, const Vec<2>& prev) {
+  return Vec<2>(0.5 * (next.y() - prev.y()), 0.5 * (prev.x() - next.x()));
+}
+
+inline SubzoneGeometry subzone_geometry(const std::array<Vec<2>, 4>& x) {
+  SubzoneGeometry s;
+  const Vec<2> centre = 0.25 * (x[0] + x[1] + x[2] + x[3]);
+  for (int a = 0; a < 4; ++a) {
+    const int next = (a + 1) % 4, prev = (a + 3) % 4;
+    // subzone corners v0..v3 (counter-clockwise) and their gradients dA/dv_k
+    const std::array<Vec<2>, 4> v{x[a], Vec<2>(0.5 * (x[a] + x[next])), centre,
+                                  Vec<2>(0.5 * (x[a] + x[prev]))};
+    std::array<Vec<2>, 4> dv;
+    for (int k = 0; k < 4; ++k) dv[k] = area_gradient(v[(k + 1) % 4], v[(k + 3) % 4]);
+    const Vec<2> d1 = v[2] - v[0], d2 = v[3] - v[1];
+    s.area[a] = 0.5 * (d1.x() * d2.y() - d1.y() * d2.x());
+    // chain rule through v0 = x_a, v1 = (x_a + x_next)/2, v2 = sum x / 4, v3 = (x_a + x_prev)/2
+    auto& g = s.gradient[a];
+    for (int b = 0; b < 4; ++b) g[b] = 0.25 * dv[2];
+    g[a] += dv[0] + 0.5 * (dv[1] + dv[3]);
+    g[next] += 0.5 * dv[1];
+    g[prev] += 0.5 * dv[3];
+  }
+  return s;
+}
+
 inline ElementGeometry<3> element_geometry(const std::array<Vec<3>, 8>& x) {
   ElementGeometry<3> g;
   for (auto& v : g.gradient) v.setZero();

@@ -1,14 +1,15 @@
 #pragma once
 // Explicit Lagrangian FEM for the charge: 2D plane strain with 4-node quadrilaterals (D = 2) or 3D
 // with 8-node hexahedra (D = 3); one-point integration, Flanagan-Belytschko viscous hourglass
-// control, lumped masses, the JWL products / programmed burn / unreacted solid of
-// fem/charge_material.hpp, von Neumann-Richtmyer bulk viscosity and a CFL-limited step. Products
-// carry pressure only; the unreacted solid is elastic in bulk and, if UnreactedSolid::strength is
-// set, Mohr-Coulomb ideal elastic-plastic in shear (fem/solid_strength.hpp), scaled by (1 - F).
+// control (plus Caramana-Shashkov subzonal pressures in 2D, see below), lumped masses, the JWL products /
+// programmed burn / unreacted solid of fem/charge_material.hpp, von Neumann-Richtmyer bulk viscosity and a
+// CFL-limited step. Products carry pressure only; the unreacted solid is elastic in bulk and, if
+// UnreactedSolid::strength is set, Mohr-Coulomb ideal elastic-plastic in shear (fem/solid_strength.hpp),
+// scaled by (1 - F).
 //
 // Time integration: the compatible predictor scheme of fem/radial_charge.hpp, one force
 // evaluation per cycle at the mid-step geometry x_h = x + dt/2 u:
-//   corner forces  f_a = sigma dV/dx_a + f_a^hourglass        (sigma = p + q, V element volume)
+//   corner forces  f_a = sigma dV/dx_a + f_a^hourglass + f_a^subzonal   (sigma = p + q, V volume)
 //   u' = P (u + dt (f + f_ext) / m),   ubar = (u + u')/2,   x' = x + dt ubar
 //   E' = E - dt sum_a f_a . ubar_a / V0                         (V0 reference volume)
 // P projects out the normal velocity of symmetry (roller) nodes and zeroes fixed nodes. Because
@@ -16,6 +17,26 @@
 // kinetic energy minus the work of the external forces is conserved to round-off; with no
 // external forces and no constraints the element forces sum to zero, so momentum is conserved to
 // round-off too.
+//
+// Subzonal pressures (2D). One-point quads see only the element area, so node motions that keep every
+// element area are resisted by nothing but the hourglass viscosity. The O-grid's kite corner P2 (a
+// valence-3 node on the diagonal) joins three non-parallelogram elements (129, 115, 115 deg at P2),
+// where neither the one-point pressure forces nor the Flanagan-Belytschko gamma vectors are blind to
+// the smooth but non-linear radial flow. Measured (N = 100, rigid wall, first 6 us): the hourglass
+// forces pushed P2 and its diagonal neighbours outward relative to the off-diagonal nodes beside them
+// (an impulse of +20 to +30 m/s), the pressure forces the next diagonal nodes (+10 to +20 m/s). The
+// diagonal node row then slid outward along the diagonal (a shear that does no work in an inviscid
+// fluid) by an h-independent distance (0.17 mm = 1.4 h at N = 100 by 16 us), until the elements beside
+// it degenerated (issue 13: negative internal energy at 18 us for N = 200 with a rigid wall, 8 us for
+// N = 400; the stable step fell tenfold first). Following E. J. Caramana and M. J. Shashkov, J. Comput. Phys.
+// 142, 521 (1998), every quad is split into four subzones (corner, two edge midpoints, centre) of fixed mass
+// m_s = rho0 A_s0; a subzone whose density rho_s = m_s / A_s departs from the element's rho carries the extra
+// pressure dp_s = merit c^2 (rho_s - rho) (merit 1: the linearised EOS), and f_a += sum_s dp_s dA_s/dx_a.
+// Sum_s A_s = A, so every linear velocity field (uniform compression, shear) compresses all subzones alike
+// and gets no subzonal force, while the corner motions above and the hourglass modes meet a pressure. The
+// forces derive from the subzone areas like the pressure forces from the element area, so they enter the
+// compatible energy update and total energy is still conserved to round-off. 3D hexahedra keep the hourglass
+// viscosity alone.
 //
 // ---- Coupling API (for a grain-charge penalty contact) ----------------------------------------
 //   solver.outer_boundary()   facets on the outer surface (edges in 2D: node ids a -> b with the
@@ -63,6 +84,11 @@ template <int D>
 struct SolverOptions {
   double cfl = 0.5;        ///< fraction of the stable step used by advance_to()
   double hourglass = 0.1;  ///< Flanagan-Belytschko viscous coefficient (LS-DYNA default 0.1)
+  /// Merit factor of the Caramana-Shashkov subzonal pressures (2D only; 0 = off; see the header).
+  /// 1 is the linearised EOS of the subzone (dp = c^2 d rho). 0.5 and 1 both keep the rigid-wall
+  /// quadrant at N = 200 regular to 30 us; 0.5 changes the Taylor-wave L1(p) by +3.3 / +1.9 / +1.0 % at
+  /// N = 50 / 100 / 200 (merit 1: +3.6 / +2.8 / +3.2 %).
+  double subzonal = 0.5;
   OuterBoundary boundary = OuterBoundary::free;  ///< rigid: outer-boundary nodes are fixed
   Vec<D> detonation_point = Vec<D>::Zero();      ///< lighting times t_b = |x_c - x_det| / D
   bool detonate = true;  ///< false: the charge starts as burnt products at V = 1, E = E0
@@ -78,6 +104,7 @@ struct SolverOptions {
   void validate() const {
     require(cfl > 0.0 && cfl <= 1.0, "CFL = {} must lie in (0, 1]", cfl);
     require(hourglass >= 0.0 && hourglass <= 1.0, "hourglass coefficient = {} must lie in [0, 1]", hourglass);
+    require(subzonal >= 0.0 && subzonal <= 4.0, "subzonal pressure merit = {} must lie in [0, 4]", subzonal);
     require(threads >= 1 && threads <= 1024, "threads = {} must lie in [1, 1024]", threads);
     viscosity.validate();
   }
@@ -127,6 +154,7 @@ class Solver {
       vol_[e] = vol0_[e] = g.volume;
       mass_[e] = material_.rho0() * vol0_[e];
       for (int n : mesh_.elements[e]) node_mass_[n] += mass_[e] / kNodes;
+      if constexpr (D == 2) subzone_area0_.push_back(subzone_geometry(gather(x_, e)).area);
       t_light_[e] = (element_centroid(e) - opt_.detonation_point).norm() / material_.detonation_velocity();
       l0_[e] = element_size(vol0_[e]);
       const ZoneState s = material_.state(1.0, E_[e], F_[e]);
@@ -599,8 +627,26 @@ class Solver {
       const VD f = -coefficient * rate;
       for (int a = 0; a < kNodes; ++a) corner[a] += gamma[a] * f;
     }
+    if constexpr (D == 2)
+      if (opt_.subzonal > 0.0) add_subzonal_forces(e, x, rho, s.sound_speed_m_s, corner);
     return zone_stable_time_step(opt_.viscosity, g.length,
                                  material_.signal_speed(std::sqrt(c2_signal), F_[e]), strain_rate);
+  }
+
+  /// Caramana-Shashkov subzonal pressure forces of element e (2D; see the header): subzone s of
+  /// fixed mass m_s = m_e A_s0 / A_e0 at density rho_s = m_s / A_s carries dp_s = merit c^2 (rho_s -
+  /// rho) [Pa] with rho the element density [kg/m^3] and c its sound speed [m/s]; corner forces
+  /// f_b += sum_s dp_s dA_s/dx_b [N per m of depth].
+  void add_subzonal_forces(int e, const Corners& x, double rho, double c_m_s, Corners& corner) const
+      requires(D == 2) {
+    const SubzoneGeometry sub = subzone_geometry(x);
+    const double stiffness = opt_.subzonal * c_m_s * c_m_s;  // [m^2/s^2]
+    const double rho0 = mass_[e] / vol0_[e];
+    for (int a = 0; a < kNodes; ++a) {
+      const double rho_sub = rho0 * subzone_area0_[e][a] / sub.area[a];
+      const double dp = stiffness * (rho_sub - rho);
+      for (int b = 0; b < kNodes; ++b) corner[b] += dp * sub.gradient[a][b];
+    }
   }
 
   void build_constraints() {
@@ -652,6 +698,7 @@ class Solver {
   std::vector<double> shell_mass_;  // lumped outer shell mass per node (empty: none)
   std::vector<double> vol_, vol0_, mass_, E_, F_, sigma_, t_light_, l0_;
   std::vector<Corners> corner_;
+  std::vector<std::array<double, 4>> subzone_area0_;  // 2D: reference subzone areas [m^2]
   std::vector<int> projector_index_;
   std::vector<Mat<D>> projectors_;
   double t_ = 0.0;
