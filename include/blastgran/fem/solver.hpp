@@ -31,7 +31,11 @@
 // N = 400; the stable step fell tenfold first). Following E. J. Caramana and M. J. Shashkov, J. Comput. Phys.
 // 142, 521 (1998), every quad is split into four subzones (corner, two edge midpoints, centre) of fixed mass
 // m_s = rho0 A_s0; a subzone whose density rho_s = m_s / A_s departs from the element's rho carries the extra
-// pressure dp_s = merit c^2 (rho_s - rho) (merit 1: the linearised EOS), and f_a += sum_s dp_s dA_s/dx_a.
+// pressure dp_s = merit F c^2 (rho_s - rho) (merit 1: the linearised EOS), and f_a += sum_s dp_s dA_s/dx_a.
+// F is the burn fraction: the subzonal pressures act in the products, where the drift happens, and
+// not on the unreacted solid or inside the burn front, whose steep compression across 1.5 zones is
+// resolved flow, not a grid mode (unscaled, they raised the Taylor-wave L1(p) at N = 50 by 3.3 %
+// against 0.2 % scaled, and made the solid's strength change it by 3.6 %).
 // Sum_s A_s = A, so every linear velocity field (uniform compression, shear) compresses all subzones alike
 // and gets no subzonal force, while the corner motions above and the hourglass modes meet a pressure. The
 // forces derive from the subzone areas like the pressure forces from the element area, so they enter the
@@ -85,9 +89,8 @@ struct SolverOptions {
   double cfl = 0.5;        ///< fraction of the stable step used by advance_to()
   double hourglass = 0.1;  ///< Flanagan-Belytschko viscous coefficient (LS-DYNA default 0.1)
   /// Merit factor of the Caramana-Shashkov subzonal pressures (2D only; 0 = off; see the header).
-  /// 1 is the linearised EOS of the subzone (dp = c^2 d rho). 0.5 and 1 both keep the rigid-wall
-  /// quadrant at N = 200 regular to 30 us; 0.5 changes the Taylor-wave L1(p) by +3.3 / +1.9 / +1.0 % at
-  /// N = 50 / 100 / 200 (merit 1: +3.6 / +2.8 / +3.2 %).
+  /// 1 is the linearised EOS of the subzone (dp = c^2 d rho); 0.5 and 1 both keep the rigid-wall
+  /// quadrant at N = 200 regular to 30 us.
   double subzonal = 0.5;
   OuterBoundary boundary = OuterBoundary::free;  ///< rigid: outer-boundary nodes are fixed
   Vec<D> detonation_point = Vec<D>::Zero();      ///< lighting times t_b = |x_c - x_det| / D
@@ -628,19 +631,20 @@ class Solver {
       for (int a = 0; a < kNodes; ++a) corner[a] += gamma[a] * f;
     }
     if constexpr (D == 2)
-      if (opt_.subzonal > 0.0) add_subzonal_forces(e, x, rho, s.sound_speed_m_s, corner);
+      if (opt_.subzonal > 0.0 && F_[e] > 0.0)
+        add_subzonal_forces(e, x, rho, s.sound_speed_m_s, F_[e], corner);
     return zone_stable_time_step(opt_.viscosity, g.length,
                                  material_.signal_speed(std::sqrt(c2_signal), F_[e]), strain_rate);
   }
 
   /// Caramana-Shashkov subzonal pressure forces of element e (2D; see the header): subzone s of
-  /// fixed mass m_s = m_e A_s0 / A_e0 at density rho_s = m_s / A_s carries dp_s = merit c^2 (rho_s -
-  /// rho) [Pa] with rho the element density [kg/m^3] and c its sound speed [m/s]; corner forces
-  /// f_b += sum_s dp_s dA_s/dx_b [N per m of depth].
-  void add_subzonal_forces(int e, const Corners& x, double rho, double c_m_s, Corners& corner) const
+  /// fixed mass m_s = m_e A_s0 / A_e0 at density rho_s = m_s / A_s carries dp_s = merit F c^2 (rho_s -
+  /// rho) [Pa] with rho the element density [kg/m^3], c its sound speed [m/s] and F its burn fraction;
+  /// corner forces f_b += sum_s dp_s dA_s/dx_b [N per m of depth].
+  void add_subzonal_forces(int e, const Corners& x, double rho, double c_m_s, double F, Corners& corner) const
       requires(D == 2) {
     const SubzoneGeometry sub = subzone_geometry(x);
-    const double stiffness = opt_.subzonal * c_m_s * c_m_s;  // [m^2/s^2]
+    const double stiffness = opt_.subzonal * F * c_m_s * c_m_s;  // [m^2/s^2]
     const double rho0 = mass_[e] / vol0_[e];
     for (int a = 0; a < kNodes; ++a) {
       const double rho_sub = rho0 * subzone_area0_[e][a] / sub.area[a];
