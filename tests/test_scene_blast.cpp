@@ -142,8 +142,9 @@ TEST_CASE("a 22.5-degree wedge gives the mean ring velocity of the 90-degree wed
     times.push_back(mark * 1.0386e-6);  // t/tau for C-12-24: tau = 1.04 us
   for (std::uint64_t k = 0; k < 3; ++k) {
     auto narrow_o = small_ring(22.5, 30 + k), quadrant_o = small_ring(90.0, 40 + k);
-    narrow_o.charge_cells = quadrant_o.charge_cells = 20;  // calibrated on the f = 0.5 mesh
-    narrow_o.charge_inner_fraction = quadrant_o.charge_inner_fraction = 0.5;
+    // 20 radial layers; the automatic facets (about 4 grain diameters) on both meshes: the kite
+    // quadrant's core block and the polar wedge's arc widths are chosen for the same facet size.
+    narrow_o.charge_cells = quadrant_o.charge_cells = 20;
     double b = 0.0;
     narrow.push_back(history<2>(narrow_o, times, &b));
     balance = std::max(balance, b);

@@ -61,12 +61,15 @@
 
 #include <blastgran/scene/buried_blast.hpp>
 #include <blastgran/scene/label.hpp>
+#include <blastgran/scene/sector.hpp>
 
 #include <blastgran/io/atomic_file.hpp>
 #include <blastgran/io/checkpoint.hpp>
 #include <blastgran/io/csv.hpp>
+#include <blastgran/io/gzip.hpp>
 #include <blastgran/io/json.hpp>
 #include <blastgran/io/lammps_data.hpp>
 #include <blastgran/io/output_folder.hpp>
 #include <blastgran/io/printable.hpp>
+#include <blastgran/io/read_file.hpp>
 #include <blastgran/io/vtk.hpp>

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# A deliberately unstable run: a charge-grain penalty 3000x the grain-wall stiffness is far too
+# A deliberately unstable run: a charge-grain penalty 100x the grain-wall stiffness (the largest
+# accepted) and a step of 0.1 of the contact time is far too
 # stiff for the DEM step (omega dt >> 2 once the charge touches the grains). The energy then grows
 # without a source; the run must stop with exit 3 and one line naming what, where, when and the
 # limit, leave a loadable checkpoint of the last good state, and write no NaN anywhere. Resuming
@@ -9,7 +10,7 @@ exe="$1"; out="$2"
 here="$(cd "$(dirname "$0")" && pwd)"
 rm -rf "$out"; mkdir -p "$out"
 run=(run --system C-12-24-0.8 --sector 45 --threads 1 --no-plot --vtk-every 0.5 --checkpoint-every 1
-     --t-end 3 --penalty-factor 3000 --out "$out/run")
+     --t-end 3 --penalty-factor 100 --dt-fraction 0.1 --out "$out/run")
 set +e; "$exe" "${run[@]}" > "$out/run.log" 2> "$out/run.err"; rc=$?; set -e
 cat "$out/run.err"
 [ "$rc" -eq 3 ] || { cat "$out/run.log"; echo "exit $rc, expected 3"; exit 1; }
