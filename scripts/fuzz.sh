@@ -25,7 +25,8 @@ large_targets=(config csv lammps)
 cxx="$(command -v clang++ || command -v clang++-14 || true)"
 [ -n "$cxx" ] || { echo "fuzz: clang++ not found (scripts/setup.sh installs it)" >&2; exit 1; }
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$cxx" \
+  launcher=(); command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$cxx" "${launcher[@]}" \
     -DBLASTGRAN_BUILD_FUZZERS=ON -DBLASTGRAN_BUILD_TESTS=OFF -DBLASTGRAN_BUILD_EXAMPLES=OFF \
     -DBLASTGRAN_BUILD_BENCHMARKS=OFF -DBLASTGRAN_BUILD_DRIVER=OFF -DBLASTGRAN_USE_OPENMP=OFF > "$build.cmake.log" ||
     { cat "$build.cmake.log"; exit 1; }
