@@ -25,6 +25,7 @@ large_targets=(config csv lammps)
 cxx="$(command -v clang++ || command -v clang++-14 || true)"
 [ -n "$cxx" ] || { echo "fuzz: clang++ not found (scripts/setup.sh installs it)" >&2; exit 1; }
 if [ ! -f "$build/CMakeCache.txt" ]; then
+  export CCACHE_BASEDIR="$here" CCACHE_NOHASHDIR=true  # a clone in another folder hits the same cache
   launcher=(); command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$cxx" "${launcher[@]}" \
     -DBLASTGRAN_BUILD_FUZZERS=ON -DBLASTGRAN_BUILD_TESTS=OFF -DBLASTGRAN_BUILD_EXAMPLES=OFF \

@@ -31,6 +31,7 @@ asan_tests=(test_label test_io_files test_io_vtk test_dem_checkpoint test_dem_co
 asan_run="^($(IFS='|'; echo "${asan_tests[*]}")):|^cli:(bad_input|stability_map)$"
 asan_skip='^test_dem_engine:elastic frictionless assembly conserves energy - 3'
 asan="${BLASTGRAN_ASAN_DIR:-$here/build-asan}"
+export CCACHE_BASEDIR="$here" CCACHE_NOHASHDIR=true  # a clone in another folder hits the same cache
 launcher=(); command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S "$here" -B "$asan" -DCMAKE_BUILD_TYPE=Asan -DBLASTGRAN_BUILD_TESTS=ON -DBLASTGRAN_BUILD_EXAMPLES=ON \
   -DBLASTGRAN_BUILD_BENCHMARKS=OFF "${launcher[@]}" > /dev/null

@@ -94,7 +94,7 @@ int analyze(const std::vector<std::string>& args) {
   for (const auto& [key, value] : diag::summary_fields(analysis.waves))
     fmt::print("  {:<18} {}\n", key, value ? fmt::format("{:.4g}", *value) : std::string("null"));
   fmt::print("  {:<18} {}\n  {:<18} {}\n", "TEW_t_catches_BW", std::isfinite(analysis.waves.r_cr),
-             "RW_reaches_inner", analysis.waves.rw_reaches_inner_surface);
+             "RW_reaches_inner_surface", analysis.waves.rw_reaches_inner_surface);
   fmt::print("  results: {}\n", (target / "analysis.json").string());
   return 0;
 }

@@ -40,4 +40,20 @@ kill -INT "$pid"; kill -INT "$pid"
 wait "$pid"; rc=$?
 [ "$rc" -eq 130 ] || fail "twice: exit $rc, expected 130 (SIGINT)"
 [ ! -e "$out/twice/packing.csv" ] || fail "twice: left packing.csv"
+# The packing inside `run` stops the same way; the run's status.json says so and no checkpoint
+# poses as a state to resume (nothing had started).
+"$exe" run --system C-12-220-0.84 --sector 360 --no-plot --out "$out/run" > "$out/run.stdout" 2> "$out/run.stderr" < /dev/null &
+pid=$!
+sleep 2
+kill -TERM "$pid"
+for _ in $(seq 1 100); do kill -0 "$pid" 2> /dev/null || break; sleep 0.1; done
+kill -0 "$pid" 2> /dev/null && { kill -KILL "$pid"; fail "run: still packing 10 s after SIGTERM"; }
+wait "$pid"; rc=$?
+[ "$rc" -eq 143 ] || fail "run: exit $rc, expected 143; stderr: $(cat "$out/run.stderr")"
+grep -qE "^run: interrupted by SIGTERM at relaxation step [0-9]+ \(phi 0\.[0-9]+ of 0\.84, [0-9.]+ s\); no checkpoint yet" \
+  "$out/run.stderr" || fail "run: unexpected message: $(cat "$out/run.stderr")"
+/usr/bin/python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['status']=='interrupted' and not s['complete'], s" \
+  "$out/run/status.json" || fail "run: status.json does not say interrupted"
+[ ! -e "$out/run/checkpoint.bin" ] && [ ! -e "$out/run/summary.json" ] || fail "run: left a checkpoint or summary"
+[ ! -e "$out/run/.blastgran.lock" ] || fail "run: left its folder locked"
 echo "signal_pack: ok"
