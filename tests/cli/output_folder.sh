@@ -16,6 +16,9 @@ evil="x'; touch PWNED; echo '"
 [ -f "$evil/summary.json" ] || die "no summary in '$evil'"
 "$exe" resume "$evil" --t-end 0.3 > evil-resume.log 2>&1 || { cat evil-resume.log; die "resume of '$evil' failed"; }
 [ ! -e PWNED ] || die "resume: a shell ran the folder name"
+printf 'system = C-12-24-0.8\nsector = 45\nt-end = 0.2\nout = %s-config\n' "$evil" > evil.ini
+"$exe" run --config evil.ini --threads 1 > evil-config.log 2>&1 || { cat evil-config.log; die "run --config with out = '$evil-config' failed"; }
+[ ! -e PWNED ] && [ -f "$evil-config/summary.json" ] || die "config: a shell ran the folder name, or no summary"
 
 # 2. Two runs into one folder: the second is refused while the first holds the lock.
 "$exe" run "${short[@]}" --t-end 3 --no-plot --out locked > first.log 2>&1 &
