@@ -27,16 +27,19 @@ class CellGrid {
       hi = hi.cwiseMax(x);
     }
     if (points.empty()) lo_ = hi = Vec<D>::Zero();
+    require((hi - lo_).allFinite(),
+            "cell grid: the points' bounding box is not finite (a NaN or Inf position)");
+    // Cells per axis are counted in double, so that a box of 1e200 m (a corrupt state) cannot
+    // overflow the integer conversion; the loop grows the cells until their count fits.
     double cell = min_cell_m;
     for (;;) {
-      std::size_t total = 1;
-      for (int d = 0; d < D; ++d) {
-        dims_[d] = std::max<std::int64_t>(1, std::int64_t((hi[d] - lo_[d]) / cell) + 1);
-        total *= std::size_t(dims_[d]);
-      }
-      if (total <= max_cells) break;
+      double total = 1.0;
+      for (int d = 0; d < D; ++d) total *= std::floor((hi[d] - lo_[d]) / cell) + 1.0;
+      if (total <= double(max_cells)) break;
       cell *= 1.26;
     }
+    for (int d = 0; d < D; ++d)
+      dims_[d] = std::max<std::int64_t>(1, std::int64_t((hi[d] - lo_[d]) / cell) + 1);
     cell_ = cell;
     inv_cell_ = 1.0 / cell;
     std::size_t total = 1;
@@ -55,8 +58,11 @@ class CellGrid {
 
   std::array<std::int64_t, D> coords(const Vec<D>& x) const {
     std::array<std::int64_t, D> c{};
-    for (int d = 0; d < D; ++d)
-      c[d] = std::clamp<std::int64_t>(std::int64_t((x[d] - lo_[d]) * inv_cell_), 0, dims_[d] - 1);
+    for (int d = 0; d < D; ++d) {
+      // Clamped before the conversion: a point far outside the box (or NaN) must not overflow it.
+      const double v = (x[d] - lo_[d]) * inv_cell_;
+      c[d] = v > 0.0 ? (v < double(dims_[d] - 1) ? std::int64_t(v) : dims_[d] - 1) : 0;
+    }
     return c;
   }
   std::uint32_t cell_index(const Vec<D>& x) const { return flatten(coords(x)); }
