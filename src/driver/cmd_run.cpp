@@ -297,7 +297,9 @@ class Run {
     require(steps_left <= options_.max_steps,
             "resume: reaching t_end {} tau takes {:.3g} more steps, more than the run's --max-steps {:.3g}",
             blast_->options().t_end_tau, steps_left, options_.max_steps);
-    require(blast_->time() < blast_->end_time(),
+    // A run killed after its loop's last checkpoint but before its summary has only its final
+    // outputs to write: the resume writes them (zero steps), as the run would have.
+    require(blast_->time() < blast_->end_time() || !fs::exists(out_ / "summary.json"),
             "resume: the run in '{}' is complete (t/tau = {:.6g} reached); give --t-end TAU > {:.6g} to "
             "extend it",
             out_.string(), t_over_tau, t_over_tau);

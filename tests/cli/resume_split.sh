@@ -19,6 +19,12 @@ set +e
 set -e
 [ "$rc" -eq 2 ] || { cat "$out/again.log"; echo "resume of a complete run: exit $rc, expected 2"; exit 1; }
 grep -q "is complete (t/tau = 2.5" "$out/again.log" || { cat "$out/again.log"; exit 1; }
+# Killed after the loop's last checkpoint but before the summary (signal_kill hits this now and
+# then): the resume writes the final outputs without a step, bit-identical to the reference.
+cp -r "$out/reference" "$out/late-kill"
+rm "$out/late-kill/summary.json"
+"$exe" resume "$out/late-kill" > "$out/late-kill.log" 2>&1 || { cat "$out/late-kill.log"; exit 1; }
+/usr/bin/python3 "$here/compare_runs.py" "$out/reference" "$out/late-kill"
 # A folder without a checkpoint is refused with a clear message.
 set +e
 "$exe" resume "$out/nowhere" > "$out/none.log" 2>&1; rc=$?
