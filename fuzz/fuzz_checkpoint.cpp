@@ -6,6 +6,8 @@
 #include <blastgran/dem/engine.hpp>
 #include <blastgran/io/checkpoint.hpp>
 
+#include "fuzz_input.hpp"
+
 #include <cstdint>
 #include <cstdlib>
 #include <string>
@@ -38,14 +40,7 @@ dem::Engine<3> make_engine() {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
-  std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
-  if (data[0] & 1) {
-    io::BinaryWriter header;
-    header.value(io::checkpoint_version);
-    header.value<std::uint64_t>(bytes.size());
-    header.value(io::fnv1a64(bytes));
-    bytes = std::string(io::checkpoint_magic) + header.bytes() + bytes;
-  }
+  std::string bytes = fuzz::checkpoint_file_from(data, size);
   try {
     auto in = io::parse_checkpoint(bytes, "fuzz.ckpt");
     dem::Engine<3> engine = make_engine();

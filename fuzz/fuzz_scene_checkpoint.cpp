@@ -11,6 +11,8 @@
 #include <blastgran/io/checkpoint.hpp>
 #include <blastgran/scene/buried_blast.hpp>
 
+#include "fuzz_input.hpp"
+
 #include "../src/driver/run_options.hpp"
 
 #include <cstdint>
@@ -20,15 +22,6 @@
 namespace {
 
 using namespace blastgran;
-
-/// Reads the run header and options as resume_run does (the driver's own code); false where
-/// resume_run would refuse the file.
-bool read_run_header(io::BinaryReader& in, std::uint32_t& dimension) {
-  dimension = driver::read_run_header(in, "fuzz-run/checkpoint.bin");
-  driver::RunOptions options;
-  driver::read_run_options(in, options);
-  return true;
-}
 
 /// What Run<D>'s resume constructor reads after the header (its LoopState is driver-private).
 template <int D>
@@ -43,18 +36,13 @@ void load_scene(io::BinaryReader& in) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
-  std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
-  if (data[0] & 1) {
-    io::BinaryWriter header;
-    header.value(io::checkpoint_version);
-    header.value<std::uint64_t>(bytes.size());
-    header.value(io::fnv1a64(bytes));
-    bytes = std::string(io::checkpoint_magic) + header.bytes() + bytes;
-  }
+  std::string bytes = fuzz::checkpoint_file_from(data, size);
   try {
     auto in = io::parse_checkpoint(std::move(bytes), "fuzz-run/checkpoint.bin");
-    std::uint32_t dimension = 0;
-    if (!read_run_header(in, dimension)) return 0;
+    // The run header and options, as resume_run reads them (the driver's own code).
+    const std::uint32_t dimension = driver::read_run_header(in, "fuzz-run/checkpoint.bin");
+    driver::RunOptions options;
+    driver::read_run_options(in, options);
     if (dimension == 2)
       load_scene<2>(in);
     else

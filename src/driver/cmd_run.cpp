@@ -70,9 +70,9 @@ std::string new_run_id() {
 /// The run id recorded in `folder`/status.json, or "" when there is none.
 std::string folder_run_id(const fs::path& folder) {
   const fs::path status = folder / "status.json";
-  std::error_code error;
-  if (!fs::is_regular_file(status, error) || fs::file_size(status, error) > (1u << 20)) return {};
-  const std::string text = io::read_file(status);
+  if (!fs::exists(status)) return {};
+  const std::string text =
+      io::read_regular_file(status, 1u << 20, "status file");  // ours: a few hundred bytes
   std::smatch match;
   static const std::regex id(R"re("run_id"\s*:\s*"([0-9a-f]{16})")re");
   return std::regex_search(text, match, id) ? match[1].str() : std::string();
