@@ -5,7 +5,7 @@
 #include <blastgran/core/rng.hpp>
 #include <blastgran/diag/contact_adapter.hpp>
 #include <blastgran/diag/particle_stress.hpp>
-#include <blastgran/diag/run_observer.hpp>
+#include <blastgran/scene/run_observer.hpp>
 #include <blastgran/model/blast_compaction.hpp>
 
 #include <catch2/catch.hpp>
@@ -185,12 +185,12 @@ TEST_CASE("adapter: reduced domains give the full body's grain stresses", "[obse
 }
 
 TEST_CASE("observer: domain fractions of the scene's reductions", "[observer]") {
-  CHECK(diag::domain_fraction<2>(dem::Symmetry<2>::rotational_sector(pi / 4)).value == Approx(1.0 / 8));
-  CHECK(diag::domain_fraction<2>(dem::Symmetry<2>::mirror_wedge(pi / 4)).value == Approx(1.0 / 8));
-  CHECK(diag::domain_fraction<3>(dem::Symmetry<3>::octant()).value == Approx(1.0 / 8));
-  CHECK(diag::domain_fraction<3>(dem::Symmetry<3>::none()).value == 1.0);
+  CHECK(scene::domain_fraction<2>(dem::Symmetry<2>::rotational_sector(pi / 4)).value == Approx(1.0 / 8));
+  CHECK(scene::domain_fraction<2>(dem::Symmetry<2>::mirror_wedge(pi / 4)).value == Approx(1.0 / 8));
+  CHECK(scene::domain_fraction<3>(dem::Symmetry<3>::octant()).value == Approx(1.0 / 8));
+  CHECK(scene::domain_fraction<3>(dem::Symmetry<3>::none()).value == 1.0);
   CHECK_THROWS_AS(
-      diag::domain_fraction<2>(dem::Symmetry<2>::periodic_box(Vec<2>::Zero(), Vec<2>(1, 1), {true, true})),
+      scene::domain_fraction<2>(dem::Symmetry<2>::periodic_box(Vec<2>::Zero(), Vec<2>(1, 1), {true, true})),
       InputError);
 }
 
@@ -202,7 +202,7 @@ namespace {
 struct CoupledRun {
   scene::SceneOptions options;
   std::unique_ptr<scene::BuriedBlast<2>> blast;
-  std::unique_ptr<diag::RunObserver<2>> observer;
+  std::unique_ptr<scene::RunObserver<2>> observer;
   diag::RunAnalysis analysis;
   double max_inner_velocity_m_s = 0.0;
   double charge_energy_error = 0.0;  // |sum F^2/2k - scene's penalty energy| / the latter, worst
@@ -212,7 +212,7 @@ struct CoupledRun {
     options.label = "C-12-50-0.84";
     options.t_end_tau = 5.0;
     blast = std::make_unique<scene::BuriedBlast<2>>(options);
-    observer = std::make_unique<diag::RunObserver<2>>(*blast);
+    observer = std::make_unique<scene::RunObserver<2>>(*blast);
     const double k = options.penalty_factor * blast->dem().law().normal_stiffness(
                                                   0.5 * blast->packing().d_mean_m, dem::Wall<2>::radius_m);
     while (blast->time() < blast->end_time()) {
@@ -388,7 +388,7 @@ TEST_CASE("observer: finish writes the field and the summary keys, and they read
 }
 
 TEST_CASE("observer: bad options are rejected with one line", "[observer]") {
-  diag::ObserverOptions o;
+  scene::ObserverOptions o;
   o.interval_tau = 0.0;
   CHECK_THROWS_AS(o.validate(), InputError);
   o = {};

@@ -1,7 +1,9 @@
 // 1D radial charge: programmed-burn detonation against the exact Taylor wave (recipe of
 // shared/reference/README.md), energy conservation, rest state, principal isentrope and the
 // failure modes.
+#include <blastgran/fem/mesh_generators.hpp>
 #include <blastgran/fem/radial_charge.hpp>
+#include <blastgran/fem/solver.hpp>
 #include <blastgran/fem/taylor_wave.hpp>
 
 #include <catch2/catch.hpp>
@@ -203,4 +205,32 @@ TEST_CASE("Radial charge rejects bad options with one line", "[fem][radial][inpu
   o.cells = 10;
   o.cfl = 1.5;
   CHECK_THROWS_WITH(RadialCharge(o), Catch::Contains("CFL = 1.5"));
+}
+
+TEST_CASE("one charge interface: the 1D and mesh charges share the profile and surface types",
+          "[fem][charge-model]") {
+  static_assert(ChargeModel<RadialCharge> && ChargeModel<Solver<2>> && ChargeModel<Solver<3>>);
+  // Causality: before the detonation front reaches the surface (t = 0.5 R/D) neither surface
+  // has moved or felt pressure: r = R (the mesh's surface nodes lie on the circle), u = p = 0.
+  const double R_m = 0.012;
+  RadialChargeOptions ro;
+  ro.radius_m = R_m;
+  ro.cells = 40;
+  RadialCharge radial(ro);
+  DiscMeshOptions mo;
+  mo.radius_m = R_m;
+  mo.cells_per_radius = 20;
+  mo.sector_angle_deg = 90.0;
+  Solver<2> mesh(disc_mesh(mo), SolverOptions<2>{});
+  const double t_s = 0.5 * R_m / radial.material().detonation_velocity();
+  radial.advance_to(t_s);
+  mesh.advance_to(t_s);
+  for (const ChargeSurface s : {radial.surface(), mesh.surface()}) {
+    CHECK(s.r_m == Approx(R_m).epsilon(1e-12));
+    CHECK(s.u_m_s == 0.0);
+    CHECK(s.p_Pa == 0.0);
+  }
+  const ChargeProfile a = radial.profile(), b = mesh.profile();
+  CHECK(a.r_m.size() == std::size_t(radial.cell_count()));
+  CHECK(b.r_m.size() == std::size_t(mesh.cell_count()));
 }

@@ -1,5 +1,5 @@
-// System labels (scene/label.hpp): parsing, strict rejection, canonical formatting.
-#include <blastgran/scene/label.hpp>
+// System labels (model/label.hpp): parsing, strict rejection, canonical formatting.
+#include <blastgran/model/label.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -7,7 +7,7 @@
 
 using blastgran::InputError;
 using blastgran::scene::format_label;
-using blastgran::scene::parse_label;
+using blastgran::model::parse_label;
 
 TEST_CASE("labels of the paper parse into geometry, radii in metres and phi0", "[label]") {
   const auto ring = parse_label("C-12-50-0.84");

@@ -5,7 +5,7 @@
 #include <blastgran/model/mass_ratio.hpp>
 #include <blastgran/model/scaling.hpp>
 #include <blastgran/model/system_model.hpp>
-#include <blastgran/scene/label.hpp>
+#include <blastgran/model/label.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -71,7 +71,7 @@ TEST_CASE("all 23 reference systems: M/C, tau, V_G,phi, classic Gurney to the pr
   int spheres = 0;
   for (const auto& row : rows) {
     INFO("system " << row.at("label"));
-    const auto system = blastgran::scene::parse_label(row.at("label"));
+    const auto system = blastgran::model::parse_label(row.at("label"));
     CHECK(system.dimension == (row.at("geom") == "C" ? 2 : 3));
     CHECK(system.R_in_m * 1e3 == Approx(std::stod(row.at("Rin_mm"))).epsilon(1e-12));
     CHECK(system.R_out_m * 1e3 == Approx(std::stod(row.at("Rout_mm"))).epsilon(1e-12));
@@ -104,7 +104,7 @@ TEST_CASE("Eq. 5 time scale and scaled coordinates reproduce the README checks",
   CHECK(std::abs(model::time_scale(0.102) * 1e6 - 8.8253) <= 0.00005);
 
   // t~ = 1.7 and 3.98 are t = 15.0 and 35.1 us in C-48-150 (paper section 5.2; 3 printed digits).
-  const auto c48 = model::system_numbers(blastgran::scene::parse_label("C-48-150-0.69"));
+  const auto c48 = model::system_numbers(blastgran::model::parse_label("C-48-150-0.69"));
   CHECK(std::abs(c48.coordinates.t_from_scaled(1.7) * 1e6 - 15.0) <= 0.05);
   CHECK(std::abs(c48.coordinates.t_from_scaled(3.98) * 1e6 - 35.1) <= 0.05);
 

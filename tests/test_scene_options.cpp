@@ -85,10 +85,10 @@ TEST_CASE("SceneOptions::validate names the physical parameter and its range", "
 TEST_CASE("domain options that do not apply to the system are refused", "[scene][options]") {
   SceneOptions c;
   c.label = "C-12-24-0.8";
-  const auto ring = scene::parse_label(c.label);
+  const auto ring = model::parse_label(c.label);
   SceneOptions s;
   s.label = "S-12-24-0.6";
-  const auto shell = scene::parse_label(s.label);
+  const auto shell = model::parse_label(s.label);
   CHECK_NOTHROW(scene::check_domain_options(c, ring, true, false));
   CHECK_NOTHROW(scene::check_domain_options(s, shell, false, true));
   CHECK_NOTHROW(scene::check_domain_options(s, shell, false, false));

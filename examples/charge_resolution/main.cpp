@@ -18,7 +18,7 @@
 //   /usr/bin/python3 scripts/plot_charge_resolution.py OUT_DIR
 // --quick keeps N <= 20 (uniform) or 10 and the 90-degree wedge (a CI-sized run, about 3 s).
 #include <blastgran/core/error.hpp>
-#include <blastgran/scene/buried_blast.hpp>
+#include <blastgran/scene/run.hpp>
 
 #include <fmt/core.h>
 #include <fmt/os.h>
@@ -51,8 +51,10 @@ struct Result {
   std::string stop;
 };
 
-Result run(const Mesh& m, const std::string& label, double t_end_tau, const std::vector<double>& report_tau) {
-  scene::SceneOptions o;
+Result run(const Mesh& m, const std::string& label, double t_end_tau, const std::vector<double>& report_tau,
+           const std::filesystem::path& folder) {
+  scene::RunOptions ro;
+  auto& o = ro.scene;
   o.label = label;
   o.sector_deg = m.sector_deg;
   o.charge_cells = m.cells;
@@ -60,26 +62,33 @@ Result run(const Mesh& m, const std::string& label, double t_end_tau, const std:
   o.charge_grading = m.grading;
   o.t_end_tau = t_end_tau;
   o.threads = 1;
-  const std::clock_t start = std::clock();
-  scene::BuriedBlast<2> blast(o);
+  ro.out = folder.string();
+  ro.vtk_every_tau = 0.0;
+  ro.checkpoint_every_tau = 0.0;
+  ro.thermo_every = 0;
+  ro.plot = false;
   Result r;
   r.mesh = m;
+  scene::RunHooks<2> hooks;
+  hooks.print = [](const std::string&) {};
+  hooks.warn = [](const std::string&) {};  // a coarse mesh outside 3-10 d is the point of the study
+  // V_mean at the first state at or past each report time (the run's end gives the last one).
+  hooks.observe = [&](const scene::BuriedBlast<2>& blast) {
+    if (r.V_m_s.size() < report_tau.size() && blast.time() >= report_tau[r.V_m_s.size()] * blast.tau())
+      r.V_m_s.push_back(blast.sample().mean_ring_velocity_m_s);
+  };
+  const std::clock_t start = std::clock();
+  scene::Run<2> run(ro, hooks);
+  const auto& blast = run.scene();
   r.elements = blast.charge().element_count();
   r.cells = blast.charge_cells();
   r.inner_fraction = blast.charge_inner_fraction();
   r.facet_m = blast.facet_to_grain_ratio() * blast.packing().d_mean_m;
-  std::size_t next = 0;
-  try {
-    while (next < report_tau.size()) {
-      blast.set_end_time_tau(report_tau[next]);
-      while (blast.time() < blast.end_time()) blast.step();
-      r.V_m_s.push_back(blast.sample().mean_ring_velocity_m_s);
-      ++next;
-    }
-  } catch (const Error& e) {  // keep what was reached: a coarse mesh may fail where a fine one runs
-    r.completed = false;
-    r.stop = e.what();
-  }
+  // A coarse mesh may fail where a fine one runs: keep what was reached.
+  const auto outcome = run.execute();
+  if (outcome.complete() && r.V_m_s.size() < report_tau.size()) r.V_m_s.push_back(run.samples().back().mean_ring_velocity_m_s);
+  r.completed = outcome.complete();
+  r.stop = outcome.message;
   while (r.V_m_s.size() < report_tau.size()) r.V_m_s.push_back(std::nan(""));
   r.cpu_s = double(std::clock() - start) / CLOCKS_PER_SEC;
   return r;
@@ -130,7 +139,9 @@ int main(int argc, char** argv) try {
       "V_end,cpu_s,completed\n");
   constexpr double grain_diameter_m = 550e-6;  // the paper's mean grain diameter
   for (const auto& m : meshes) {
-    const Result r = run(m, label, t_end_tau, report_tau);
+    const auto folder = out / "runs" / fmt::format("{}_N{}_f{:.2f}_g{:.1f}_{:g}deg", m.series, m.cells,
+                                                   m.inner_fraction, m.grading, m.sector_deg);
+    const Result r = run(m, label, t_end_tau, report_tau, folder);
     fmt::print(
         "{:8s} N {:3d} f {:.2f} grading {:.1f} {:5.1f} deg: {:5d} elements, facets {:.2f} d, V(2, 5, "
         "{:g} tau) = {:.1f}, {:.1f}, {:.1f} m/s, {:.1f} s CPU{}\n",

@@ -1,6 +1,6 @@
 #pragma once
 // Shared driver of the wave-system studies (paper section 5, Figs. 7-16): runs each system for
-// several realizations (packing seeds) with a diag::RunObserver, writes every run's field and
+// several realizations (packing seeds) with a scene::RunObserver, writes every run's field and
 // analysis into OUT/<label>/seed<k>/, a table of the tracked quantities (table.csv: one row per
 // run; table_stats.csv: mean and sample standard deviation per system), and renders the study's
 // plot with scripts/plot_<study>.py.
@@ -17,7 +17,7 @@
 #include <blastgran/core/process.hpp>
 #include <blastgran/core/timer.hpp>
 #include <blastgran/diag/force_chains.hpp>
-#include <blastgran/diag/run_observer.hpp>
+#include <blastgran/scene/run.hpp>
 #include <blastgran/io/atomic_file.hpp>
 #include <blastgran/io/csv.hpp>
 #include <blastgran/io/json.hpp>
@@ -69,7 +69,7 @@ template <int D>
 void write_snapshot(const scene::BuriedBlast<D>& blast, const fs::path& folder, double t_tau, double factor) {
   if constexpr (D == 2) {
     const auto& g = blast.dem().particles();
-    const auto pressure = diag::grain_pressures(blast, true);
+    const auto pressure = scene::grain_pressures(blast, true);
     const auto contacts = diag::engine_contacts(blast.dem());
     const std::span<const diag::Contact<D>> view(contacts);
     const double threshold = factor * diag::mean_contact_force<D>(view);
@@ -94,42 +94,33 @@ template <int D>
 StudyRun run_one(const StudyOptions& o, const std::string& label, int seed, double t_end,
                  const std::vector<double>& snapshots, const fs::path& folder) {
   WallTimer wall;
-  scene::SceneOptions so;
+  scene::RunOptions ro;
+  auto& so = ro.scene;
   so.label = label;
   so.seed = std::uint64_t(seed);
   so.t_end_tau = t_end;
   if constexpr (D == 2) so.sector_deg = o.sector_deg;
-  scene::BuriedBlast<D> blast(so);
-  diag::ObserverOptions oo;
-  oo.r_max = o.r_max;
-  diag::RunObserver<D> observer(blast, oo);
-  io::ensure_folder(folder);
+  ro.out = folder.string();
+  ro.vtk_every_tau = 0.0;  // the studies read the fields, not ParaView frames
+  ro.checkpoint_every_tau = 0.0;
+  ro.thermo_every = 0;
+  ro.plot = false;
+  scene::RunHooks<D> hooks;
+  hooks.print = [](const std::string&) {};  // the study prints its own table
   std::size_t next_snapshot = 0;
-  while (blast.time() < blast.end_time()) {
-    observer.sample(blast);
+  hooks.observe = [&](const scene::BuriedBlast<D>& blast) {
     while (next_snapshot < snapshots.size() && blast.time() >= snapshots[next_snapshot] * blast.tau()) {
       write_snapshot<D>(blast, folder, snapshots[next_snapshot], o.chain_force_factor);
       ++next_snapshot;
     }
-    blast.step();
-  }
-  observer.sample_now(blast);
-  auto summary = io::Json::object();
-  summary["label"] = so.label;
-  summary["seed"] = double(seed);
-  summary["dimension"] = double(D);
-  if constexpr (D == 2)
-    summary["sector_deg"] = so.sector_deg;
-  else
-    summary["domain"] = so.domain;
-  summary["t_end_over_tau"] = t_end;
-  summary["particles"] = double(blast.dem().particles().size());
-  summary["phi0_achieved"] = blast.packing().phi_achieved;
-  summary["tau_s"] = blast.tau();
-  summary["velocity_scale_m_s"] = blast.numbers().velocity_scale_m_s;
-  const auto analysis = observer.finish(folder, summary);
-  summary["wall_s"] = wall.seconds();
-  io::write_json_file(folder / "summary.json", summary);
+  };
+  scene::ObserverOptions oo;
+  oo.r_max = o.r_max;
+  scene::Run<D> coupled(ro, hooks, oo);
+  const auto outcome = coupled.execute();
+  require(outcome.complete(), "{} seed {}: {}", label, seed, outcome.message);
+  const auto& blast = coupled.scene();
+  const auto& analysis = *coupled.analysis();
   const auto fields = diag::summary_fields(analysis.waves);
   StudyRun run;
   for (const auto& key : study_keys()) {
@@ -195,7 +186,7 @@ inline int run_study(StudyOptions o, int argc, char** argv) {
       small && !o.small_snapshot_t_tau.empty() ? o.small_snapshot_t_tau : o.snapshot_t_tau;
   WallTimer total;
   for (std::size_t s = 0; s < systems.size(); ++s) {
-    const auto label = scene::parse_label(systems[s]);
+    const auto label = model::parse_label(systems[s]);
     index_text += fmt::format("{},{},{},{},{}\n", s, systems[s], label.dimension,
                               label.dimension == 2 ? o.sector_deg : 90.0, t_end);
     for (int seed = 1; seed <= seeds; ++seed) {

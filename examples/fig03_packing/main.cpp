@@ -16,8 +16,8 @@
 #include <blastgran/io/json.hpp>
 #include <blastgran/pack/packing_io.hpp>
 #include <blastgran/pack/radius_expansion.hpp>
-#include <blastgran/pack/structure.hpp>
-#include <blastgran/pack/voronoi.hpp>
+#include <blastgran/diag/structure.hpp>
+#include <blastgran/diag/voronoi.hpp>
 
 #include <fmt/core.h>
 
@@ -42,12 +42,12 @@ io::Json study(const std::string& name, const pack::Domain<D>& domain, double ph
   const auto packing = pack::pack_radius_expansion<D>(domain, sizes, options);
   WallTimer timer;
   const auto phi_local =
-      pack::local_volume_fraction<D>(domain, packing.position, packing.radius, D == 2 ? 12 : 8);
-  const auto order = pack::bond_order<D>(domain, packing.position, packing.radius);
+      diag::local_volume_fraction<D>(domain, packing.position, packing.radius, D == 2 ? 12 : 8);
+  const auto order = diag::bond_order<D>(domain, packing.position, packing.radius);
   const double d_mean = sizes.mean();
-  const auto profile = pack::radial_profile<D>(domain, packing.position, packing.radius, domain.r_in(),
+  const auto profile = diag::radial_profile<D>(domain, packing.position, packing.radius, domain.r_in(),
                                                domain.r_out(), d_mean / 4);
-  const auto histogram = pack::size_histogram(packing.radius, sizes);
+  const auto histogram = diag::size_histogram(packing.radius, sizes);
   const double diagnostics_s = timer.seconds();
 
   auto grains = pack::packing_table<D>(packing.position, packing.radius);

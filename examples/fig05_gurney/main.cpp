@@ -27,7 +27,7 @@
 #include <blastgran/io/csv.hpp>
 #include <blastgran/model/gurney.hpp>
 #include <blastgran/model/mass_ratio.hpp>
-#include <blastgran/scene/buried_blast.hpp>
+#include <blastgran/scene/run.hpp>
 
 #include <fmt/core.h>
 
@@ -35,6 +35,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <string>
@@ -85,9 +86,15 @@ struct RunResult {
 
 template <int D>
 RunResult run_one(const std::string& label, const Run& run, double t_end_tau, double sector_deg,
-                  int charge_cells, double friction, History& history) {
+                  int charge_cells, double friction, History& history, const fs::path& out) {
   WallTimer wall;
-  scene::SceneOptions so;
+  scene::RunOptions ro;
+  ro.out = (out / "runs" / fmt::format("{}_xi{:.2f}_seed{}", label, run.xi, run.seed)).string();
+  ro.vtk_every_tau = 0.0;
+  ro.checkpoint_every_tau = 0.0;
+  ro.thermo_every = 0;
+  ro.plot = false;
+  auto& so = ro.scene;
   so.label = label;
   so.seed = std::uint64_t(run.seed);
   so.damping_ratio = run.xi;
@@ -95,7 +102,18 @@ RunResult run_one(const std::string& label, const Run& run, double t_end_tau, do
   if (charge_cells > 0) so.charge_cells = charge_cells;
   if (friction >= 0.0) so.friction = friction;
   if constexpr (D == 2) so.sector_deg = sector_deg;
-  scene::BuriedBlast<D> blast(so);
+  // The history is recorded every tau/20 from the run protocol's observe hook (below).
+  double next = 0.0, sample_dt = 0.0;
+  std::function<void()> record;
+  scene::RunHooks<D> hooks;
+  hooks.print = [](const std::string&) {};
+  hooks.observe = [&](const scene::BuriedBlast<D>& b) {
+    if (b.time() < next) return;
+    record();
+    next += sample_dt;
+  };
+  scene::Run<D> coupled(ro, hooks);
+  const auto& blast = coupled.scene();
   const auto& numbers = blast.numbers();
   const auto& system = blast.label();
   const double n_term = model::gurney_geometry_term(D);
@@ -113,12 +131,12 @@ RunResult run_one(const std::string& label, const Run& run, double t_end_tau, do
   const double R0 = system.R_in_m;
   // Mass ratio of the run as built (realised packing, sector): the grains per charge in the domain.
   const double mc_run = grain_mass / charge_mass;
-  const double sample_dt = blast.tau() / 20.0;
-  double next = 0.0, worst = 0.0;
+  sample_dt = blast.tau() / 20.0;
+  double worst = 0.0;
   std::vector<double> ts, vs, gas;
   scene::Sample last{};
   double V_E = 0.0;
-  auto record = [&] {
+  record = [&] {
     last = blast.sample();
     worst = std::max(worst, last.energy_balance_error);
     const double released = chemical - last.products_internal_J;
@@ -136,35 +154,14 @@ RunResult run_one(const std::string& label, const Run& run, double t_end_tau, do
   // A run may end early when the charge has expanded so far that its few boundary facets no longer
   // hold the grains (penalty crossing) or an element inverts: keep the history up to there and
   // flag the run (completed = 0) instead of losing it.
-  bool completed = true;
-  try {
-    while (blast.time() < blast.end_time()) {
-      if (blast.time() >= next) {
-        record();
-        next += sample_dt;
-      }
-      blast.step();
-    }
-  } catch (const Error& e) {
-    completed = false;
-    fmt::print("  {} xi {:.2f} seed {}: stopped at t/tau = {:.2f}: {}\n", label, run.xi, run.seed,
-               blast.time() / blast.tau(), e.what());
-  }
+  const auto outcome = coupled.execute();
+  const bool completed = outcome.complete();
+  if (!completed) fmt::print("  {} xi {:.2f} seed {}: {}\n", label, run.xi, run.seed, outcome.message);
   if (completed) record();
-  // Relative growth of V_mean over the last tau, and the first time after which it stays < 1 %.
-  auto growth_at = [&](std::size_t k) {
-    std::size_t j = k;
-    while (j > 0 && ts[k] - ts[j] < 1.0) --j;
-    const double span = ts[k] - ts[j];
-    return span > 0.5 && vs[k] > 0.0 ? (vs[k] - vs[j]) / vs[k] / span : std::nan("");
-  };
-  const std::size_t end = ts.size() - 1;
-  double t_con = std::nan("");
-  for (std::size_t k = end + 1; k-- > 0;) {
-    const double g = growth_at(k);
-    if (!(std::isfinite(g) && g < 0.01)) break;
-    t_con = ts[k];
-  }
+  // Relative growth of V_mean over the last tau, and the first time after which it stays < 1 %
+  // (the run protocol's rule, diag/convergence.hpp).
+  const auto con = diag::convergence(ts, vs, scene::converged_growth_per_tau);
+  const double t_con = con.t_over_tau;
   // V_mean when the products have expanded to V = 7, where the JWL releases the paper's
   // E_G = 2.8 MJ/kg (reference README item 8), linear between samples.
   double v_at_7 = std::nan(""), t_at_7 = std::nan("");
@@ -175,9 +172,7 @@ RunResult run_one(const std::string& label, const Run& run, double t_end_tau, do
       t_at_7 = ts[k - 1] + w * (ts[k] - ts[k - 1]);
       break;
     }
-  double v_con = std::nan("");
-  for (std::size_t k = 0; k < ts.size(); ++k)
-    if (ts[k] == t_con) v_con = vs[k];
+  const double v_con = con.value;
   const double mc2500 = model::mass_ratio(D, system.R_in_m, system.R_out_m, system.phi0, 2500.0, 1630.0);
   const double vg2500 = model::modified_gurney_velocity(D, mc2500, system.phi0, 2500.0, 2.8e6);
   RunResult r{};
@@ -196,7 +191,7 @@ RunResult run_one(const std::string& label, const Run& run, double t_end_tau, do
   r.V_mean_end = last.mean_ring_velocity_m_s;
   r.ratio_end = r.V_mean_end / r.V_G_phi;
   r.ratio_end_rho2500 = r.V_mean_end / vg2500;
-  r.growth_last_tau = growth_at(end);
+  r.growth_last_tau = con.growth_at_end;
   r.t_converged_1pct = t_con;
   r.ratio_converged_1pct = v_con / r.V_G_phi;
   r.ratio_at_V7 = v_at_7 / r.V_G_phi;
@@ -284,7 +279,7 @@ int main(int argc, char** argv) try {
   std::string index_text = "system_index,label\n";
   WallTimer total;
   for (std::size_t s = 0; s < systems.size(); ++s) {
-    const auto label = scene::parse_label(systems[s]);
+    const auto label = model::parse_label(systems[s]);
     index_text += fmt::format("{},{}\n", s, systems[s]);
     if (label.dimension == 3 && !three_d) continue;
     for (double xi : xis)
@@ -292,9 +287,9 @@ int main(int argc, char** argv) try {
         const Run run{int(s), label.dimension, seed, xi};
         try {  // a scene that cannot be built (e.g. phi0 out of the packer's reach) is skipped
           if (label.dimension == 2)
-            results.push_back(run_one<2>(systems[s], run, t_end, sector, charge_cells, friction, history));
+            results.push_back(run_one<2>(systems[s], run, t_end, sector, charge_cells, friction, history, out));
           else
-            results.push_back(run_one<3>(systems[s], run, t_end, sector, charge_cells, friction, history));
+            results.push_back(run_one<3>(systems[s], run, t_end, sector, charge_cells, friction, history, out));
         } catch (const InputError& e) {
           fmt::print("  {} xi {:.2f} seed {}: skipped: {}\n", systems[s], xi, seed, e.what());
         }

@@ -9,7 +9,7 @@
 // 2500 kg/m^3 (shared/reference/README.md, section 2, item 3), so both are listed.
 #include <blastgran/model/mass_ratio.hpp>
 #include <blastgran/model/system_model.hpp>
-#include <blastgran/scene/label.hpp>
+#include <blastgran/model/label.hpp>
 
 #include <fmt/core.h>
 
@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
     fmt::print("{:<16} {:>9} {:>9} {:>9} {:>10} {:>10} {:>8}\n", "system", "M/C", "M/C_2500", "tau[us]",
                "V_G,phi", "V_G,cl", "t_DW/tau");
     for (const auto& text : labels) {
-      const auto system = blastgran::scene::parse_label(text);
+      const auto system = blastgran::model::parse_label(text);
       const auto n = blastgran::model::system_numbers(system, rho_p);
       const double mc2500 = blastgran::model::mass_ratio(system.dimension, system.R_in_m, system.R_out_m,
                                                          system.phi0, 2500.0, 1630.0);

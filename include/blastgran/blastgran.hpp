@@ -35,33 +35,37 @@
 #include <blastgran/pack/packing_io.hpp>
 #include <blastgran/pack/radius_expansion.hpp>
 #include <blastgran/pack/size_distribution.hpp>
-#include <blastgran/pack/structure.hpp>
 #include <blastgran/pack/symmetry_images.hpp>
-#include <blastgran/pack/voronoi.hpp>
 
 #include <blastgran/diag/contact.hpp>
 #include <blastgran/diag/contact_adapter.hpp>
+#include <blastgran/diag/convergence.hpp>
 #include <blastgran/diag/fits.hpp>
 #include <blastgran/diag/force_chains.hpp>
 #include <blastgran/diag/particle_stress.hpp>
 #include <blastgran/diag/profiles.hpp>
 #include <blastgran/diag/radial_bands.hpp>
 #include <blastgran/diag/run_analysis.hpp>
-#include <blastgran/diag/run_observer.hpp>
 #include <blastgran/diag/space_time_field.hpp>
+#include <blastgran/diag/structure.hpp>
+#include <blastgran/diag/voronoi.hpp>
 #include <blastgran/diag/wave_tracking.hpp>
 
 #include <blastgran/model/blast_compaction.hpp>
 #include <blastgran/model/charge.hpp>
 #include <blastgran/model/gurney.hpp>
+#include <blastgran/model/label.hpp>
 #include <blastgran/model/mass_ratio.hpp>
 #include <blastgran/model/scaling.hpp>
 #include <blastgran/model/system_model.hpp>
 #include <blastgran/model/wave_timing.hpp>
 
 #include <blastgran/scene/buried_blast.hpp>
-#include <blastgran/scene/label.hpp>
+#include <blastgran/scene/run.hpp>
+#include <blastgran/scene/run_observer.hpp>
+#include <blastgran/scene/run_options.hpp>
 #include <blastgran/scene/sector.hpp>
+#include <blastgran/scene/snapshot.hpp>
 
 #include <blastgran/io/atomic_file.hpp>
 #include <blastgran/io/checkpoint.hpp>

@@ -3,7 +3,7 @@
 // observer), prints them and writes DIR/analysis.json with waves.json, bands.csv, peaks.csv and
 // fronts.csv (diag/run_analysis.hpp).
 #include <blastgran/diag/run_analysis.hpp>
-#include <blastgran/diag/run_observer.hpp>
+#include <blastgran/scene/run_observer.hpp>
 #include <blastgran/io/atomic_file.hpp>
 #include <blastgran/io/json.hpp>
 
@@ -49,7 +49,7 @@ int analyze(const std::vector<std::string>& args) {
   std::string folder;
   std::string out;
   double r_max = 1.0;
-  diag::WaveTrackingOptions o = diag::ObserverOptions::run_tracking_defaults();  // as `blastgran run`
+  diag::WaveTrackingOptions o = scene::ObserverOptions::run_tracking_defaults();  // as `blastgran run`
   po::options_description described("analyze");
   described.add_options()("dir", po::value(&folder), "run folder holding field.csv")(
       "out", po::value(&out), "where to write the analysis (default: the run folder)")(

@@ -13,6 +13,7 @@
 #include <blastgran/fem/solver.hpp>
 #include <blastgran/fem/taylor_wave.hpp>
 #include <blastgran/io/atomic_file.hpp>
+#include <blastgran/io/json.hpp>
 #include <blastgran/io/output_folder.hpp>
 
 #include <fmt/core.h>
@@ -80,23 +81,6 @@ void write_surface(const fs::path& dir, const ChargeRun& run) {
     file << fmt::format("{:.9e},{:.9e},{:.9e},{:.9e}\n", s.t_s, s.r_m, s.u_m_s, s.p_Pa);
 }
 
-std::string json_number(double x) {
-  return std::isfinite(x) ? fmt::format("{:.10g}", x) : "null";
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      out += fmt::format("\\u{:04x}", static_cast<int>(c));
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-
 /// Sampling of the outer surface on a uniform time grid (about 1000 rows).
 class SurfaceRecorder {
  public:
@@ -111,6 +95,37 @@ class SurfaceRecorder {
   double interval_, next_ = 0.0;
 };
 
+/// Runs any charge model (fem::ChargeModel) to the end time, sampling its outer surface on a
+/// uniform time grid; a numerical breakdown ends the run with its state kept and the failure noted.
+template <class Charge>
+  requires ChargeModel<Charge>
+ChargeRun run_model(Charge& charge, const Inputs& in) {
+  ChargeRun run;
+  SurfaceRecorder recorder(in.t_end_s);
+  auto sample = [&](const Charge& c) {
+    if (!recorder.due(c.time())) return;
+    const ChargeSurface surface = c.surface();
+    run.surface.push_back({c.time(), surface.r_m, surface.u_m_s, surface.p_Pa});
+  };
+  sample(charge);
+  try {
+    charge.advance_to(in.t_end_s, sample);
+  } catch (const NumericalError& error) {
+    run.failure = error.what();
+  }
+  const ChargeProfile p = charge.profile();
+  run.r = p.r_m;
+  run.volume = p.volume;
+  run.p = p.p_Pa;
+  run.u = p.u_m_s;
+  run.rho = p.rho_kg_m3;
+  run.energy_error = charge.total_energy() / charge.initial_energy() - 1.0;
+  run.steps = charge.steps();
+  run.zones = charge.cell_count();
+  run.time_s = charge.time();
+  return run;
+}
+
 ChargeRun run_radial(const Inputs& in) {
   RadialChargeOptions o;
   o.geometry = radial_geometry_from_string(in.geometry);
@@ -119,65 +134,7 @@ ChargeRun run_radial(const Inputs& in) {
   o.boundary = outer_boundary_from_string(in.boundary);
   o.cfl = in.cfl;
   RadialCharge charge(o);
-  ChargeRun run;
-  SurfaceRecorder recorder(in.t_end_s);
-  auto sample = [&](const RadialCharge& c) {
-    if (recorder.due(c.time()))
-      run.surface.push_back({c.time(), c.outer_radius(), c.outer_velocity(), c.zone_pressure(c.zones() - 1)});
-  };
-  sample(charge);
-  try {
-    charge.advance_to(in.t_end_s, sample);
-  } catch (const NumericalError& error) {
-    run.failure = error.what();
-  }
-  const auto p = charge.profile();
-  run.r = p.r_m;
-  run.volume = p.volume;
-  run.p = p.p_Pa;
-  run.u = p.u_m_s;
-  run.rho = p.rho_kg_m3;
-  run.energy_error = charge.total_energy() / charge.initial_energy() - 1.0;
-  run.steps = charge.steps();
-  run.zones = charge.zones();
-  run.time_s = charge.time();
-  return run;
-}
-
-template <int D>
-ChargeRun run_solver(Solver<D>& solver, const Inputs& in) {
-  ChargeRun run;
-  SurfaceRecorder recorder(in.t_end_s);
-  auto sample = [&](const Solver<D>& s) {
-    if (!recorder.due(s.time())) return;
-    double r = 0, u = 0, p = 0;
-    int facets = 0;
-    for (const auto& f : s.outer_boundary()) {
-      const auto& x = s.positions()[f.nodes[0]];
-      r += x.norm();
-      u += s.velocities()[f.nodes[0]].dot(x) / x.norm();
-      p += s.element_pressure(f.element);
-      ++facets;
-    }
-    run.surface.push_back({s.time(), r / facets, u / facets, p / facets});
-  };
-  sample(solver);
-  try {
-    solver.advance_to(in.t_end_s, sample);
-  } catch (const NumericalError& error) {
-    run.failure = error.what();
-  }
-  const auto p = solver.profile();
-  run.r = p.r_m;
-  run.volume = p.volume;
-  run.p = p.p_Pa;
-  run.u = p.u_m_s;
-  run.rho = p.rho_kg_m3;
-  run.energy_error = solver.total_energy() / solver.initial_energy() - 1.0;
-  run.steps = solver.steps();
-  run.zones = solver.element_count();
-  run.time_s = solver.time();
-  return run;
+  return run_model(charge, in);
 }
 
 ChargeRun run_mesh(const Inputs& in) {
@@ -195,7 +152,7 @@ ChargeRun run_mesh(const Inputs& in) {
     so.threads = in.threads;
     so.boundary = outer_boundary_from_string(in.boundary);
     Solver3 solver(ball_mesh(mo), so);
-    return run_solver(solver, in);
+    return run_model(solver, in);
   }
   DiscMeshOptions mo;
   mo.radius_m = in.radius_m;
@@ -208,7 +165,7 @@ ChargeRun run_mesh(const Inputs& in) {
   so.threads = in.threads;
   so.boundary = outer_boundary_from_string(in.boundary);
   Solver2 solver(disc_mesh(mo), so);
-  return run_solver(solver, in);
+  return run_model(solver, in);
 }
 
 /// Cells per radius each model runs: the 1D radial model up to 1e5 zones; the 2D disc mesh up to
@@ -305,45 +262,41 @@ int run_charge(const std::vector<std::string>& args) {
   const fs::path dir(in.out);
   write_profiles(dir, run);
   write_surface(dir, run);
-  auto json = open_output(dir / "summary.json");
-  const auto field = [&](const char* key, const std::string& value, bool last = false) {
-    json << "  " << json_string(key) << ": " << value << (last ? "\n" : ",\n");
-  };
-  json << "{\n";
-  field("command", json_string("charge"));
-  field("geometry", json_string(in.geometry));
-  field("model", json_string(in.model));
-  field("boundary", json_string(in.boundary));
-  field("radius_m", json_number(in.radius_m));
-  field("cells_per_radius", std::to_string(in.cells));
-  field("sector_deg", json_number(in.model == "mesh" ? in.sector_deg : 360.0));
-  field("radial_grading", json_number(in.grading));
-  field("inner_fraction", json_number(in.inner_fraction));
-  field("cfl", json_number(in.cfl));
-  field("threads", std::to_string(in.threads));
-  field("t_end_s", json_number(in.t_end_s));
-  field("t_reached_s", json_number(run.time_s));
-  field("eos", json_string(jwl.parameters().name));
-  field("p_cj_Pa", json_number(cj.P_Pa));
-  field("d_cj_m_s", json_number(cj.D_m_s));
-  field("v_cj", json_number(cj.V));
-  field("u_cj_m_s", json_number(cj.u_m_s));
-  field("energy_error", json_number(run.energy_error));
-  field("taylor_comparison_valid", taylor_valid ? "true" : "false");
-  field("l1_pressure_error", cmp ? json_number(cmp->l1_pressure) : "null");
-  field("l1_velocity_error", cmp ? json_number(cmp->l1_velocity) : "null");
-  field("l1_density_error", cmp ? json_number(cmp->l1_density) : "null");
-  field("core_pressure_error", cmp ? json_number(cmp->core_pressure_error) : "null");
-  field("front_radius_m", cmp ? json_number(cmp->front_radius_m) : "null");
-  field("peak_pressure_Pa", cmp ? json_number(cmp->peak_pressure_Pa) : "null");
-  field("zones", std::to_string(run.zones));
-  field("steps", std::to_string(run.steps));
-  field("zone_cycles_per_s",
-        json_number(static_cast<double>(run.zones) * static_cast<double>(run.steps) / wall_s));
-  field("failure", run.failure.empty() ? "null" : json_string(run.failure));
-  field("wall_s", json_number(wall_s), true);
-  json << "}\n";
-  json.close();
+  // NaN and Inf are written as null (io::Json), so are the Taylor errors of a run past D t = R.
+  const auto or_null = [&](double TaylorComparison::*member) { return cmp ? io::Json((*cmp).*member) : io::Json(); };
+  auto summary = io::Json::object();
+  summary["command"] = "charge";
+  summary["geometry"] = in.geometry;
+  summary["model"] = in.model;
+  summary["boundary"] = in.boundary;
+  summary["radius_m"] = in.radius_m;
+  summary["cells_per_radius"] = in.cells;
+  summary["sector_deg"] = in.model == "mesh" ? in.sector_deg : 360.0;
+  summary["radial_grading"] = in.grading;
+  summary["inner_fraction"] = in.inner_fraction;
+  summary["cfl"] = in.cfl;
+  summary["threads"] = in.threads;
+  summary["t_end_s"] = in.t_end_s;
+  summary["t_reached_s"] = run.time_s;
+  summary["eos"] = jwl.parameters().name;
+  summary["p_cj_Pa"] = cj.P_Pa;
+  summary["d_cj_m_s"] = cj.D_m_s;
+  summary["v_cj"] = cj.V;
+  summary["u_cj_m_s"] = cj.u_m_s;
+  summary["energy_error"] = run.energy_error;
+  summary["taylor_comparison_valid"] = taylor_valid;
+  summary["l1_pressure_error"] = or_null(&TaylorComparison::l1_pressure);
+  summary["l1_velocity_error"] = or_null(&TaylorComparison::l1_velocity);
+  summary["l1_density_error"] = or_null(&TaylorComparison::l1_density);
+  summary["core_pressure_error"] = or_null(&TaylorComparison::core_pressure_error);
+  summary["front_radius_m"] = or_null(&TaylorComparison::front_radius_m);
+  summary["peak_pressure_Pa"] = or_null(&TaylorComparison::peak_pressure_Pa);
+  summary["zones"] = run.zones;
+  summary["steps"] = run.steps;
+  summary["zone_cycles_per_s"] = static_cast<double>(run.zones) * static_cast<double>(run.steps) / wall_s;
+  summary["failure"] = run.failure.empty() ? io::Json() : io::Json(run.failure);
+  summary["wall_s"] = wall_s;
+  io::write_json_file(dir / "summary.json", summary);
   // a breakdown leaves its state written for inspection, then stops the run with one line
   if (!run.failure.empty())
     throw NumericalError(run.failure + fmt::format(" (state written to '{}')", in.out));

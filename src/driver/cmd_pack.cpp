@@ -8,7 +8,7 @@
 #include <blastgran/io/output_folder.hpp>
 #include <blastgran/pack/packing_io.hpp>
 #include <blastgran/pack/radius_expansion.hpp>
-#include <blastgran/scene/label.hpp>
+#include <blastgran/model/label.hpp>
 #include <blastgran/scene/sector.hpp>
 
 #include <fmt/core.h>
@@ -32,7 +32,7 @@ namespace {
 using namespace blastgran;
 namespace po = boost::program_options;
 
-using SystemLabel = scene::SystemLabel;
+using SystemLabel = model::SystemLabel;
 
 /// The reduced domain asked for: --sector (given or not), --mirror, --domain (given or not).
 struct DomainChoice {
@@ -165,7 +165,7 @@ int pack_command(const std::vector<std::string>& args) {
                           args, values))
     return 0;
   const auto label = values["system"].as<std::string>();
-  const auto system = scene::parse_label(label);
+  const auto system = model::parse_label(label);
   try {
     return system.dimension == 2 ? run_pack<2>(system, label, values) : run_pack<3>(system, label, values);
   } catch (const Interrupted& stop) {

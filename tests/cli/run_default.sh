@@ -11,14 +11,18 @@ done
 /usr/bin/python3 - "$out/summary.json" <<'PY'
 import json, math, sys
 s = json.load(open(sys.argv[1]))
-for key in ["label", "M_over_C", "tau_s", "V_G_phi_m_s", "V_mean_con_m_s", "particles", "elements", "steps",
+for key in ["label", "M_over_C", "tau_s", "V_G_phi_m_s", "V_mean_m_s", "converged", "V_mean_con_m_s", "particles",
+            "elements", "steps",
             "wall_s", "energy_balance_error"]:
     assert key in s, key
 # Eq. 1 and Eq. 5 for C-12-50-0.84 with rho_p = 2700 (shared/reference/systems.csv): 22.77, 3.288 us.
 assert abs(s["M_over_C"] - 22.765) < 0.01, s["M_over_C"]
 assert abs(s["tau_s"] - 3.2878e-6) < 1e-9, s["tau_s"]
-# By t = tau the ring has started to move outwards but is still far below the Gurney velocity.
-assert 0.0 < s["V_mean_con_m_s"] < s["V_G_phi_m_s"], s["V_mean_con_m_s"]
+# By t = tau the ring has started to move outwards but is still far below the Gurney velocity,
+# and still accelerating: no converged value may be reported (issue 11, honest names).
+assert 0.0 < s["V_mean_m_s"] < s["V_G_phi_m_s"], s["V_mean_m_s"]
+assert s["converged"] is False and s["V_mean_con_m_s"] is None, (s["converged"], s["V_mean_con_m_s"])
+assert s["V_mean_growth_per_tau"] is None or s["V_mean_growth_per_tau"] > 0.01, s["V_mean_growth_per_tau"]
 # Coupled energy budget (chemical = products + grains + elastic + dissipated) within 1 %.
 assert s["energy_balance_error"] < 0.01, s["energy_balance_error"]
 # 1/4 of the 25 957 discs of the full ring (systems.csv), within 5 %.

@@ -65,6 +65,7 @@
 #include <blastgran/core/error.hpp>
 #include <blastgran/diag/fits.hpp>
 #include <blastgran/diag/space_time_field.hpp>
+#include <blastgran/io/json.hpp>
 
 #include <fmt/core.h>
 
@@ -591,13 +592,17 @@ inline std::vector<std::pair<std::string, std::optional<double>>> summary_fields
 
 /// A JSON object of summary_fields (null where absent or infinite) plus the booleans
 /// "TEW_t_catches_BW" and "RW_reaches_inner_surface".
-inline std::string summary_json(const WaveTracking& w) {
-  std::string out = "{";
-  for (const auto& [key, value] : summary_fields(w))
-    out += fmt::format("\"{}\": {}, ", key, value ? fmt::format("{:.17g}", *value) : std::string("null"));
-  out += fmt::format("\"TEW_t_catches_BW\": {}, \"RW_reaches_inner_surface\": {}}}", std::isfinite(w.r_cr),
-                     w.rw_reaches_inner_surface);
+inline io::Json summary_object(const WaveTracking& w) {
+  auto out = io::Json::object();
+  for (const auto& [key, value] : summary_fields(w)) out[key] = value ? io::Json(*value) : io::Json();
+  out["TEW_t_catches_BW"] = std::isfinite(w.r_cr);
+  out["RW_reaches_inner_surface"] = w.rw_reaches_inner_surface;
   return out;
+}
+
+/// summary_object() as text (io::Json's layout: one member a line).
+inline std::string summary_json(const WaveTracking& w) {
+  return summary_object(w).dump();
 }
 
 }  // namespace blastgran::diag

@@ -21,6 +21,7 @@
 // state of the failed cycle is kept for inspection.
 #include <blastgran/core/error.hpp>
 #include <blastgran/fem/charge_material.hpp>
+#include <blastgran/fem/charge_model.hpp>
 #include <blastgran/fem/radial_geometry.hpp>
 
 #include <algorithm>
@@ -59,9 +60,6 @@ struct RadialChargeOptions {
 };
 
 /// Zone-centred radial profile (current radii and volumes).
-struct RadialProfile {
-  std::vector<double> r_m, volume, p_Pa, u_m_s, rho_kg_m3;
-};
 
 class RadialCharge {
  public:
@@ -127,9 +125,12 @@ class RadialCharge {
   }
   double outer_radius() const { return r_.back(); }
   double outer_velocity() const { return u_.back(); }
+  /// The outer surface: its node, and the outermost zone's pressure.
+  ChargeSurface surface() const { return {outer_radius(), outer_velocity(), zone_pressure(zones() - 1)}; }
+  int cell_count() const { return zones(); }
 
-  RadialProfile profile() const {
-    RadialProfile p;
+  ChargeProfile profile() const {
+    ChargeProfile p;
     for (int z = 0; z < zones(); ++z) {
       p.r_m.push_back(zone_radius(z));
       p.volume.push_back(zone_volume(z));

@@ -115,9 +115,6 @@ struct SolverOptions {
 
 /// Element-centred profile for comparisons: centroid distance from the detonation point, volume,
 /// EOS pressure, radial velocity (node average projected on the radius), density.
-struct ElementProfile {
-  std::vector<double> r_m, volume, p_Pa, u_m_s, rho_kg_m3;
-};
 
 template <int D>
 requires SpatialDimension<D>
@@ -260,6 +257,22 @@ class Solver {
   double time() const { return t_; }
   long steps() const { return steps_; }
   int element_count() const { return mesh_.element_count(); }
+  int cell_count() const { return element_count(); }
+  /// The outer surface: the mean over its facets of the first node's radius and radial velocity
+  /// and of the facet element's pressure.
+  ChargeSurface surface() const {
+    ChargeSurface s;
+    int facets = 0;
+    for (const auto& f : outer_boundary()) {
+      const VD& x = positions()[f.nodes[0]];
+      s.r_m += x.norm();
+      s.u_m_s += velocities()[f.nodes[0]].dot(x) / x.norm();
+      s.p_Pa += element_pressure(f.element);
+      ++facets;
+    }
+    if (facets > 0) s = {s.r_m / facets, s.u_m_s / facets, s.p_Pa / facets};
+    return s;
+  }
   double element_volume(int e) const { return vol_[e]; }
   double element_area(int e) const { return vol_[e]; }
   double element_relative_volume(int e) const { return vol_[e] / vol0_[e]; }
@@ -282,8 +295,8 @@ class Solver {
     return c / kNodes;
   }
 
-  ElementProfile profile() const {
-    ElementProfile p;
+  ChargeProfile profile() const {
+    ChargeProfile p;
     for (int e = 0; e < element_count(); ++e) {
       const VD d = element_centroid(e) - opt_.detonation_point;
       const double r = d.norm();

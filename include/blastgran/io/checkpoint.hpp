@@ -65,6 +65,17 @@ class BinaryWriter {
     value<std::uint64_t>(s.size());
     bytes_.append(s);
   }
+  /// A named, sized section: its name, its size in bytes (uint64), then what `write_body(*this)`
+  /// writes; BinaryReader::section reads it back within exactly those bytes.
+  template <class F>
+  void section(std::string_view name, F&& write_body) {
+    string(name);
+    const std::size_t size_at = bytes_.size();
+    value<std::uint64_t>(0);
+    write_body(*this);
+    const std::uint64_t size = bytes_.size() - size_at - sizeof(std::uint64_t);
+    std::memcpy(bytes_.data() + size_at, &size, sizeof(size));
+  }
   const std::string& bytes() const { return bytes_; }
 
  private:
@@ -95,7 +106,7 @@ class BinaryReader {
   void vector(std::vector<T>& v) {
     static_assert(is_bitwise_v<T>);
     const auto n = value<std::uint64_t>();
-    require(n <= (bytes_.size() - at_) / std::max<std::size_t>(1, sizeof(T)),
+    require(n <= (limit_ - at_) / std::max<std::size_t>(1, sizeof(T)),
             "checkpoint '{}' is corrupt: an array of {} entries does not fit in the file", source_, n);
     v.resize(std::size_t(n));
     need(v.size() * sizeof(T));
@@ -110,16 +121,35 @@ class BinaryReader {
     at_ += std::size_t(n);
     return s;
   }
+  /// Reads the section `name` that BinaryWriter::section wrote: `read_body(*this)` may read only
+  /// within it and must read all of it; InputError naming the section otherwise.
+  template <class F>
+  void section(std::string_view name, F&& read_body) {
+    const std::size_t start = at_;
+    const std::string found = string();
+    require(found == name, "checkpoint '{}' is corrupt: section '{}' expected at offset {}, found '{}'", source_,
+            name, start, found.size() <= 64 ? found : found.substr(0, 64) + "...");
+    const auto size = value<std::uint64_t>();
+    require(size <= limit_ - at_, "checkpoint '{}' is corrupt: section '{}' of {} bytes does not fit in the file",
+            source_, name, size);
+    const std::size_t outer = limit_, end = at_ + std::size_t(size);
+    limit_ = end;
+    read_body(*this);
+    require(at_ == end, "checkpoint '{}' is corrupt: section '{}' holds {} bytes, {} were read", source_, name,
+            size, at_ - (end - std::size_t(size)));
+    limit_ = outer;
+  }
   bool done() const { return at_ == bytes_.size(); }
   const std::string& source() const { return source_; }
 
  private:
   void need(std::size_t n) const {
-    require(n <= bytes_.size() - at_,  // (not at_ + n: a corrupt size near 2^64 would wrap)
+    require(n <= limit_ - at_,  // (not at_ + n: a corrupt size near 2^64 would wrap)
             "checkpoint '{}' is truncated or corrupt (needs {} more bytes at offset {})", source_, n, at_);
   }
   std::string bytes_, source_;
   std::size_t at_ = 0;
+  std::size_t limit_ = bytes_.size();  // the end of the section being read (or of the file)
 };
 
 inline void write_checkpoint(const std::filesystem::path& path, const BinaryWriter& payload) {

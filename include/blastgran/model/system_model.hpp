@@ -5,7 +5,7 @@
 #include <blastgran/model/gurney.hpp>
 #include <blastgran/model/mass_ratio.hpp>
 #include <blastgran/model/scaling.hpp>
-#include <blastgran/scene/label.hpp>
+#include <blastgran/model/label.hpp>
 
 namespace blastgran::model {
 
@@ -20,7 +20,7 @@ struct SystemNumbers {
   ScaledCoordinates coordinates;    // r~, t~ of this system
 };
 
-inline SystemNumbers system_numbers(const scene::SystemLabel& system, double grain_density_kg_m3 = 2700.0,
+inline SystemNumbers system_numbers(const model::SystemLabel& system, double grain_density_kg_m3 = 2700.0,
                                     const ChargeParameters& charge = tnt()) {
   SystemNumbers out;
   out.mass_ratio = mass_ratio(system.dimension, system.R_in_m, system.R_out_m, system.phi0,

@@ -28,7 +28,7 @@
 #include <blastgran/model/system_model.hpp>
 #include <blastgran/pack/radius_expansion.hpp>
 #include <blastgran/pack/size_distribution.hpp>
-#include <blastgran/scene/label.hpp>
+#include <blastgran/model/label.hpp>
 #include <blastgran/scene/sector.hpp>
 
 #include <algorithm>
@@ -158,7 +158,7 @@ inline void check_charge_inner_fraction_applies(const SceneOptions& o) {
 /// (`sector_given`) for a spherical (S) system, a domain (`domain_given`) for a cylindrical (C)
 /// one, and a charge inner fraction on a polar wedge (< 45 deg), whose mesh has no core block.
 /// `given` means set by the user (the driver knows; SceneOptions holds defaults for both).
-inline void check_domain_options(const SceneOptions& o, const SystemLabel& label, bool sector_given,
+inline void check_domain_options(const SceneOptions& o, const model::SystemLabel& label, bool sector_given,
                                  bool domain_given) {
   if (label.dimension == 3)
     require(!sector_given,
@@ -193,7 +193,7 @@ class BuriedBlast {
   /// (pack::PackProgress; it may throw to cancel, e.g. blastgran::Interrupted); the packing is
   /// the same bit for bit with or without it.
   explicit BuriedBlast(const SceneOptions& options, pack::PackProgressCallback progress = {})
-      : BuriedBlast(options, make_packing(options, parse_label(options.label), std::move(progress)),
+      : BuriedBlast(options, make_packing(options, model::parse_label(options.label), std::move(progress)),
                     nullptr) {}
 
   /// Rebuilds a scene from what save() wrote (options, packing, state) without packing again;
@@ -211,7 +211,7 @@ class BuriedBlast {
   /// Builds the scene around a packing; with `state`, loads the dynamic state instead of starting.
   BuriedBlast(const SceneOptions& options, pack::Packing<D>&& packing, io::BinaryReader* state)
       : options_(options),
-        label_(parse_label(options.label)),
+        label_(model::parse_label(options.label)),
         numbers_(model::system_numbers(label_, options.grain_density)),
         packing_(std::move(packing)),
         dem_(make_dem(options, packing_)),
@@ -237,7 +237,7 @@ class BuriedBlast {
 
  public:
   const SceneOptions& options() const { return options_; }
-  const SystemLabel& label() const { return label_; }
+  const model::SystemLabel& label() const { return label_; }
   const model::SystemNumbers& numbers() const { return numbers_; }
   const pack::Packing<D>& packing() const { return packing_; }
   const dem::Engine<D>& dem() const { return dem_; }
@@ -515,7 +515,7 @@ class BuriedBlast {
     }
   }
 
-  static pack::Packing<D> make_packing(const SceneOptions& o, const SystemLabel& label,
+  static pack::Packing<D> make_packing(const SceneOptions& o, const model::SystemLabel& label,
                                        pack::PackProgressCallback progress) {
     o.validate();
     if constexpr (D == 2) check_charge_inner_fraction_applies(o);
@@ -566,7 +566,7 @@ class BuriedBlast {
 
   /// Charge cells per radius: the option, or for 0 radial layers about one mean grain diameter
   /// thick (the nominal mean of the size distribution, so every seed gets the same mesh).
-  static int charge_cells_per_radius(const SceneOptions& o, const SystemLabel& label) {
+  static int charge_cells_per_radius(const SceneOptions& o, const model::SystemLabel& label) {
     if (o.charge_cells > 0) return o.charge_cells;
     return std::clamp(static_cast<int>(std::lround(label.R_in_m / nominal_grain_diameter(o))), 5, 2000);
   }
@@ -584,7 +584,7 @@ class BuriedBlast {
   /// about auto_charge_facet_diameters grains: R theta / (2 n_c) on a kite wedge of angle theta
   /// (quadrants for a full or half ring), 0.72 R / n_c on a ball octant (its outer surface split
   /// into 3 n_c^2 facets; the 1/48 domain has the same facet area).
-  static double charge_core_fraction(const SceneOptions& o, const SystemLabel& label, int N) {
+  static double charge_core_fraction(const SceneOptions& o, const model::SystemLabel& label, int N) {
     if (o.charge_inner_fraction > 0.0) return o.charge_inner_fraction;
     const double facet_m = auto_facet_m(o);
     double span_m = std::sqrt(std::numbers::pi / 6.0) * label.R_in_m;  // 3D: sqrt(octant area / 3)
@@ -597,12 +597,12 @@ class BuriedBlast {
   /// Polar wedges: arcs in [w, 3 w] h around the facet target (geometric mean sqrt(3) w). A
   /// polar wedge has no core block, so a charge inner fraction is refused there; checkpoints of
   /// runs made before that kept the mesh's default width with one, and resume with it.
-  static double polar_arc_width(const SceneOptions& o, const SystemLabel& label, int N) {
+  static double polar_arc_width(const SceneOptions& o, const model::SystemLabel& label, int N) {
     if (o.charge_inner_fraction != 0.0) return fem::DiscMeshOptions{}.polar_min_arc_width;
     return std::clamp(auto_facet_m(o) * N / (std::sqrt(3.0) * label.R_in_m), 0.55, 10.0);
   }
 
-  static fem::Solver<D> make_fem(const SceneOptions& o, const SystemLabel& label) {
+  static fem::Solver<D> make_fem(const SceneOptions& o, const model::SystemLabel& label) {
     fem::SolverOptions<D> s;
     s.threads = std::max(1, o.threads);
     if constexpr (D == 2) {
@@ -633,7 +633,7 @@ class BuriedBlast {
   }
 
   SceneOptions options_;
-  SystemLabel label_;
+  model::SystemLabel label_;
   model::SystemNumbers numbers_;
   pack::Packing<D> packing_;
   dem::Engine<D> dem_;

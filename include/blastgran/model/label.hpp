@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-namespace blastgran::scene {
+namespace blastgran::model {
 
 struct SystemLabel {
   int dimension = 2;     // 2: cylinder (discs), 3: sphere
@@ -120,4 +120,4 @@ inline std::string format_label(const SystemLabel& system) {
                      system.R_out_m / units::mm, system.phi0);
 }
 
-}  // namespace blastgran::scene
+}  // namespace blastgran::model

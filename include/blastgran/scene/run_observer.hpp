@@ -10,14 +10,14 @@
 //    with the band volumes of the reduced domain (a 2D sector: Theta/2pi of the annulus; a 3D
 //    octant: 1/8 of the shell);
 //  * the inner surface (the charge boundary nodes' mean radius), the gas pressure of the
-//    boundary elements (scene::BuriedBlast::sample()) and the outer surface: R_out,0 plus the
+//    boundary elements (BuriedBlast::sample()) and the outer surface: R_out,0 plus the
 //    mean radial displacement of the initial outer layer (grains within one mean diameter of
 //    R_out,0), so that r~_out starts at exactly 1.
 // At the end, finish() writes field.csv (diag/space_time_field.hpp), surfaces.csv and the
 // analysis files of diag/run_analysis.hpp, and adds the tracked quantities to summary.json.
 //
 // Use in a run loop:
-//   diag::RunObserver<D> observer(blast, options);
+//   scene::RunObserver<D> observer(blast, options);
 //   while (blast.time() < t_end) { observer.sample(blast); blast.step(); }
 //   observer.sample_now(blast);                // the final state
 //   observer.finish(out_folder, summary_json);
@@ -42,7 +42,7 @@
 #include <type_traits>
 #include <vector>
 
-namespace blastgran::diag {
+namespace blastgran::scene {
 
 struct ObserverOptions {
   double interval_tau = 0.02;         // sampling interval [tau]
@@ -53,10 +53,10 @@ struct ObserverOptions {
   // Wave tracking; bands whose peak is below 0.5 % (not the tracker's generic 2 %) of the largest
   // are noise: in the loose rings (phi0 = 0.52) the BW peak decays by ~30x across the ring (Fig. 12),
   // to tens of MPa at the outer surface, while the pre-arrival noise is ~1 MPa.
-  WaveTrackingOptions tracking = run_tracking_defaults();
+  diag::WaveTrackingOptions tracking = run_tracking_defaults();
 
-  static WaveTrackingOptions run_tracking_defaults() {
-    WaveTrackingOptions o;
+  static diag::WaveTrackingOptions run_tracking_defaults() {
+    diag::WaveTrackingOptions o;
     o.min_peak_fraction = 0.005;
     return o;
   }
@@ -76,14 +76,14 @@ struct ObserverOptions {
 /// Share of the full ring/shell the engine's symmetry holds (1/copies for a sector or mirror
 /// domain, 1 without symmetry).
 template <int D>
-DomainFraction domain_fraction(const dem::Symmetry<D>& symmetry) {
+diag::DomainFraction domain_fraction(const dem::Symmetry<D>& symmetry) {
   using Kind = typename dem::Symmetry<D>::Kind;
   switch (symmetry.kind()) {
     case Kind::none:
-      return DomainFraction::full();
+      return diag::DomainFraction::full();
     case Kind::rotational_sector:
     case Kind::mirror:
-      return DomainFraction{1.0 / symmetry.copies()};
+      return diag::DomainFraction{1.0 / symmetry.copies()};
     case Kind::periodic_box:
       break;
   }
@@ -93,21 +93,21 @@ DomainFraction domain_fraction(const dem::Symmetry<D>& symmetry) {
 /// Per-grain quasistatic pressure [Pa] of a coupled run's grains (engine slots order), with the
 /// charge's penalty forces on the inner layer when `with_charge`.
 template <int D>
-std::vector<double> grain_pressures(const scene::BuriedBlast<D>& blast, bool with_charge = true) {
-  auto contacts = engine_contacts(blast.dem());
+std::vector<double> grain_pressures(const BuriedBlast<D>& blast, bool with_charge = true) {
+  auto contacts = diag::engine_contacts(blast.dem());
   if (with_charge) {
     // The charge's images under the engine's symmetry, as the scene's penalty contact has them.
     const double k = blast.charge_contact_stiffness();
-    append_charge_contacts<D>(contacts, blast.dem().particles(), blast.charge().outer_boundary(),
+    diag::append_charge_contacts<D>(contacts, blast.dem().particles(), blast.charge().outer_boundary(),
                               blast.charge().positions(), k, blast.dem().symmetry().transforms());
   }
-  return particle_pressures<D>(contacts, blast.dem().particles().radius);
+  return diag::particle_pressures<D>(contacts, blast.dem().particles().radius);
 }
 
 template <int D>
 class RunObserver {
  public:
-  RunObserver(const scene::BuriedBlast<D>& blast, ObserverOptions options = {})
+  RunObserver(const BuriedBlast<D>& blast, ObserverOptions options = {})
       : options_((options.validate(), options)),
         coordinates_(blast.numbers().coordinates),
         bands_(make_bands(blast, options_)),
@@ -125,18 +125,18 @@ class RunObserver {
   }
 
   const ObserverOptions& options() const { return options_; }
-  const RadialBands& bands() const { return bands_; }
-  DomainFraction domain() const { return domain_; }
-  const SpaceTimeField& field() const { return field_; }
+  const diag::RadialBands& bands() const { return bands_; }
+  diag::DomainFraction domain() const { return domain_; }
+  const diag::SpaceTimeField& field() const { return field_; }
 
   /// Whether sample() would sample now (a query: the clock is not advanced).
-  bool due(const scene::BuriedBlast<D>& blast) const {
-    SamplingClock copy = clock_;
+  bool due(const BuriedBlast<D>& blast) const {
+    diag::SamplingClock copy = clock_;
     return copy.due(blast.time());
   }
 
   /// Samples if the sampling interval has elapsed; returns whether it did.
-  bool sample(const scene::BuriedBlast<D>& blast) {
+  bool sample(const BuriedBlast<D>& blast) {
     if (!clock_.due(blast.time())) return false;
     sample_now(blast);
     return true;
@@ -144,13 +144,13 @@ class RunObserver {
 
   /// Samples the current state unconditionally (e.g. the final state); a state at the time of
   /// the previous sample is skipped.
-  void sample_now(const scene::BuriedBlast<D>& blast) {
+  void sample_now(const BuriedBlast<D>& blast) {
     const double t_scaled = coordinates_.t_scaled(blast.time());
     if (!field_.t.empty() && !(t_scaled > field_.t.back())) return;
     const auto& g = blast.dem().particles();
     const auto pressure = grain_pressures(blast, options_.charge_contacts);
-    const GrainState<D> state{g.position, g.velocity, g.radius, g.mass, pressure};
-    const auto averages = band_averages<D>(state, bands_, domain_);
+    const diag::GrainState<D> state{g.position, g.velocity, g.radius, g.mass, pressure};
+    const auto averages = diag::band_averages<D>(state, bands_, domain_);
     for (double v : averages.dynamic_pressure_Pa)
       if (!std::isfinite(v))
         fail<NumericalError>("observer: non-finite band dynamic pressure at t = {} tau", t_scaled);
@@ -171,7 +171,7 @@ class RunObserver {
 
   /// Writes the accumulated state: sampling clock, field samples, surfaces, outer-layer radii.
   void save(io::BinaryWriter& out) const {
-    static_assert(std::is_trivially_copyable_v<SamplingClock>);
+    static_assert(std::is_trivially_copyable_v<diag::SamplingClock>);
     out.string(observer_tag);
     out.value(options_.interval_tau);
     out.vector(field_.r);
@@ -198,8 +198,8 @@ class RunObserver {
     require(interval == options_.interval_tau && r == field_.r,
             "checkpoint '{}' was sampled every {} tau on {} bands; this observer samples every {} tau on {}",
             in.source(), interval, r.size(), options_.interval_tau, field_.r.size());
-    const auto clock = in.value<std::array<char, sizeof(SamplingClock)>>();
-    std::memcpy(static_cast<void*>(&clock_), clock.data(), sizeof(SamplingClock));
+    const auto clock = in.value<std::array<char, sizeof(diag::SamplingClock)>>();
+    std::memcpy(static_cast<void*>(&clock_), clock.data(), sizeof(diag::SamplingClock));
     const std::size_t bands = field_.bands();
     for (auto* v : {&field_.t, &field_.pressure_Pa, &field_.dynamic_pressure_Pa, &field_.velocity_m_s,
                     &field_.volume_fraction, &field_.r_inner, &field_.r_outer, &field_.gas_pressure_Pa,
@@ -215,17 +215,17 @@ class RunObserver {
   }
 
   /// Wave tracking and the other diagnostics on the sampled field.
-  RunAnalysis analyze() const {
+  diag::RunAnalysis analyze() const {
     require(field_.samples() >= 3, "observer: {} samples are too few to analyse (need >= 3)",
             field_.samples());
-    return analyze_field(field_, options_.tracking, options_.r_max_tracking);
+    return diag::analyze_field(field_, options_.tracking, options_.r_max_tracking);
   }
 
   /// Writes field.csv, surfaces.csv and the analysis files into `folder`, adds the tracked
   /// quantities to `summary`, and returns the analysis.
-  RunAnalysis finish(const std::filesystem::path& folder, io::Json& summary) const {
+  diag::RunAnalysis finish(const std::filesystem::path& folder, io::Json& summary) const {
     io::ensure_folder(folder);
-    write_field_csv(field_, (folder / "field.csv").string());  // atomic: a failed write leaves none
+    diag::write_field_csv(field_, (folder / "field.csv").string());  // atomic: a failed write leaves none
     io::CsvTable surfaces;
     std::vector<double> R_in, R_out;
     for (std::size_t k = 0; k < field_.samples(); ++k) {
@@ -242,7 +242,7 @@ class RunObserver {
     surfaces.add_column("P_gas_in_Pa", field_.gas_pressure_Pa);
     io::write_csv(folder / "surfaces.csv", surfaces);
     const auto analysis = analyze();
-    write_analysis(folder, analysis, summary);
+    diag::write_analysis(folder, analysis, summary);
     summary["field_samples"] = double(field_.samples());
     summary["field_bands"] = double(field_.bands());
     summary["band_width_m"] = bands_.width_m;
@@ -253,21 +253,21 @@ class RunObserver {
  private:
   static constexpr std::string_view observer_tag = "blastgran-observer";
 
-  static RadialBands make_bands(const scene::BuriedBlast<D>& blast, const ObserverOptions& o) {
+  static diag::RadialBands make_bands(const BuriedBlast<D>& blast, const ObserverOptions& o) {
     const auto& xy = blast.numbers().coordinates;
     const double width = o.band_width_diameters * blast.packing().d_mean_m;
     const auto count = static_cast<std::size_t>(std::ceil(o.r_max * xy.thickness_m() / width - 1e-9));
-    return RadialBands(xy.R_in0_m, width, std::max<std::size_t>(count, 2));
+    return diag::RadialBands(xy.R_in0_m, width, std::max<std::size_t>(count, 2));
   }
 
   ObserverOptions options_;
   model::ScaledCoordinates coordinates_;
-  RadialBands bands_;
-  DomainFraction domain_;
-  SamplingClock clock_;
-  SpaceTimeField field_;
+  diag::RadialBands bands_;
+  diag::DomainFraction domain_;
+  diag::SamplingClock clock_;
+  diag::SpaceTimeField field_;
   std::vector<double> outer_start_;  // by grain id: initial radius of an outer-layer grain, else -1
   std::vector<double> inner_velocity_, time_s_;
 };
 
-}  // namespace blastgran::diag
+}  // namespace blastgran::scene

@@ -15,7 +15,7 @@
 #include <span>
 #include <vector>
 
-namespace blastgran::pack {
+namespace blastgran::diag {
 
 struct RadialProfile {
   std::vector<double> r_m;    // bin centres [m]
@@ -29,7 +29,7 @@ struct RadialProfile {
 /// curvature of a ring bin over one grain, d/R < 5 %, is neglected). The bin volume is that of
 /// the reduced domain (full shell volume / copies).
 template <int D>
-RadialProfile radial_profile(const Domain<D>& domain, std::span<const Vec<D>> positions,
+RadialProfile radial_profile(const pack::Domain<D>& domain, std::span<const Vec<D>> positions,
                              std::span<const double> radius, double r0_m, double r1_m, double bin_m,
                              int slices = 16) {
   const int bins = std::max(1, int(std::floor((r1_m - r0_m) / bin_m + 1e-9)));
@@ -55,11 +55,11 @@ RadialProfile radial_profile(const Domain<D>& domain, std::span<const Vec<D>> po
   for (int b = 0; b < bins; ++b) {
     const double a = r0_m + b * bin_m, c = a + bin_m;
     double volume = 0.0;
-    if (domain.shape() == Domain<D>::Shape::annulus)
+    if (domain.shape() == pack::Domain<D>::Shape::annulus)
       volume = (D == 2 ? std::numbers::pi * (c * c - a * a)
                        : 4.0 / 3.0 * std::numbers::pi * (c * c * c - a * a * a)) /
                domain.copies();
-    else if (domain.shape() == Domain<D>::Shape::cylinder)
+    else if (domain.shape() == pack::Domain<D>::Shape::cylinder)
       volume = std::numbers::pi * (c * c - a * a) * domain.height();
     else
       volume = bin_m * (domain.hi() - domain.lo()).prod() / (domain.hi()[0] - domain.lo()[0]);
@@ -78,7 +78,7 @@ struct SizeHistogram {
 };
 
 /// f(d) and P(d) of the grain diameters against the target distribution.
-inline SizeHistogram size_histogram(std::span<const double> radius, const SizeDistribution& target,
+inline SizeHistogram size_histogram(std::span<const double> radius, const pack::SizeDistribution& target,
                                     int bins = 40) {
   std::vector<double> d;
   for (double r : radius) d.push_back(2.0 * r);
@@ -117,12 +117,12 @@ struct OrderParameter {
 /// (1/n) sum exp(6 i theta_ij). 3D: Steinhardt et al., PRB 28, 784 (1983): q_6m(i) = (1/n)
 /// sum Y_6m(r_ij), q_6 = sqrt(4 pi / 13 sum_m |q_6m|^2), Q_6 from the bond-averaged Q_6m.
 template <int D>
-OrderParameter bond_order(const Domain<D>& domain, std::span<const Vec<D>> positions,
+OrderParameter bond_order(const pack::Domain<D>& domain, std::span<const Vec<D>> positions,
                           std::span<const double> radius, double cutoff = 1.2) {
   double r_max = 0.0;
   for (double r : radius) r_max = std::max(r_max, r);
   const double reach = 2.0 * cutoff * r_max;
-  const auto images = symmetry_images(domain.symmetry(), positions, reach);
+  const auto images = pack::symmetry_images(domain.symmetry(), positions, reach);
   std::vector<Vec<D>> points(positions.begin(), positions.end());
   std::vector<std::size_t> source(positions.size());
   for (std::size_t i = 0; i < source.size(); ++i) source[i] = i;
@@ -131,7 +131,7 @@ OrderParameter bond_order(const Domain<D>& domain, std::span<const Vec<D>> posit
     source.push_back(image.source);
   }
   dem::CellGrid<D> grid;
-  build_grid<D>(grid, points, reach);
+  pack::build_grid<D>(grid, points, reach);
   constexpr int modes = D == 2 ? 1 : 7;  // 2D: psi_6; 3D: m = 0..6 (m < 0 follow by symmetry)
   std::vector<std::complex<double>> total(modes, 0.0);
   double bonds = 0.0;
@@ -183,4 +183,4 @@ OrderParameter bond_order(const Domain<D>& domain, std::span<const Vec<D>> posit
   return order;
 }
 
-}  // namespace blastgran::pack
+}  // namespace blastgran::diag

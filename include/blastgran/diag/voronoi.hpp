@@ -29,7 +29,7 @@
 #include <span>
 #include <vector>
 
-namespace blastgran::pack {
+namespace blastgran::diag {
 
 namespace detail {
 
@@ -43,7 +43,7 @@ struct Sites {
 };
 
 template <int D>
-Sites<D> sites_with_ghosts(const Domain<D>& domain, std::span<const Vec<D>> positions, double reach) {
+Sites<D> sites_with_ghosts(const pack::Domain<D>& domain, std::span<const Vec<D>> positions, double reach) {
   Sites<D> sites;
   sites.position.assign(positions.begin(), positions.end());
   for (std::size_t i = 0; i < positions.size(); ++i) sites.source.push_back(std::int64_t(i));
@@ -54,7 +54,7 @@ Sites<D> sites_with_ghosts(const Domain<D>& domain, std::span<const Vec<D>> posi
       sites.source.push_back(-1);
     });
   }
-  const auto images = symmetry_images(domain.symmetry(), std::span<const Vec<D>>(sites.position), reach);
+  const auto images = pack::symmetry_images(domain.symmetry(), std::span<const Vec<D>>(sites.position), reach);
   for (const auto& image : images) {
     sites.position.push_back(image.position);
     sites.source.push_back(sites.source[image.source]);
@@ -66,7 +66,7 @@ Sites<D> sites_with_ghosts(const Domain<D>& domain, std::span<const Vec<D>> posi
 
 /// Voronoi cell area of every grain [m^2] (2D); NaN for a cell that is not closed (cannot
 /// happen for grains inside a walled or symmetric domain).
-inline std::vector<double> voronoi_cell_areas(const Domain<2>& domain, std::span<const Vec<2>> positions,
+inline std::vector<double> voronoi_cell_areas(const pack::Domain<2>& domain, std::span<const Vec<2>> positions,
                                               double reach_m) {
   namespace bp = boost::polygon;
   const auto sites = detail::sites_with_ghosts<2>(domain, positions, reach_m).position;
@@ -106,7 +106,7 @@ inline std::vector<double> voronoi_cell_areas(const Domain<2>& domain, std::span
 }
 
 /// Voronoi cell volume of every grain [m^3] (3D), voxel estimate with spacing h [m].
-inline std::vector<double> voronoi_cell_volumes(const Domain<3>& domain, std::span<const Vec<3>> positions,
+inline std::vector<double> voronoi_cell_volumes(const pack::Domain<3>& domain, std::span<const Vec<3>> positions,
                                                 std::span<const double> radius, double reach_m, double h_m) {
   const auto [sites, source] = detail::sites_with_ghosts<3>(domain, positions, reach_m);
   // Cells of 3 r_max: the 3^3 stencil around a sample holds every site within 3 r_max of it,
@@ -116,7 +116,7 @@ inline std::vector<double> voronoi_cell_volumes(const Domain<3>& domain, std::sp
   for (double r : radius) r_max = std::max(r_max, r);
   const double guaranteed = 3.0 * r_max;
   dem::CellGrid<3> grid;
-  build_grid<3>(grid, sites, guaranteed);
+  pack::build_grid<3>(grid, sites, guaranteed);
   Vec<3> lo = Vec<3>::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (const auto& x : positions) {
     lo = lo.cwiseMin(x);
@@ -161,7 +161,7 @@ inline std::vector<double> voronoi_cell_volumes(const Domain<3>& domain, std::sp
 /// Local volume fraction phi_i = grain volume / Voronoi cell volume.
 /// `resolution` (3D only): sample spacing d_min / resolution.
 template <int D>
-std::vector<double> local_volume_fraction(const Domain<D>& domain, std::span<const Vec<D>> positions,
+std::vector<double> local_volume_fraction(const pack::Domain<D>& domain, std::span<const Vec<D>> positions,
                                           std::span<const double> radius, int resolution = 12) {
   double r_max = 0.0, r_min = std::numeric_limits<double>::infinity();
   for (double r : radius) {
@@ -179,4 +179,4 @@ std::vector<double> local_volume_fraction(const Domain<D>& domain, std::span<con
   return phi;
 }
 
-}  // namespace blastgran::pack
+}  // namespace blastgran::diag
