@@ -4,8 +4,8 @@
 // discs) under 5 s. Run: bench_pack --benchmark_filter=... (the full-ring cases take minutes).
 #include <benchmark/benchmark.h>
 #include <blastgran/pack/radius_expansion.hpp>
-#include <blastgran/pack/structure.hpp>
-#include <blastgran/pack/voronoi.hpp>
+#include <blastgran/diag/structure.hpp>
+#include <blastgran/diag/voronoi.hpp>
 
 #include <numbers>
 
@@ -81,7 +81,7 @@ void voronoi_2d(benchmark::State& state) {
   pack::PackingOptions options;
   options.phi_target = 0.84;
   const auto p = pack::pack_radius_expansion<2>(domain, pack::SizeDistribution::paper(), options);
-  for (auto _ : state) benchmark::DoNotOptimize(pack::local_volume_fraction<2>(domain, p.position, p.radius));
+  for (auto _ : state) benchmark::DoNotOptimize(diag::local_volume_fraction<2>(domain, p.position, p.radius));
   state.counters["particles"] = double(p.size());
 }
 BENCHMARK(voronoi_2d)->Unit(benchmark::kMillisecond);
@@ -94,7 +94,7 @@ void voronoi_3d(benchmark::State& state) {
   const auto p = pack::pack_radius_expansion<3>(domain, pack::SizeDistribution::paper(), options);
   for (auto _ : state)
     benchmark::DoNotOptimize(
-        pack::local_volume_fraction<3>(domain, p.position, p.radius, int(state.range(0))));
+        diag::local_volume_fraction<3>(domain, p.position, p.radius, int(state.range(0))));
   state.counters["particles"] = double(p.size());
 }
 BENCHMARK(voronoi_3d)->Arg(8)->Arg(12)->Unit(benchmark::kMillisecond)->Iterations(1);

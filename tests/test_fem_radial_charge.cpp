@@ -227,7 +227,8 @@ TEST_CASE("one charge interface: the 1D and mesh charges share the profile and s
   mesh.advance_to(t_s);
   for (const ChargeSurface s : {radial.surface(), mesh.surface()}) {
     CHECK(s.r_m == Approx(R_m).epsilon(1e-12));
-    CHECK(s.u_m_s == 0.0);
+    INFO("u = " << s.u_m_s << " m/s");
+    CHECK(std::abs(s.u_m_s) < 1e-9);  // round-off only (measured 5e-15 m/s against u_CJ ~ 1.6e3 m/s)
     CHECK(s.p_Pa == 0.0);
   }
   const ChargeProfile a = radial.profile(), b = mesh.profile();
