@@ -3,7 +3,7 @@
 # only packages that are missing are installed.
 set -euo pipefail
 packages=(build-essential cmake libeigen3-dev libboost-dev libboost-program-options-dev libnanoflann-dev
-          catch2 libfmt-dev libbenchmark-dev python3-matplotlib zlib1g-dev ccache
+          catch2 libfmt-dev libbenchmark-dev python3-matplotlib zlib1g-dev ccache libtomlplusplus-dev
           clang libclang-rt-14-dev)  # clang + its libFuzzer/sanitizer runtimes: scripts/fuzz.sh
 missing=()
 for p in "${packages[@]}"; do

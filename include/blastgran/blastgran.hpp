@@ -61,6 +61,8 @@
 
 #include <blastgran/scene/buried_blast.hpp>
 #include <blastgran/scene/label.hpp>
+#include <blastgran/scene/option_table.hpp>
+#include <blastgran/scene/scene_options.hpp>
 #include <blastgran/scene/sector.hpp>
 
 #include <blastgran/io/atomic_file.hpp>

@@ -29,8 +29,10 @@
 #include <string_view>
 
 #include "cli.hpp"
+#include "packing_file.hpp"
 #include "run_loop.hpp"
 #include "run_options.hpp"
+#include "scene_file.hpp"
 #include "stop_signals.hpp"
 
 namespace {
@@ -115,9 +117,9 @@ struct LoopState {
 /// the stiffest pair the size distribution allows (two grains of d_min); the packer's final
 /// shrink can make a few grains smaller, so the real count may be somewhat higher.
 double estimated_steps(const scene::SceneOptions& o, double from_tau = 0.0) {
-  const auto label = scene::parse_label(o.label);
-  const auto numbers = model::system_numbers(label, o.grain_density);
-  const double r_m = 0.5 * pack::SizeDistribution::paper(o.psd_sigma_m).d_min();
+  const auto label = o.geometry();
+  const auto numbers = model::system_numbers(label, o.grain_density, o.charge_parameters());
+  const double r_m = 0.5 * o.size_distribution().d_min();
   dem::LinearContactParams params;
   params.youngs_modulus = o.youngs_modulus;
   params.shear_modulus = o.shear_modulus;
@@ -267,11 +269,16 @@ class Run {
   /// A fresh run: packs and builds the scene.
   explicit Run(RunOptions options) : options_(std::move(options)), out_(options_.out) {
     prepare_folder(/*fresh=*/true);
-    fmt::print("blastgran run: {} ({}D), seed {}\n", options_.scene.label, D, options_.scene.seed);
+    fmt::print("blastgran run: {} ({}D), seed {}\n", options_.scene.system_name(), D, options_.scene.seed);
     try {
-      blast_ = std::make_unique<scene::BuriedBlast<D>>(
-          options_.scene, packing_progress("run", options_.scene.label, tty_,
-                                           "no checkpoint yet (the run had not started): start it again"));
+      if (!options_.packing.empty()) {  // a packing made elsewhere, checked against the geometry
+        auto packing = read_packing_file<D>(options_.packing);
+        scene::BuriedBlast<D>::check_packing_fits(options_.scene, packing, options_.packing);
+        blast_ = std::make_unique<scene::BuriedBlast<D>>(options_.scene, std::move(packing));
+      } else
+        blast_ = std::make_unique<scene::BuriedBlast<D>>(
+            options_.scene, packing_progress("run", options_.scene.system_name(), tty_,
+                                             "no checkpoint yet (the run had not started): start it again"));
     } catch (const Interrupted& stop) {
       write_status("interrupted", stop.what());
       throw;
@@ -308,7 +315,7 @@ class Run {
     options_.scene = blast_->options();
     on_disk_ = {io::BinaryWriter(), blast_->steps(), t_over_tau};
     fmt::print("blastgran resume: {} ({}D), seed {}, from step {} (t/tau = {:.4g}) to t/tau = {:.4g}\n",
-               options_.scene.label, D, options_.scene.seed, blast_->steps(), t_over_tau,
+               options_.scene.system_name(), D, options_.scene.seed, blast_->steps(), t_over_tau,
                options_.scene.t_end_tau);
     setup_s_ = wall_.seconds();
   }
@@ -318,7 +325,7 @@ class Run {
     thermo_.emplace(out_ / "run.log", fresh_);
     thermo_->header(
         fmt::format("blastgran {} run {} of {} ({}D), seed {}, {} grains, dt = {:.4g} s, tau = {:.4g} s",
-                    version_string, options_.run_id, options_.scene.label, D, options_.scene.seed,
+                    version_string, options_.run_id, options_.scene.system_name(), D, options_.scene.seed,
                     blast().dem().particles().size(), blast().dt(), blast().tau()),
         D == 2 ? "J/m" : "J");
     for (std::size_t k = 0; k < state_.vtk.size(); ++k) {  // the collections as they were
@@ -565,20 +572,14 @@ class Run {
     auto summary = io::Json::object();
     summary["blastgran_version"] = version_string;
     summary["run_id"] = options_.run_id;
-    summary["label"] = o.label;
+    summary["label"] = o.system_name();
     summary["seed"] = o.seed;  // an integer: seeds above 2^53 must not round through a double
     summary["dimension"] = double(D);
     summary["sector_deg"] = D == 2 ? o.sector_deg : 0.0;
     summary["domain"] = D == 3 ? o.domain : std::string("sector");
-    summary["damping_ratio"] = o.damping_ratio;
-    summary["friction"] = o.friction;
-    summary["grain_density_kg_m3"] = o.grain_density;
-    summary["youngs_modulus_Pa"] = o.youngs_modulus;
-    summary["shear_modulus_Pa"] = o.shear_modulus;
+    scene::echo_legacy_keys(summary, scene::scene_option_table(), o);  // damping_ratio, friction, ...
     summary["charge_cells_per_radius"] = double(b.charge_cells());
     summary["charge_inner_fraction"] = b.charge_inner_fraction();
-    summary["charge_grading"] = o.charge_grading;
-    summary["t_end_over_tau"] = o.t_end_tau;
     summary["M_over_C"] = numbers.mass_ratio;
     summary["tau_s"] = numbers.tau_s;
     summary["V_G_phi_m_s"] = numbers.V_G_phi_m_s;
@@ -601,6 +602,10 @@ class Run {
     // though the run was not stopped (that takes SceneOptions::max_energy_error, 5 %).
     const bool balance_suspect = worst_balance > energy_balance_warning;
     summary["energy_balance_warning"] = balance_suspect;
+    // Every input, as the description names it ([section] key, SI values).
+    auto& inputs = summary["inputs"];
+    scene::echo_options(inputs, scene::scene_option_table(), o);
+    scene::echo_options(inputs, run_option_table(), options_);
     observer_->finish(out_, summary);  // field.csv, waves.json, ...; tracked waves into the summary
     write_status("complete", "");
     io::write_json_file(out_ / "summary.json", summary);  // last: its presence marks a finished run
@@ -684,58 +689,77 @@ int resume_scene(RunOptions options, io::BinaryReader& in, const driver::ResumeR
   return run.execute();
 }
 
+/// The command-line options of the fields of `table` that have a name there, bound to `o`'s
+/// members with their current values as defaults (after a scene file: the file's values).
+template <class O>
+void add_cli_options(cli::po::options_description& described, const scene::OptionTable<O>& table, O& o) {
+  for (const auto& f : table) {
+    if (f.cli.empty()) continue;
+    const std::string name(f.cli), help(f.help);
+    std::visit(
+        [&](auto member) {
+          using T = std::remove_cvref_t<decltype(o.*member)>;
+          if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::vector<double>>)
+            fail("internal: option --{} has no command-line form", name);
+          else if (!f.shown_default.empty())
+            described.add_options()(
+                name.c_str(),
+                cli::po::value(&(o.*member))->default_value(o.*member, std::string(f.shown_default)),
+                help.c_str());
+          else
+            described.add_options()(name.c_str(), cli::with_default(&(o.*member)), help.c_str());
+        },
+        f.member);
+  }
+}
+
+/// The value of --scene in `args` ("" if none): the file is read before the command line, whose
+/// options then override it.
+std::string scene_argument(const std::vector<std::string>& args) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--scene" && i + 1 < args.size()) return args[i + 1];
+    if (args[i].rfind("--scene=", 0) == 0) return args[i].substr(8);
+  }
+  return {};
+}
+
 int run(const std::vector<std::string>& args) {
   namespace po = cli::po;
   RunOptions o;
   auto& s = o.scene;
-  std::uint64_t seed = s.seed;
+  std::string scene_path = scene_argument(args);
+  SceneFileKeys file;
+  if (!scene_path.empty()) file = apply_scene_file(scene_path, o);
   po::options_description described("run");
-  described.add_options()("system", cli::with_default(&s.label), "system label, e.g. C-12-50-0.84")(
-      "seed", cli::with_default(&seed), "packing seed (a realization)")(
-      "sector", cli::with_default(&s.sector_deg),
-      "2D (C systems only): sector angle [deg]: 360 (full ring) or a mirror wedge 180/n, n = 2..64 (90, 60, "
-      "45, "
-      "36, 30, 22.5, ..., 2.8125; below 45 the charge mesh is polar and --charge-inner-fraction does not "
-      "apply)")("domain", cli::with_default(&s.domain), "3D (S systems only): octant | 1/48 | full")(
-      "t-end", cli::with_default(&s.t_end_tau), "run length in units of tau (Eq. 5)")(
-      "xi", cli::with_default(&s.damping_ratio), "damping ratio of the grain contacts")(
-      "mu", cli::with_default(&s.friction), "friction coefficient")(
-      "youngs-modulus", cli::with_default(&s.youngs_modulus), "grain Y [Pa]")(
-      "shear-modulus", cli::with_default(&s.shear_modulus), "grain G [Pa]")(
-      "density", cli::with_default(&s.grain_density), "grain density [kg/m^3]")(
-      "cells", cli::with_default(&s.charge_cells),
-      "charge cells per radius (0: about one grain diameter per layer)")(
-      "charge-inner-fraction", cli::with_default(&s.charge_inner_fraction),
-      "charge mesh core block a/R: fewer, longer surface facets when smaller (0: facets ~4 grain diameters)")(
-      "charge-grading", cli::with_default(&s.charge_grading),
-      "charge mesh: outermost / innermost radial layer outside the core (1: uniform)")(
-      "dt-fraction", cli::with_default(&s.dt_fraction), "DEM step / shortest contact time")(
-      "vtk-every", cli::with_default(&o.vtk_every_tau), "ParaView output interval [tau], 0: none")(
-      "no-plot", po::bool_switch(), "do not render run.png")(
-      "checkpoint-every", cli::with_default(&o.checkpoint_every_tau),
-      "write OUT/checkpoint.bin every this many tau (0: only on SIGINT/SIGTERM and failures)")(
-      "threads", cli::with_default(&s.threads),
-      "OpenMP threads (0: default; results on 1 thread are the reference)")(
-      "penalty-factor", cli::with_default(&s.penalty_factor),
-      "charge-grain penalty stiffness / grain-wall stiffness")(
-      "max-steps", po::value(&o.max_steps)->default_value(o.max_steps, "1e7"),
-      "refuse a run estimated to need more steps than this")(
-      "thermo", cli::with_default(&o.thermo_every),
-      "a thermo line (stdout and OUT/run.log) every this many steps (0: first and last only)")(
-      "out", cli::with_default(&o.out), "output folder");
+  add_cli_options(described, scene::scene_option_table(), s);
+  add_cli_options(described, run_option_table(), o);
+  described.add_options()("no-plot", po::bool_switch(), "do not render run.png")(
+      "scene", po::value(&scene_path),
+      "a TOML scene file (docs/manual/scene_file.md); options given here win")(
+      "print-scene", po::bool_switch(), "print the scene (file and options) as a scene file and exit")(
+      "print-scene-doc", po::bool_switch(), "print the scene file's key reference (Markdown) and exit");
   po::variables_map values;
   if (!cli::parse_options("run",
-                          "[--system LABEL] [--config FILE] [--seed S] [--sector DEG | --domain D] "
-                          "[--t-end TAU] [--checkpoint-every TAU] --out DIR",
+                          "[--system LABEL | --scene FILE.toml] [--config FILE] [--seed S] [--sector DEG | "
+                          "--domain D] [--t-end TAU] [--checkpoint-every TAU] [--packing FILE] --out DIR",
                           described, args, values))
     return 0;
-  s.seed = seed;
-  o.plot = !values["no-plot"].as<bool>();
+  if (values["print-scene-doc"].as<bool>()) {
+    fmt::print("{}", scene_markdown());
+    return 0;
+  }
+  if (values["no-plot"].as<bool>()) o.plot = false;
+  s.resolve_geometry();  // a label (--system, or the file's) wins over the file's geometry keys
   o.run_id = new_run_id();
   o.validate();
-  const auto label = scene::parse_label(s.label);
+  const auto label = s.geometry();
   // A --sector for a shell or a --domain for a ring would be ignored: refused instead.
-  scene::check_domain_options(s, label, !values["sector"].defaulted(), !values["domain"].defaulted());
+  scene::check_domain_options(s, label, !values["sector"].defaulted() || file.has("geometry.sector_deg"),
+                              !values["domain"].defaulted() || file.has("geometry.domain"));
+  if (values["print-scene"].as<bool>()) {
+    fmt::print("{}", scene_toml(o));
+    return 0;
+  }
   // Found before the packing, not after the run: too short a record, too many steps.
   const double min_t_end_tau = 3.0 * diag::ObserverOptions{}.interval_tau;
   require(s.t_end_tau >= min_t_end_tau,
@@ -760,8 +784,8 @@ int resume_run(const ResumeRequest& request) {
   auto in = io::read_checkpoint(path);
   const std::uint32_t dimension = read_run_header(in, path.string());
   RunOptions options;
-  options.out = request.folder.string();
   read_run_options(in, options);
+  options.out = request.folder.string();  // the folder it is in now (the checkpoint names where it was)
   options.plot = options.plot && request.plot;
   // The folder's frames and series must be this checkpoint's run: another run's checkpoint.bin
   // copied in would otherwise continue its frames after this folder's.

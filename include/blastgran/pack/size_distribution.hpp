@@ -97,6 +97,33 @@ class SizeDistribution {
     return s;
   }
 
+  /// Diameters d_i drawn with number fractions f_i (normalised here; f_i >= 0, some f_i > 0).
+  static SizeDistribution table(std::vector<double> diameters_m, const std::vector<double>& fractions) {
+    require(fractions.size() == diameters_m.size(), "size table: {} number fractions for {} diameters",
+            fractions.size(), diameters_m.size());
+    double total = 0.0;
+    for (double f : fractions) {
+      require(f >= 0.0 && std::isfinite(f), "size table number fraction {} must be >= 0 and finite", f);
+      total += f;
+    }
+    require(total > 0.0, "size table number fractions sum to {}: give at least one positive", total);
+    std::vector<std::size_t> order(diameters_m.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](auto a, auto b) { return diameters_m[a] < diameters_m[b]; });
+    std::vector<double> sorted, cumulative;
+    double sum = 0.0;
+    for (auto i : order) {
+      sorted.push_back(diameters_m[i]);
+      sum += fractions[i] / total;
+      cumulative.push_back(sum);
+    }
+    auto s = table(std::move(sorted));
+    s.cumulative_ = std::move(cumulative);
+    s.cumulative_.back() = 1.0;
+    return s;
+  }
+
   Kind kind() const { return kind_; }
   double d_min() const { return d_min_; }         // m
   double d_max() const { return d_max_; }         // m
@@ -116,6 +143,12 @@ class SizeDistribution {
           if (d >= d_min_ && d <= d_max_) return d;
         }
       case Kind::table: {
+        if (!cumulative_.empty()) {  // number fractions
+          const double u = rng.uniform();
+          const auto k =
+              std::size_t(std::upper_bound(cumulative_.begin(), cumulative_.end(), u) - cumulative_.begin());
+          return table_[std::min(k, table_.size() - 1)];
+        }
         const auto k = std::size_t(rng.uniform() * double(table_.size()));
         return table_[std::min(k, table_.size() - 1)];
       }
@@ -134,9 +167,11 @@ class SizeDistribution {
         return (d_m - d_min_) / (d_max_ - d_min_);
       case Kind::truncated_gaussian:
         return (phi((d_m - mu_) / sigma_) - phi((d_min_ - mu_) / sigma_)) / mass_;
-      case Kind::table:
-        return double(std::upper_bound(table_.begin(), table_.end(), d_m) - table_.begin()) /
-               double(table_.size());
+      case Kind::table: {
+        const auto k = std::size_t(std::upper_bound(table_.begin(), table_.end(), d_m) - table_.begin());
+        if (!cumulative_.empty()) return k == 0 ? 0.0 : cumulative_[k - 1];
+        return double(k) / double(table_.size());
+      }
     }
     return 0.0;
   }
@@ -162,8 +197,10 @@ class SizeDistribution {
         return (std::pow(d_max_, k + 1) - std::pow(d_min_, k + 1)) / ((k + 1) * (d_max_ - d_min_));
       case Kind::table: {
         double sum = 0.0;
-        for (double d : table_) sum += std::pow(d, k);
-        return sum / double(table_.size());
+        for (std::size_t i = 0; i < table_.size(); ++i)
+          sum += std::pow(table_[i], k) *
+                 (cumulative_.empty() ? 1.0 : cumulative_[i] - (i ? cumulative_[i - 1] : 0.0));
+        return cumulative_.empty() ? sum / double(table_.size()) : sum;
       }
       case Kind::truncated_gaussian: {
         const int panels = 4000;
@@ -215,6 +252,7 @@ class SizeDistribution {
   double d_min_, d_max_;
   double mu_ = 0.0, sigma_ = 0.0, mass_ = 1.0;
   std::vector<double> table_;
+  std::vector<double> cumulative_;  // table with number fractions: P(d <= table_[i]); empty: equal
 };
 
 }  // namespace blastgran::pack

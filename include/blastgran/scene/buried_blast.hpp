@@ -2,7 +2,8 @@
 // BuriedBlast<D>: the paper's system (section 3, Fig. 3): a TNT charge of radius R_in (FEM,
 // JWL products, programmed burn from the centre) inside a ring (2D) or shell (3D) of grains
 // packed to phi0 between R_in and R_out, coupled by penalty contact. A system label
-// "C-12-50-0.84" fixes the geometry; every other parameter has the paper's value by default.
+// "C-12-50-0.84" fixes the geometry (or SceneOptions' geometry fields, scene/scene_options.hpp);
+// every other parameter has the paper's value by default.
 //
 // Reductions (model no more than the scene needs): in 2D a wedge of the ring of 180/n deg bounded
 // by mirror lines with the matching FEM wedge (rollers on its straight edges; polar layout below
@@ -29,6 +30,7 @@
 #include <blastgran/pack/radius_expansion.hpp>
 #include <blastgran/pack/size_distribution.hpp>
 #include <blastgran/scene/label.hpp>
+#include <blastgran/scene/scene_options.hpp>
 #include <blastgran/scene/sector.hpp>
 
 #include <algorithm>
@@ -53,98 +55,6 @@ inline bool polar_charge_wedge(double sector_deg) {
   return sector_deg < polar_wedge_below_deg;
 }
 
-struct SceneOptions {
-  std::string label = "C-12-50-0.84";
-  std::uint64_t seed = 1;
-  double sector_deg = 90.0;       // 2D: mirror-bounded wedge of the ring, 180/n deg (360 = full)
-  std::string domain = "octant";  // 3D: octant or 1/48 (0 <= z <= y <= x; mirror planes) or full
-  double grain_density = 2700.0;  // kg/m^3 (paper)
-  double youngs_modulus = 78e9;   // Pa (paper, section 2)
-  double shear_modulus = 32.5e9;  // Pa
-  double damping_ratio = 0.2;     // xi (paper, section 4)
-  double friction = 0.7;          // mu
-  double psd_sigma_m = 50e-6;     // width of the truncated Gaussian (reference README)
-  // The charge mesh (fem/mesh_generators.hpp). The paper wants the facets in contact with grains
-  // 3-10 grain diameters long (section 2); the detonation wants thin radial layers: a coarse
-  // mesh delays the breakout by about half its burn ramp (1.5 zones / D), which at 5 cells per
-  // 12 mm left the ring 16 % slow at 3 tau in C-12-24-0.8 and 24 % in S-12-24 (examples/
-  // charge_resolution). The defaults (0: auto) give both for any charge radius and domain:
-  // N = round(R / d_mean) radial layers, and a tangential count that makes the facets about
-  // 4 d_mean (auto_charge_facet_diameters), through the core block size a/R on kite wedges and
-  // balls, through the arc width on polar wedges (< 45 deg; at least 2 cells across the wedge).
-  int charge_cells = 0;                // FEM cells per charge radius N (0: round(R / d_mean))
-  double charge_inner_fraction = 0.0;  // core block size a/R, sets the facets (0: facets ~4 d_mean)
-  double charge_grading = 1.0;         // outermost / innermost radial layer outside the core block
-  double dt_fraction = 0.02;           // DEM step as a fraction of the shortest contact time
-  double t_end_tau = 5.0;              // run length in units of tau (Eq. 5)
-  // k_n,p-e as a multiple of the grain-wall stiffness. At 1, grains of loose packings (phi0 0.40
-  // and 0.52: C-12-50-0.4, C-12-50-0.52, C-48-150-0.52) struck by the breakout went through the
-  // facets within 0.7-0.8 tau; at 2 they hold, and the default scene moves by 0.3 % (V_mean at
-  // 5 tau) and 0.06 % (V_BW). The facet contact stays resolved: 1/sqrt(2) of the grain-grain
-  // contact time is still about 35 steps at dt_fraction 0.02.
-  double penalty_factor = 2.0;
-  double skin_m = 1e-4;  // neighbour skin [m]
-  // The blast loads the inner layers to overlaps of tens of percent of the radius with the
-  // paper's linear law (P_CJ d / k_n = 0.15 mm for 550 um discs); stop only where a centre would
-  // reach its neighbour's surface.
-  double max_overlap_fraction = 1.0;
-  // Stop when |E(t) - E(0)| / E_chemical exceeds this (energy growing without a source: an
-  // unstable step). Normal runs stay near 1e-3 (C-12-50-0.84 wedge to 5 tau: 2e-3), so 0.05 is
-  // far above round-off and discretisation and far below a blow-up.
-  double max_energy_error = 0.05;
-  int threads = 0;  // OpenMP threads (0: the DEM's default); not physics: results on 1 thread are reference
-
-  /// Checks every field for finiteness and a physical range; the message names the option, the
-  /// value and the limit. The sector angle is checked as the 2D scene takes it (360 or a mirror
-  /// wedge 180/n, scene_sector_rule) and the domain as the 3D scene does, whatever the dimension
-  /// (the defaults are valid for both; check_domain_options refuses one given for the wrong one).
-  void validate() const {
-    check_sector_angle(sector_deg, scene_sector_rule);
-    require(domain == "octant" || domain == "1/48" || domain == "full",
-            "3D domain '{}' must be octant, 1/48 or full", domain);
-    check_materials();
-    require(psd_sigma_m >= pack::SizeDistribution::paper_min_sigma_m() && psd_sigma_m < 1.0,
-            "grain size sigma {} m must lie in [{}, 1) m", psd_sigma_m,
-            pack::SizeDistribution::paper_min_sigma_m());
-    check_charge_mesh();
-    require(dt_fraction > 0.0 && dt_fraction <= 0.2,
-            "dt fraction {} of the contact time must lie in (0, 0.2]", dt_fraction);
-    require(t_end_tau > 0.0 && t_end_tau <= 100.0, "t_end = {} tau must lie in (0, 100]", t_end_tau);
-    require(penalty_factor > 0.0 && penalty_factor <= 100.0,
-            "penalty factor {} must be positive and at most 100", penalty_factor);
-    require(skin_m > 0.0 && skin_m <= 1e-2, "skin {} m must be positive and at most 0.01 m", skin_m);
-    require(max_overlap_fraction > 0.0 && max_overlap_fraction <= 1.0,
-            "overlap limit {} of the smaller radius must lie in (0, 1]", max_overlap_fraction);
-    require(max_energy_error > 0.0 && max_energy_error <= 1e3,
-            "energy balance limit {} must be positive and at most 1000", max_energy_error);
-    require(threads >= 0 && threads <= 1024, "threads = {} must lie in [0, 1024]", threads);
-  }
-
- private:
-  /// Grain material and contact law: finite, in ranges that real grains span with room to spare.
-  void check_materials() const {
-    require(grain_density > 0.0 && grain_density <= 1e5,
-            "grain density {} kg/m^3 must be positive and at most 1e5 (range (0, 1e5])", grain_density);
-    require(youngs_modulus > 0.0 && youngs_modulus <= 1e13,
-            "Young's modulus {} Pa must be positive and at most 1e13 Pa (range (0, 1e13])", youngs_modulus);
-    require(shear_modulus >= 0.0 && shear_modulus <= 1e13, "shear modulus {} Pa must lie in [0, 1e13] Pa",
-            shear_modulus);
-    require(damping_ratio >= 0.0 && damping_ratio < 1.0, "damping ratio xi = {} must lie in [0, 1)",
-            damping_ratio);
-    require(friction >= 0.0 && friction <= 100.0, "friction mu = {} must be >= 0 and finite (range [0, 100])",
-            friction);
-  }
-
-  void check_charge_mesh() const {
-    require(charge_cells == 0 || (charge_cells >= 2 && charge_cells <= 2000),
-            "charge cells per radius {} must be 0 (auto) or lie in [2, 2000]", charge_cells);
-    require(charge_inner_fraction == 0.0 || (charge_inner_fraction >= 0.05 && charge_inner_fraction <= 0.8),
-            "charge inner fraction {} must be 0 (auto) or lie in [0.05, 0.8]", charge_inner_fraction);
-    require(charge_grading >= 0.1 && charge_grading <= 10.0, "charge grading {} must lie in [0.1, 10]",
-            charge_grading);
-  }
-};
-
 /// Refuses a charge inner fraction (core block size) for a 2D polar wedge (< 45 deg), whose mesh
 /// has no core block (its tangential facets follow the grains through the arc width instead).
 inline void check_charge_inner_fraction_applies(const SceneOptions& o) {
@@ -164,12 +74,12 @@ inline void check_domain_options(const SceneOptions& o, const SystemLabel& label
     require(!sector_given,
             "--sector {} deg applies to cylindrical (C) systems only; {} is spherical (S): give --domain "
             "octant, 1/48 or full",
-            o.sector_deg, o.label);
+            o.sector_deg, o.system_name());
   else
     require(!domain_given,
             "--domain '{}' applies to spherical (S) systems only; {} is cylindrical (C): give --sector (360 "
             "or 180/n deg)",
-            o.domain, o.label);
+            o.domain, o.system_name());
   o.validate();
   if (label.dimension == 2) check_charge_inner_fraction_applies(o);
 }
@@ -193,12 +103,68 @@ class BuriedBlast {
   /// (pack::PackProgress; it may throw to cancel, e.g. blastgran::Interrupted); the packing is
   /// the same bit for bit with or without it.
   explicit BuriedBlast(const SceneOptions& options, pack::PackProgressCallback progress = {})
-      : BuriedBlast(options, make_packing(options, parse_label(options.label), std::move(progress)),
-                    nullptr) {}
+      : BuriedBlast(resolved(options), make_packing(resolved(options), std::move(progress)), nullptr) {}
+
+  /// Builds the scene around a packing made elsewhere (blastgran pack's CSV, a LAMMPS data file):
+  /// InputError unless it fits the geometry (check_packing_fits). Its phi, overlap and size
+  /// statistics are recomputed as the packer computes them, so a packing written by `blastgran
+  /// pack` and read back gives the same run bit for bit as packing inside the scene.
+  BuriedBlast(const SceneOptions& options, pack::Packing<D> packing)
+      : BuriedBlast(resolved(options), fitted_packing(resolved(options), std::move(packing)), nullptr) {}
 
   /// Rebuilds a scene from what save() wrote (options, packing, state) without packing again;
   /// `threads` >= 0 replaces the stored thread count (results on one thread are bitwise the same).
   explicit BuriedBlast(io::BinaryReader& in, int threads = -1) : BuriedBlast(read_options(in, threads), in) {}
+
+  /// The options with the geometry fields taken from the label (SceneOptions::resolve_geometry).
+  static SceneOptions resolved(SceneOptions o) {
+    o.resolve_geometry();
+    return o;
+  }
+
+  /// The packing domain of the options: the ring / shell reduced by the scene's symmetry.
+  static pack::Domain<D> packing_domain(const SceneOptions& o) {
+    const auto g = o.geometry();
+    return pack::Domain<D>::annulus(g.R_in_m, g.R_out_m, grain_symmetry(o));
+  }
+
+  /// Largest accepted |phi - phi0| of a packing given to the scene (the packer's own shortfall
+  /// tolerance is 0.005: more is a packing made for another system).
+  static constexpr double packing_phi_tolerance = 0.02;
+
+  /// Refuses a packing that does not fit the options' geometry: a grain outside the ring / shell
+  /// (beyond 1 % of its radius: the packer leaves at most 1e-6 d_mean) or outside the sector /
+  /// domain, or a fraction more than packing_phi_tolerance from phi0. Names the grain.
+  static void check_packing_fits(const SceneOptions& o, const pack::Packing<D>& p,
+                                 const std::string& source) {
+    o.validate();
+    const auto g = o.geometry();
+    require(g.dimension == D, "packing '{}' is {}D but system {} is {}D", source, D, o.system_name(),
+            g.dimension);
+    require(!p.position.empty() && p.radius.size() == p.position.size(), "packing '{}' holds no grains",
+            source);
+    const auto domain = packing_domain(o);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double r = p.radius[i], rho = p.position[i].norm();
+      require(r > 0.0 && std::isfinite(r) && p.position[i].allFinite(),
+              "packing '{}', grain {}: radius {} m must be positive and the position finite", source, i, r);
+      require(
+          domain.wall_depth(p.position[i]) >= 0.99 * r,
+          "packing '{}', grain {} at radius {:.6g} mm (r = {:.4g} mm) is outside the ring [{}, {}] mm of {}",
+          source, i, rho / units::mm, r / units::mm, g.R_in_m / units::mm, g.R_out_m / units::mm,
+          o.system_name());
+      require(domain.symmetry().depth_inside(p.position[i]) >= -1e-9 * g.R_out_m,
+              "packing '{}', grain {} at {} m is outside the {} of the scene", source, i,
+              where(p.position[i]),
+              D == 2 ? fmt::format("{} deg wedge", o.sector_deg) : o.domain + " domain");
+    }
+    const double phi = pack::packing_fraction<D>(domain, p.radius);
+    require(std::abs(phi - g.phi0) <= packing_phi_tolerance,
+            "packing '{}' fills {:.4f} of the {}, not phi0 = {} of {} (tolerance {})", source, phi,
+            D == 2 ? (o.sector_deg == 360.0 ? std::string("ring") : fmt::format("{} deg wedge", o.sector_deg))
+                   : o.domain + " domain",
+            g.phi0, o.system_name(), packing_phi_tolerance);
+  }
 
   // The DEM's force hook points at this object: it stays where it was made.
   BuriedBlast(const BuriedBlast&) = delete;
@@ -211,14 +177,14 @@ class BuriedBlast {
   /// Builds the scene around a packing; with `state`, loads the dynamic state instead of starting.
   BuriedBlast(const SceneOptions& options, pack::Packing<D>&& packing, io::BinaryReader* state)
       : options_(options),
-        label_(parse_label(options.label)),
-        numbers_(model::system_numbers(label_, options.grain_density)),
+        label_(options.geometry()),
+        numbers_(model::system_numbers(label_, options.grain_density, options.charge_parameters())),
         packing_(std::move(packing)),
         dem_(make_dem(options, packing_)),
         fem_(make_fem(options, label_)),
         contact_(penalty_stiffness(), options.skin_m) {
-    require(label_.dimension == D, "system {} is {}D but this scene is {}D", options.label, label_.dimension,
-            D);
+    require(label_.dimension == D, "system {} is {}D but this scene is {}D", options.system_name(),
+            label_.dimension, D);
     for (const auto& f : fem_.outer_boundary()) facets_.push_back({f.nodes});
     dem_.set_external_forces([this](dem::ParticleSet<D>& grains, double) {
       const auto r = contact_.apply(facets_, fem_.positions(), grains, grains.force, fem_.external_force(),
@@ -427,26 +393,9 @@ class BuriedBlast {
       return fmt::format("({:.6g}, {:.6g}, {:.6g})", x.x(), x.y(), x.z());
   }
 
-  // Every SceneOptions field, in order: a field added to SceneOptions must be added here too (the
-  // size check below trips otherwise), or a resumed run would silently take its default.
+  // The options section: every field of scene_option_table() by name (scene/option_table.hpp).
   static void write_options(io::BinaryWriter& out, const SceneOptions& o) {
-#if defined(__GLIBCXX__) && defined(__x86_64__)
-    static_assert(sizeof(SceneOptions) == 208, "SceneOptions changed: update write_options / read_options");
-#endif
-    out.string(o.label);
-    out.value(o.seed);
-    out.value(o.sector_deg);
-    out.string(o.domain);
-    for (double v :
-         {o.grain_density, o.youngs_modulus, o.shear_modulus, o.damping_ratio, o.friction, o.psd_sigma_m})
-      out.value(v);
-    out.value(o.charge_cells);
-    out.value(o.charge_inner_fraction);
-    out.value(o.charge_grading);
-    for (double v :
-         {o.dt_fraction, o.t_end_tau, o.penalty_factor, o.skin_m, o.max_overlap_fraction, o.max_energy_error})
-      out.value(v);
-    out.value(o.threads);
+    write_option_section(out, scene_option_table(), o);
   }
 
   static SceneOptions read_options(io::BinaryReader& in, int threads) {
@@ -455,22 +404,11 @@ class BuriedBlast {
     const auto dimension = in.value<std::uint32_t>();
     require(dimension == D, "checkpoint '{}' holds a {}D scene, not {}D", in.source(), dimension, D);
     SceneOptions o;
-    o.label = in.string();
-    o.seed = in.value<std::uint64_t>();
-    o.sector_deg = in.value<double>();
-    o.domain = in.string();
-    for (double* v : {&o.grain_density, &o.youngs_modulus, &o.shear_modulus, &o.damping_ratio, &o.friction,
-                      &o.psd_sigma_m})
-      *v = in.value<double>();
-    o.charge_cells = in.value<int>();
-    o.charge_inner_fraction = in.value<double>();
-    o.charge_grading = in.value<double>();
-    for (double* v : {&o.dt_fraction, &o.t_end_tau, &o.penalty_factor, &o.skin_m, &o.max_overlap_fraction,
-                      &o.max_energy_error})
-      *v = in.value<double>();
-    o.threads = in.value<int>();
+    read_option_section(in, scene_option_table(), o, "scene");
     if (threads >= 0) o.threads = threads;
     o.validate();
+    require(o.geometry().dimension == D, "checkpoint '{}' is corrupt: a {}D scene of a {}D system",
+            in.source(), D, o.geometry().dimension);
     return o;
   }
 
@@ -515,17 +453,33 @@ class BuriedBlast {
     }
   }
 
-  static pack::Packing<D> make_packing(const SceneOptions& o, const SystemLabel& label,
-                                       pack::PackProgressCallback progress) {
+  static pack::Packing<D> make_packing(const SceneOptions& o, pack::PackProgressCallback progress) {
     o.validate();
     if constexpr (D == 2) check_charge_inner_fraction_applies(o);
-    const auto sizes = pack::SizeDistribution::paper(o.psd_sigma_m);
     pack::PackingOptions p;
-    p.phi_target = label.phi0;
+    p.phi_target = o.geometry().phi0;
     p.seed = o.seed;
     p.progress = std::move(progress);
-    return pack::pack_radius_expansion(
-        pack::Domain<D>::annulus(label.R_in_m, label.R_out_m, grain_symmetry(o)), sizes, p);
+    return pack::pack_radius_expansion(packing_domain(o), o.size_distribution(), p);
+  }
+
+  /// A packing from elsewhere, checked, with the statistics the packer would have computed.
+  static pack::Packing<D> fitted_packing(const SceneOptions& o, pack::Packing<D> p) {
+    if constexpr (D == 2) check_charge_inner_fraction_applies(o);
+    check_packing_fits(o, p, "given");
+    const auto domain = packing_domain(o);
+    p.phi_target = o.geometry().phi0;
+    p.phi_achieved = pack::packing_fraction<D>(domain, p.radius);
+    p.max_overlap_m = std::max(0.0, pack::max_overlap<D>(domain, p.position, p.radius));
+    double sum = 0.0, sum2 = 0.0;
+    for (double r : p.radius) {
+      sum += 2.0 * r;
+      sum2 += 4.0 * r * r;
+    }
+    const double n = double(p.radius.size());
+    p.d_mean_m = sum / n;
+    p.d_std_m = std::sqrt(std::max(0.0, sum2 / n - p.d_mean_m * p.d_mean_m) * n / std::max(1.0, n - 1));
+    return p;
   }
 
   static dem::Symmetry<D> grain_symmetry(const SceneOptions& o) {
@@ -571,9 +525,7 @@ class BuriedBlast {
     return std::clamp(static_cast<int>(std::lround(label.R_in_m / nominal_grain_diameter(o))), 5, 2000);
   }
 
-  static double nominal_grain_diameter(const SceneOptions& o) {
-    return pack::SizeDistribution::paper(o.psd_sigma_m).mean();
-  }
+  static double nominal_grain_diameter(const SceneOptions& o) { return o.size_distribution().mean(); }
 
   /// Facet length the automatic charge mesh aims at [m].
   static double auto_facet_m(const SceneOptions& o) {
@@ -605,6 +557,7 @@ class BuriedBlast {
   static fem::Solver<D> make_fem(const SceneOptions& o, const SystemLabel& label) {
     fem::SolverOptions<D> s;
     s.threads = std::max(1, o.threads);
+    s.jwl = o.jwl();
     if constexpr (D == 2) {
       fem::DiscMeshOptions m;
       m.radius_m = label.R_in_m;
