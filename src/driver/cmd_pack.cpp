@@ -95,7 +95,9 @@ int run_pack(const SystemLabel& s, const std::string& label, const po::variables
   require(phi_tolerance >= 0.0 && phi_tolerance < s.phi0,
           "pack: --phi-tolerance {} must lie in [0, phi0 = {})", phi_tolerance, s.phi0);
   const auto domain = make_domain<D>(s, domain_choice(values));
-  const auto sizes = pack::SizeDistribution::paper(sigma_um * units::um);
+  // sigma_um / 1e6, the double nearest the decimal value (50 um -> 5e-5 m exactly), as run's scene
+  // options hold it: so that `run --packing` of this packing is the run that packs itself.
+  const auto sizes = pack::SizeDistribution::paper(sigma_um / 1e6);
   const auto seed = values["seed"].as<std::uint64_t>();
   auto options =
       values.count("careful") ? pack::PackingOptions::careful(s.phi0, seed) : pack::PackingOptions{};

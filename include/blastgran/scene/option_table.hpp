@@ -35,7 +35,7 @@ struct Range {
   }
   std::string text() const {
     if (!std::isfinite(lo) && !std::isfinite(hi)) return "any";
-    std::string out = fmt::format("{}{}, {}{}", lo_open ? '(' : '[', lo, hi, hi_open ? ')' : ']');
+    std::string out = fmt::format("{}{:g}, {:g}{}", lo_open ? '(' : '[', lo, hi, hi_open ? ')' : ']');
     return or_zero ? "0 or " + out : out;
   }
 };
@@ -279,6 +279,16 @@ std::string option_range_text(const OptionField<O>& f) {
       f.member);
 }
 
+/// `text` for a Markdown table cell ('|' escaped).
+inline std::string markdown_cell(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
 /// Markdown table of a section's fields: key, unit, default, range, command-line option, meaning.
 template <class O>
 std::string section_markdown(std::string_view section, const OptionTable<O>& table, const O& defaults) {
@@ -286,8 +296,8 @@ std::string section_markdown(std::string_view section, const OptionTable<O>& tab
   for (const auto& f : table) {
     if (f.section != section) continue;
     out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", f.key, f.unit.empty() ? "-" : f.unit,
-                       option_default_text(f, defaults), option_range_text(f),
-                       f.cli.empty() ? "-" : fmt::format("`--{}`", f.cli), f.help);
+                       markdown_cell(option_default_text(f, defaults)), markdown_cell(option_range_text(f)),
+                       f.cli.empty() ? "-" : fmt::format("`--{}`", f.cli), markdown_cell(f.help));
   }
   return out;
 }
