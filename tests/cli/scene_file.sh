@@ -39,6 +39,29 @@ run small_resume resume "$out/small_split" --t-end 2.5
 /usr/bin/python3 "$here/compare_runs.py" "$out/small_ref" "$out/small_split"
 grep -q '"size_distribution": "uniform"' "$out/small_split/summary.json" || { echo "inputs echo lacks the sizes"; exit 1; }
 grep -q '"A_Pa": 373770000000' "$out/small_split/summary.json" || { echo "inputs echo lacks the JWL A"; exit 1; }
+# A checkpoint of the previous format (2: options by position) is refused, saying so.
+mkdir -p "$out/old_format"
+/usr/bin/python3 - "$out/small_split/checkpoint.bin" "$out/old_format/checkpoint.bin" <<'PY'
+import struct, sys
+data = open(sys.argv[1], "rb").read()
+magic = b"BLASTGRAN-CHECKPOINT\n"
+start = data.index(magic) + len(magic) + 20
+body = bytearray(data[start:])
+tag = struct.unpack_from("<Q", body, 0)[0]
+assert body[8:8 + tag] == b"blastgran-run" and struct.unpack_from("<I", body, 8 + tag)[0] == 3
+struct.pack_into("<I", body, 8 + tag, 2)
+h = 0xcbf29ce484222325
+for c in body:
+    h = ((h ^ c) * 0x100000001b3) & 0xFFFFFFFFFFFFFFFF
+header = bytearray(data[len(magic):start])
+struct.pack_into("<Q", header, 12, h)
+open(sys.argv[2], "wb").write(data[:len(magic)] + bytes(header) + bytes(body))
+PY
+set +e
+"$exe" resume "$out/old_format" > /dev/null 2> "$out/old_format.log"; rc=$?
+set -e
+[ "$rc" -eq 2 ] && grep -q "holds run format 2; this blastgran reads format 3 only" "$out/old_format.log" \
+  || { cat "$out/old_format.log"; echo "old-format checkpoint: exit $rc"; exit 1; }
 
 # 4. run --packing with the packing of `blastgran pack`
 common=(--system C-12-24-0.8 --sector 45 --seed 2 --threads 1 --no-plot --vtk-every 0 --t-end 1)
