@@ -225,6 +225,12 @@ TEST_CASE("the explosive and the sizes reach the models and the FEM", "[scene][o
   table.psd_table_fraction = {1.0, 3.0};
   CHECK(table.size_distribution().mean() == Approx(0.25 * 6e-4 + 0.75 * 4e-4).epsilon(1e-15));
   CHECK(table.size_distribution().cdf(5e-4) == Approx(0.75).epsilon(1e-15));
+  // Drawn with those fractions: 4e-4 m in 3/4 of 100,000 draws within 5 binomial sigma (0.0069).
+  Rng rng(7);
+  const auto sizes_table = table.size_distribution();
+  int small = 0;
+  for (int k = 0; k < 100000; ++k) small += sizes_table.sample(rng) == 4e-4;
+  CHECK(std::abs(small / 1e5 - 0.75) < 5.0 * std::sqrt(0.75 * 0.25 / 1e5));
   // tau and M/C follow the explosive: tau ~ 1/sqrt(P_CJ), M/C ~ 1/rho_exp (Eqs. 1, 5).
   SceneOptions softer = tnt;
   softer.cj_pressure = 21.0e9 / 4.0;

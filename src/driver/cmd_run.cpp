@@ -744,6 +744,9 @@ int run(const std::vector<std::string>& args) {
                           "--domain D] [--t-end TAU] [--checkpoint-every TAU] [--packing FILE] --out DIR",
                           described, args, values))
     return 0;
+  // Read before the other options (they override it): a scene named only in an INI file is refused
+  require(values.count("scene") == 0 || !scene_argument(args).empty(),
+          "--scene '{}' must be given on the command line, not in a --config file", scene_path);
   if (values["print-scene-doc"].as<bool>()) {
     fmt::print("{}", scene_markdown());
     return 0;
