@@ -80,6 +80,20 @@ assert not diff, f"summary differs in {diff}"
 for name in ("timeseries.csv", "field.csv", "bands.csv", "waves.json"):
     assert open(os.path.join(a, name), "rb").read() == open(os.path.join(b, name), "rb").read(), name
 PY
+# The same packing as a LAMMPS data file (atom_style sphere, z = 0): the same run again.
+/usr/bin/python3 - "$out/pack/packing.csv" "$out/pack/packing.data" <<'PY'
+import csv, sys
+rows = [r for r in csv.DictReader(l for l in open(sys.argv[1]) if not l.startswith("#"))]
+with open(sys.argv[2], "w") as f:
+    f.write(f"LAMMPS data file: blastgran pack\n\n{len(rows)} atoms\n1 atom types\n\n")
+    f.write("-0.03 0.03 xlo xhi\n-0.03 0.03 ylo yhi\n-0.001 0.001 zlo zhi\n\nAtoms # sphere\n\n")
+    for k, r in enumerate(rows):
+        f.write(f"{k + 1} 1 {repr(2.0 * float(r['r_m']))} 2700 {r['x_m']} {r['y_m']} 0\n")
+PY
+run given_data run "${common[@]}" --packing "$out/pack/packing.data" --out "$out/given_data"
+for name in timeseries.csv field.csv bands.csv waves.json; do
+  cmp "$out/given/$name" "$out/given_data/$name" || { echo "LAMMPS packing: $name differs"; exit 1; }
+done
 set +e
 "$exe" run --system C-12-30-0.8 --sector 45 --packing "$out/pack/packing.csv" --out "$out/misfit" > /dev/null 2> "$out/misfit.log"; rc=$?
 set -e
