@@ -32,6 +32,7 @@
 
 #include <blastgran/pack/domain.hpp>
 #include <blastgran/pack/overlap.hpp>
+#include <blastgran/pack/packing_file.hpp>
 #include <blastgran/pack/packing_io.hpp>
 #include <blastgran/pack/radius_expansion.hpp>
 #include <blastgran/pack/size_distribution.hpp>
@@ -64,6 +65,8 @@
 #include <blastgran/scene/run.hpp>
 #include <blastgran/scene/run_observer.hpp>
 #include <blastgran/scene/run_options.hpp>
+#include <blastgran/scene/option_table.hpp>
+#include <blastgran/scene/scene_options.hpp>
 #include <blastgran/scene/sector.hpp>
 #include <blastgran/scene/snapshot.hpp>
 

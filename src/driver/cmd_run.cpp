@@ -12,10 +12,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <type_traits>
+#include <variant>
 #include <string>
 #include <vector>
 
 #include "cli.hpp"
+#include "scene_file.hpp"
 #include "run_loop.hpp"
 #include "stop_signals.hpp"
 
@@ -117,58 +120,80 @@ int resume_scene(scene::ResumeFile file, const driver::ResumeRequest& request) {
   return finish(run, outcome, request.plot);
 }
 
+/// The command-line options of the fields of `table` that have a name there, bound to `o`'s
+/// members with their current values as defaults (after a scene file: the file's values).
+template <class O>
+void add_cli_options(cli::po::options_description& described, const scene::OptionTable<O>& table, O& o) {
+  for (const auto& f : table) {
+    if (f.cli.empty()) continue;
+    const std::string name(f.cli), help(f.help);
+    std::visit(
+        [&](auto member) {
+          using T = std::remove_cvref_t<decltype(o.*member)>;
+          if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::vector<double>>)
+            fail("internal: option --{} has no command-line form", name);
+          else if (!f.shown_default.empty())
+            described.add_options()(
+                name.c_str(),
+                cli::po::value(&(o.*member))->default_value(o.*member, std::string(f.shown_default)),
+                help.c_str());
+          else
+            described.add_options()(name.c_str(), cli::with_default(&(o.*member)), help.c_str());
+        },
+        f.member);
+  }
+}
+
+/// The value of --scene in `args` ("" if none): the file is read before the command line, whose
+/// options then override it.
+std::string scene_argument(const std::vector<std::string>& args) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--scene" && i + 1 < args.size()) return args[i + 1];
+    if (args[i].rfind("--scene=", 0) == 0) return args[i].substr(8);
+  }
+  return {};
+}
+
 int run(const std::vector<std::string>& args) {
   namespace po = cli::po;
   RunOptions o;
   auto& s = o.scene;
-  std::uint64_t seed = s.seed;
+  std::string scene_path = scene_argument(args);
+  SceneFileKeys file;
+  if (!scene_path.empty()) file = apply_scene_file(scene_path, o);
   po::options_description described("run");
-  described.add_options()("system", cli::with_default(&s.label), "system label, e.g. C-12-50-0.84")(
-      "seed", cli::with_default(&seed), "packing seed (a realization)")(
-      "sector", cli::with_default(&s.sector_deg),
-      "2D (C systems only): sector angle [deg]: 360 (full ring) or a mirror wedge 180/n, n = 2..64 (90, 60, "
-      "45, "
-      "36, 30, 22.5, ..., 2.8125; below 45 the charge mesh is polar and --charge-inner-fraction does not "
-      "apply)")("domain", cli::with_default(&s.domain), "3D (S systems only): octant | 1/48 | full")(
-      "t-end", cli::with_default(&s.t_end_tau), "run length in units of tau (Eq. 5)")(
-      "xi", cli::with_default(&s.damping_ratio), "damping ratio of the grain contacts")(
-      "mu", cli::with_default(&s.friction), "friction coefficient")(
-      "youngs-modulus", cli::with_default(&s.youngs_modulus), "grain Y [Pa]")(
-      "shear-modulus", cli::with_default(&s.shear_modulus), "grain G [Pa]")(
-      "density", cli::with_default(&s.grain_density), "grain density [kg/m^3]")(
-      "cells", cli::with_default(&s.charge_cells),
-      "charge cells per radius (0: about one grain diameter per layer)")(
-      "charge-inner-fraction", cli::with_default(&s.charge_inner_fraction),
-      "charge mesh core block a/R: fewer, longer surface facets when smaller (0: facets ~4 grain diameters)")(
-      "charge-grading", cli::with_default(&s.charge_grading),
-      "charge mesh: outermost / innermost radial layer outside the core (1: uniform)")(
-      "dt-fraction", cli::with_default(&s.dt_fraction), "DEM step / shortest contact time")(
-      "vtk-every", cli::with_default(&o.vtk_every_tau), "ParaView output interval [tau], 0: none")(
-      "no-plot", po::bool_switch(), "do not render run.png")(
-      "checkpoint-every", cli::with_default(&o.checkpoint_every_tau),
-      "write OUT/checkpoint.bin every this many tau (0: only on SIGINT/SIGTERM and failures)")(
-      "threads", cli::with_default(&s.threads),
-      "OpenMP threads (0: default; results on 1 thread are the reference)")(
-      "penalty-factor", cli::with_default(&s.penalty_factor),
-      "charge-grain penalty stiffness / grain-wall stiffness")(
-      "max-steps", po::value(&o.max_steps)->default_value(o.max_steps, "1e7"),
-      "refuse a run estimated to need more steps than this")(
-      "thermo", cli::with_default(&o.thermo_every),
-      "a thermo line (stdout and OUT/run.log) every this many steps (0: first and last only)")(
-      "out", cli::with_default(&o.out), "output folder");
+  add_cli_options(described, scene::scene_option_table(), s);
+  add_cli_options(described, scene::run_option_table(), o);
+  described.add_options()("no-plot", po::bool_switch(), "do not render run.png")(
+      "scene", po::value(&scene_path),
+      "a TOML scene file (docs/manual/scene_file.md); options given here win")(
+      "print-scene", po::bool_switch(), "print the scene (file and options) as a scene file and exit")(
+      "print-scene-doc", po::bool_switch(), "print the scene file's key reference (Markdown) and exit");
   po::variables_map values;
   if (!cli::parse_options("run",
-                          "[--system LABEL] [--config FILE] [--seed S] [--sector DEG | --domain D] "
-                          "[--t-end TAU] [--checkpoint-every TAU] --out DIR",
+                          "[--system LABEL | --scene FILE.toml] [--config FILE] [--seed S] [--sector DEG | "
+                          "--domain D] [--t-end TAU] [--checkpoint-every TAU] [--packing FILE] --out DIR",
                           described, args, values))
     return 0;
-  s.seed = seed;
-  o.plot = !values["no-plot"].as<bool>();
+  // Read before the other options (they override it): a scene named only in an INI file is refused
+  require(values.count("scene") == 0 || !scene_argument(args).empty(),
+          "--scene '{}' must be given on the command line, not in a --config file", scene_path);
+  if (values["print-scene-doc"].as<bool>()) {
+    fmt::print("{}", scene_markdown());
+    return 0;
+  }
+  if (values["no-plot"].as<bool>()) o.plot = false;
+  s.resolve_geometry();  // a label (--system, or the file's) wins over the file's geometry keys
   o.run_id = scene::new_run_id();
   o.validate();
-  const auto label = model::parse_label(s.label);
+  const auto label = s.geometry();
   // A --sector for a shell or a --domain for a ring would be ignored: refused instead.
-  scene::check_domain_options(s, label, !values["sector"].defaulted(), !values["domain"].defaulted());
+  scene::check_domain_options(s, label, !values["sector"].defaulted() || file.has("geometry.sector_deg"),
+                              !values["domain"].defaulted() || file.has("geometry.domain"));
+  if (values["print-scene"].as<bool>()) {
+    fmt::print("{}", scene_toml(o));
+    return 0;
+  }
   scene::check_run_length(o);  // before the packing, not after the run
   return label.dimension == 2 ? run_scene<2>(o) : run_scene<3>(o);
 }

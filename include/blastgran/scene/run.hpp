@@ -24,6 +24,7 @@
 #include <blastgran/io/output_folder.hpp>
 #include <blastgran/io/read_file.hpp>
 #include <blastgran/io/vtk.hpp>
+#include <blastgran/pack/packing_file.hpp>
 #include <blastgran/scene/buried_blast.hpp>
 #include <blastgran/scene/run_observer.hpp>
 #include <blastgran/scene/run_options.hpp>
@@ -135,8 +136,8 @@ inline ResumeFile open_resume(const std::filesystem::path& folder) {
   auto lock = std::make_unique<io::FolderLock>(folder);
   ResumeFile file{std::move(lock), io::read_checkpoint(path), 0, {}};
   file.dimension = read_run_header(file.reader, path.string());
-  file.options.out = folder.string();
   read_run_options(file.reader, file.options);
+  file.options.out = folder.string();  // the folder it is in now (the checkpoint names where it was)
   const std::string folder_id = folder_run_id(folder);
   require(folder_id == file.options.run_id ||
               (folder_id.empty() && !fs::exists(grains_frame(folder, 0)) && !fs::exists(folder / "timeseries.csv")),
@@ -171,9 +172,16 @@ class Run {
     if (options_.run_id.empty()) options_.run_id = new_run_id();
     lock_ = std::make_unique<io::FolderLock>(out_);
     prepare_folder(/*fresh=*/true);
-    hooks_.print(fmt::format("blastgran run: {} ({}D), seed {}", options_.scene.label, D, options_.scene.seed));
+    hooks_.print(
+        fmt::format("blastgran run: {} ({}D), seed {}", options_.scene.system_name(), D, options_.scene.seed));
     try {
-      blast_ = std::make_unique<BuriedBlast<D>>(options_.scene, hooks_.packing);
+      if (!options_.packing.empty()) {  // a packing made elsewhere, checked against the geometry
+        auto packing = pack::read_packing_file<D>(options_.packing);
+        BuriedBlast<D>::check_packing_fits(options_.scene, packing, options_.packing);
+        blast_ = std::make_unique<BuriedBlast<D>>(options_.scene, std::move(packing));
+      } else {
+        blast_ = std::make_unique<BuriedBlast<D>>(options_.scene, hooks_.packing);
+      }
       observer_ = std::make_unique<RunObserver<D>>(*blast_, observer);  // band fields every tau/50
     } catch (const Interrupted& stop) {
       write_status("interrupted", stop.what());
@@ -216,7 +224,7 @@ class Run {
     options_.scene = blast_->options();
     on_disk_ = {io::BinaryWriter(), blast_->steps(), t_over_tau};
     hooks_.print(fmt::format("blastgran resume: {} ({}D), seed {}, from step {} (t/tau = {:.4g}) to t/tau = {:.4g}",
-                             options_.scene.label, D, options_.scene.seed, blast_->steps(), t_over_tau,
+                             options_.scene.system_name(), D, options_.scene.seed, blast_->steps(), t_over_tau,
                              options_.scene.t_end_tau));
     setup_s_ = wall_.seconds();
   }
@@ -231,7 +239,7 @@ class Run {
     thermo_.emplace(out_ / "run.log", fresh_, hooks_.print);
     thermo_->header(
         fmt::format("blastgran {} run {} of {} ({}D), seed {}, {} grains, dt = {:.4g} s, tau = {:.4g} s",
-                    version_string, options_.run_id, options_.scene.label, D, options_.scene.seed,
+                    version_string, options_.run_id, options_.scene.system_name(), D, options_.scene.seed,
                     blast().dem().particles().size(), blast().dt(), blast().tau()),
         D == 2 ? "J/m" : "J");
     for (std::size_t k = 0; k < state_.vtk.size(); ++k) {  // the collections as they were
@@ -592,20 +600,14 @@ class Run {
     auto summary = io::Json::object();
     summary["blastgran_version"] = version_string;
     summary["run_id"] = options_.run_id;
-    summary["label"] = o.label;
+    summary["label"] = o.system_name();
     summary["seed"] = o.seed;  // an integer: seeds above 2^53 must not round through a double
     summary["dimension"] = double(D);
     summary["sector_deg"] = D == 2 ? o.sector_deg : 0.0;
     summary["domain"] = D == 3 ? o.domain : std::string("sector");
-    summary["damping_ratio"] = o.damping_ratio;
-    summary["friction"] = o.friction;
-    summary["grain_density_kg_m3"] = o.grain_density;
-    summary["youngs_modulus_Pa"] = o.youngs_modulus;
-    summary["shear_modulus_Pa"] = o.shear_modulus;
+    echo_legacy_keys(summary, scene_option_table(), o);  // damping_ratio, friction, ..., t_end_over_tau
     summary["charge_cells_per_radius"] = double(b.charge_cells());
     summary["charge_inner_fraction"] = b.charge_inner_fraction();
-    summary["charge_grading"] = o.charge_grading;
-    summary["t_end_over_tau"] = o.t_end_tau;
     summary["M_over_C"] = numbers.mass_ratio;
     summary["tau_s"] = numbers.tau_s;
     summary["V_G_phi_m_s"] = numbers.V_G_phi_m_s;
@@ -634,6 +636,10 @@ class Run {
     summary["energy_balance_error"] = last.energy_balance_error;
     summary["energy_balance_error_max"] = worst_balance_;
     summary["energy_balance_warning"] = worst_balance_ > energy_balance_warning;
+    // Every input, as the descriptions name it ([section] key, SI values).
+    auto& inputs = summary["inputs"];
+    echo_options(inputs, scene_option_table(), o);
+    echo_options(inputs, run_option_table(), options_);
     return summary;
   }
 
