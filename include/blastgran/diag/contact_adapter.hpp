@@ -16,12 +16,13 @@
 // Walls give boundary records (no partner).
 //
 // The charge's penalty contacts (couple/penalty_contact.hpp) act on the inner layer of grains
-// but are not engine contacts. charge_contacts() re-evaluates them with the same rule as
-// couple::PenaltyContact::apply (each grain against its nearest facet, force k delta n at the
-// closest point, no damping), so that the inner layer's stress includes the gas-side load.
+// but are not engine contacts. append_charge_contacts() re-evaluates them with the same kernel
+// as couple::PenaltyContact::apply (couple/facet_penalty.hpp: each grain against its nearest
+// facet, force k delta n at the closest point, no damping), so that the inner layer's stress
+// includes the gas-side load.
 #include <blastgran/core/error.hpp>
 #include <blastgran/core/vec.hpp>
-#include <blastgran/couple/penalty_contact.hpp>
+#include <blastgran/couple/facet_penalty.hpp>
 #include <blastgran/dem/engine.hpp>
 #include <blastgran/dem/particle_set.hpp>
 #include <blastgran/diag/contact.hpp>
@@ -113,25 +114,25 @@ std::size_t append_charge_contacts(std::vector<Contact<D>>& out, const dem::Part
     const Vec<D>& x = grains.position[g];
     const double r = grains.radius[g];
     couple::ClosestPoint<D> best;
-    std::size_t best_image = 0;
+    std::size_t best_image = 0, best_facet = 0;
     Vec<D> best_y = x;
     for (std::size_t t = 0; t < images.size(); ++t) {
       const Vec<D> y = images[t].linear.transpose() * (x - images[t].shift);  // T^-1(x)
       // Cheap reject: outside the facets' bounding box grown by the radius.
       if (((y - lo).array() < -r).any() || ((y - hi).array() > r).any()) continue;
-      for (const auto& facet : boundary) {
-        const auto cp = couple::closest_point<D>(y, facet, nodes);
-        if (cp.distance2 < best.distance2) best = cp, best_image = t, best_y = y;
+      for (std::size_t k = 0; k < boundary.size(); ++k) {
+        const auto cp = couple::closest_point<D>(y, boundary[k], nodes);
+        if (cp.distance2 < best.distance2) best = cp, best_image = t, best_facet = k, best_y = y;
       }
     }
     if (!(best.distance2 < r * r)) continue;
-    const double dist = std::sqrt(best.distance2);
-    // A centre on the boundary has no normal (the coupled run stops on it). No side test here:
-    // at a shared vertex either facet may come first, and the force k delta (y - vertex)/|y - vertex|
-    // is the same for both.
-    if (dist <= 1e-12 * r) continue;
+    const auto contact = couple::facet_penalty<D>(
+        best_y, r, best, couple::facet_normal<D>(boundary[best_facet], nodes), stiffness_N_m);
+    // A centre on the boundary has no normal (the coupled run stops on it). A centre behind the
+    // facet keeps its force here (the coupled run stops on it too; the diagnostics only report).
+    if (!contact.has_force()) continue;
     const auto& T = images[best_image];
-    const Vec<D> force = T.linear * (stiffness_N_m * (r - dist) / dist * (best_y - best.point));
+    const Vec<D> force = T.linear * contact.force;
     out.push_back(Contact<D>::boundary(std::int64_t(g), x, T.apply(best.point), force));
     ++count;
   }
