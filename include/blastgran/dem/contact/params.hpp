@@ -1,0 +1,56 @@
+#pragma once
+// Parameters of the linear contact law (dem/contact_law.hpp), one struct read by all of its
+// sub-models (dem/contact/*.hpp): stiffness convention, damping convention, friction.
+#include <blastgran/core/error.hpp>
+
+#include <cmath>
+
+namespace blastgran::dem {
+
+struct LinearContactParams {
+  enum class Stiffness { given, from_moduli };
+  enum class Damping { ratio_to_critical, per_unit_mass };
+
+  Stiffness stiffness = Stiffness::from_moduli;
+  double k_n = 0.0;               // N/m (3D) or N/m/m (2D), when stiffness == given
+  double k_t = 0.0;               // N/m, when stiffness == given
+  double youngs_modulus = 78e9;   // Pa (paper: glass beads)
+  double shear_modulus = 32.5e9;  // Pa
+  Damping damping = Damping::ratio_to_critical;
+  double damping_ratio = 0.2;  // xi, dimensionless, in [0, 1)
+  double gamma_n = 0.0;        // 1/s, when damping == per_unit_mass
+  double friction = 0.7;       // mu, Coulomb coefficient
+
+  /// The law of the peer benchmark problems (shared/peers/dem/PROBLEMS.md section 3), on which
+  /// LAMMPS and LIGGGHTS were timed: k_n = 2e7 N/m, k_t = 0.417 k_n, damping per unit effective
+  /// mass gamma_n = 5.216e6 1/s (ratio 0.2 for two mean grains), mu = 0.7.
+  static LinearContactParams peer_benchmark() {
+    LinearContactParams p;
+    p.stiffness = Stiffness::given;
+    p.k_n = 2.0e7;
+    p.k_t = 8.34e6;
+    p.damping = Damping::per_unit_mass;
+    p.gamma_n = 5.216e6;
+    p.friction = 0.7;
+    return p;
+  }
+
+  void validate() const {
+    if (stiffness == Stiffness::given) {
+      require(k_n > 0.0 && std::isfinite(k_n), "contact k_n = {} N/m must be positive", k_n);
+      require(k_t >= 0.0 && std::isfinite(k_t), "contact k_t = {} N/m must be >= 0", k_t);
+    } else {
+      require(youngs_modulus > 0.0, "Young's modulus Y = {} Pa must be positive", youngs_modulus);
+      require(shear_modulus >= 0.0, "shear modulus G = {} Pa must be >= 0", shear_modulus);
+    }
+    if (damping == Damping::ratio_to_critical)
+      require(damping_ratio >= 0.0 && damping_ratio < 1.0, "damping ratio xi = {} must lie in [0, 1)",
+              damping_ratio);
+    else
+      require(gamma_n >= 0.0, "damping gamma_n = {} 1/s must be >= 0", gamma_n);
+    require(friction >= 0.0 && std::isfinite(friction), "friction coefficient mu = {} must be >= 0",
+            friction);
+  }
+};
+
+}  // namespace blastgran::dem

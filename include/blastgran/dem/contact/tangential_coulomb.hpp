@@ -1,0 +1,62 @@
+#pragma once
+// Tangential sub-model: a linear spring on the accumulated tangential displacement xi_t (the
+// contact's history), F_t = -k_t xi_t, capped by Coulomb friction |F_t| <= mu |F_n| (Cundall &
+// Strack 1979, eqs. 3-5; LAMMPS GRANULAR "linear_history"). k_t as k_n with the shear modulus G
+// in place of Y (dem/contact/normal_hooke.hpp), so k_t / k_n = G / Y (0.417 for the paper's glass).
+#include <blastgran/core/vec.hpp>
+#include <blastgran/dem/contact/params.hpp>
+
+#include <cmath>
+
+namespace blastgran::dem::contact {
+
+struct CoulombHistoryTangential {
+  template <int D>
+  struct Result {
+    Vec<D> force;                // on grain i [N]
+    double friction_loss = 0.0;  // J released by Coulomb slip during this step (>= 0)
+  };
+
+  /// k_t of the pair [N/m; N/m per m of depth in 2D].
+  template <int D>
+  static double stiffness(const LinearContactParams& p, double r_i, double r_j) {
+    if (p.stiffness == LinearContactParams::Stiffness::given) return p.k_t;
+    if constexpr (D == 3)
+      return 4.0 * p.shear_modulus * r_i * r_j / (r_i + r_j);
+    else
+      return p.shear_modulus;
+  }
+
+  /// Moves the spring by the step's slip (v_rel - v_n n) dt, keeps it in the current tangent plane,
+  /// caps it at mu |f_n| / k_t (eq. 5: the spring is shortened to the cap, so it slides), and
+  /// returns its force. `v_normal` = v_rel . n, f_n the signed normal force magnitude [N].
+  template <int D>
+  static Result<D> force(const LinearContactParams& p, double k_t, const Vec<D>& normal, const Vec<D>& v_rel,
+                         double v_normal, double f_n, Vec<D>& history, double dt) {
+    const Vec<D> slip = (v_rel - v_normal * normal) * dt;
+    const Vec<D> start = history;
+    history += slip;
+    history -= history.dot(normal) * normal;
+    Vec<D> f_t = -k_t * history;
+    const double cap = p.friction * std::abs(f_n);
+    const double f_t2 = f_t.squaredNorm();
+    if (f_t2 > cap * cap) {
+      const double scale = cap / std::sqrt(f_t2);
+      f_t *= scale;
+      history *= scale;
+    }
+    // Energy lost in the step: work done on the spring over the slip (trapezoidal in the
+    // elongation) minus the change of its stored energy; exactly 0 while it sticks.
+    const double loss =
+        0.5 * k_t * ((start + history).dot(slip) - (history.squaredNorm() - start.squaredNorm()));
+    return {f_t, loss};
+  }
+
+  /// Stored energy k_t |xi_t|^2 / 2 [J; J per m in 2D].
+  template <int D>
+  static double energy(double k_t, const Vec<D>& history) {
+    return 0.5 * k_t * history.squaredNorm();
+  }
+};
+
+}  // namespace blastgran::dem::contact
