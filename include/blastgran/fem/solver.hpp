@@ -569,40 +569,66 @@ class Solver {
                             -material_.solid_pressure(g.volume / vol0_[e]), mc);
   }
 
-  /// Runs element_forces over all elements (in parallel for large meshes); results in corner_
+  /// Runs element_step over all elements (in parallel for large meshes); results in corner_
   /// and dt_element_ (NaN marks an inverted element).
   void element_loop(double t_mid, double dt) {
     const int ne = element_count();
     const int threads = threads_;
     (void)threads;
     BLASTGRAN_FEM_PARALLEL_FOR
-    for (int e = 0; e < ne; ++e) dt_element_[e] = element_forces(e, t_mid, dt);
+    for (int e = 0; e < ne; ++e) dt_element_[e] = element_step(e, t_mid, dt);
   }
 
-  /// Corner forces of element e at the mid-step geometry, stored in corner_[e] for the nodal
-  /// gather and the energy update; returns the element's stable step, NaN if it is inverted.
-  double element_forces(int e, double t_mid, double dt) {
+  /// Element e's part of a cycle at the mid-step geometry: the burn update, then the forces,
+  /// stored in corner_[e] for the nodal gather and the energy update and sigma_[e] for the next
+  /// cycle's energy predictor. Returns the element's stable step, NaN if it is inverted.
+  double element_step(int e, double t_mid, double dt) {
     const Corners x = gather(x_half_, e);
     const Corners u = gather(u_, e);
     const ElementGeometry<D> g = element_geometry(x);
+    if (!(g.volume > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+    F_[e] = burn_update(e, t_mid, g.volume / vol0_[e]);
+    const ElementForces f = element_forces(e, x, u, g, dt);
+    corner_[e] = f.corner;
+    sigma_[e] = f.sigma_Pa;
+    return f.dt_stable_s;
+  }
+
+  /// Programmed burn: element e's burn fraction at t_mid [s] and relative volume V (fem/charge_material.hpp).
+  double burn_update(int e, double t_mid, double V) const {
+    return material_.burn_fraction(F_[e], t_mid - t_light_[e], l0_[e], V);
+  }
+
+  /// What element_forces computes: corner forces [N; N per m in 2D], the mean stress p + q [Pa] and the
+  /// element's stable step [s].
+  struct ElementForces {
+    Corners corner;
+    double sigma_Pa, dt_stable_s;
+  };
+
+  /// Corner forces of element e at the mid-step corners x (velocities u, geometry g, burn fraction
+  /// F_[e] of this cycle): pressure and bulk viscosity, the unreacted solid's deviatoric stress,
+  /// the hourglass viscosity and (2D) the subzonal pressures. Reads the state, changes nothing.
+  ElementForces element_forces(int e, const Corners& x, const Corners& u, const ElementGeometry<D>& g,
+                               double dt) const {
     const double vol = g.volume;
-    if (!(vol > 0.0)) return std::numeric_limits<double>::quiet_NaN();
     const double V = vol / vol0_[e];
     const double E = E_[e] - sigma_[e] * (vol - vol_[e]) / vol0_[e];
-    F_[e] = material_.burn_fraction(F_[e], t_mid - t_light_[e], l0_[e], V);
-    const ZoneState s = material_.state(V, E, F_[e]);
+    const double F = F_[e];
+    const ZoneState s = material_.state(V, E, F);
     double dvol_dt = 0;
     for (int a = 0; a < kNodes; ++a) dvol_dt += g.gradient[a].dot(u[a]);
     const double strain_rate = dvol_dt / vol;
     const double rho = mass_[e] / vol;
     const double size = element_size(vol);
     const double qv = artificial_viscosity(opt_.viscosity, rho, size, s.sound_speed_m_s, strain_rate);
+    ElementForces out;
     const double sigma = s.pressure_Pa + qv;
-    sigma_[e] = sigma;
-    auto& corner = corner_[e];
+    out.sigma_Pa = sigma;
+    auto& corner = out.corner;
     for (int a = 0; a < kNodes; ++a) corner[a] = sigma * g.gradient[a];
     double c2_signal = s.sound_speed_m_s * s.sound_speed_m_s;
-    if (strength_ && F_[e] < 1.0) {
+    if (strength_ && F < 1.0) {
       // deviatoric stress of the unreacted fraction (1 - F) at mid-step (predicted with u^n; the
       // stored full-step value is updated with ubar in step(), like the positions); the force on
       // node a is -S . dV/dx_a
@@ -610,14 +636,25 @@ class Solver {
       const Mat<3> S_mid = mohr_coulomb_return(
           jaumann_update(deviatoric_[e], velocity_gradient(u, g), mc.shear_modulus_Pa, 0.5 * dt),
           -material_.solid_pressure(V), mc);
-      const Mat<D> Sd = (1.0 - F_[e]) * S_mid.template topLeftCorner<D, D>();
+      const Mat<D> Sd = (1.0 - F) * S_mid.template topLeftCorner<D, D>();
       for (int a = 0; a < kNodes; ++a) corner[a] -= Sd * g.gradient[a];
-      c2_signal += (1.0 - F_[e]) * 4.0 / 3.0 * mc.shear_modulus_Pa / rho;
+      c2_signal += (1.0 - F) * 4.0 / 3.0 * mc.shear_modulus_Pa / rho;
     }
-    // Flanagan-Belytschko hourglass shape vectors gamma_a = h_a - (h . x) . dV/dx_a / V, orthogonal
-    // to every linear velocity field (D. P. Flanagan and T. Belytschko, IJNME 17, 679 (1981));
-    // viscous force f_a = -(kappa / 2^D) rho c V^((D-1)/D) sum_modes (sum_b gamma_b u_b) gamma_a.
-    const double coefficient = opt_.hourglass * rho * s.sound_speed_m_s * vol / size / (1 << D);
+    add_hourglass_forces(x, u, g, opt_.hourglass * rho * s.sound_speed_m_s * vol / size / (1 << D), corner);
+    if constexpr (D == 2)
+      if (opt_.subzonal > 0.0 && F > 0.0) add_subzonal_forces(e, x, rho, s.sound_speed_m_s, F, corner);
+    out.dt_stable_s = zone_stable_time_step(opt_.viscosity, g.length,
+                                            material_.signal_speed(std::sqrt(c2_signal), F), strain_rate);
+    return out;
+  }
+
+  /// Flanagan-Belytschko viscous hourglass forces (D. P. Flanagan and T. Belytschko, IJNME 17, 679
+  /// (1981)): shape vectors gamma_a = h_a - (h . x) . dV/dx_a / V, orthogonal to every linear velocity
+  /// field; f_a += -coefficient (sum_b gamma_b u_b) gamma_a per mode h, with coefficient =
+  /// (kappa / 2^D) rho c V^((D-1)/D) [kg/s; kg/s per m in 2D].
+  static void add_hourglass_forces(const Corners& x, const Corners& u, const ElementGeometry<D>& g,
+                                   double coefficient, Corners& corner) {
+    const double vol = g.volume;
     for (const auto& h : ElementShape<D>::hourglass) {
       VD hx = VD::Zero();
       for (int a = 0; a < kNodes; ++a) hx += h[a] * x[a];
@@ -630,11 +667,6 @@ class Solver {
       const VD f = -coefficient * rate;
       for (int a = 0; a < kNodes; ++a) corner[a] += gamma[a] * f;
     }
-    if constexpr (D == 2)
-      if (opt_.subzonal > 0.0 && F_[e] > 0.0)
-        add_subzonal_forces(e, x, rho, s.sound_speed_m_s, F_[e], corner);
-    return zone_stable_time_step(opt_.viscosity, g.length,
-                                 material_.signal_speed(std::sqrt(c2_signal), F_[e]), strain_rate);
   }
 
   /// Caramana-Shashkov subzonal pressure forces of element e (2D; see the header): subzone s of
