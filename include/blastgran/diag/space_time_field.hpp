@@ -6,6 +6,7 @@
 #include <blastgran/core/error.hpp>
 #include <blastgran/diag/radial_bands.hpp>
 #include <blastgran/io/atomic_file.hpp>
+#include <blastgran/io/csv.hpp>
 #include <blastgran/io/read_file.hpp>
 #include <blastgran/model/scaling.hpp>
 
@@ -118,27 +119,6 @@ struct SpaceTimeField {
 
 namespace detail {
 
-inline double parse_csv_number(std::string_view text, const std::string& path, std::size_t line) {
-  if (text == "nan" || text == "-nan") return std::numeric_limits<double>::quiet_NaN();
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  require(error == std::errc() && end == text.data() + text.size(), "{}:{}: \"{}\" is not a number", path,
-          line, text);
-  return value;
-}
-
-inline std::vector<double> parse_csv_row(const std::string& row, const std::string& path, std::size_t line) {
-  std::vector<double> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = row.find(',', start);
-    out.push_back(parse_csv_number(std::string_view(row).substr(start, comma - start), path, line));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
 inline constexpr const char* field_columns =
     "t_scaled,r_scaled,P_Pa,Pd_Pa,u_m_s,phi,r_inner_scaled,r_outer_scaled,P_gas_Pa";
 
@@ -170,36 +150,30 @@ inline void write_field_csv(const SpaceTimeField& field, const std::string& path
 /// (sample, band) rows, far above a run's 50 samples per tau times its bands.
 inline constexpr std::uint64_t max_field_csv_bytes = 1 * io::gib;
 
-/// Reads what write_field_csv wrote (a regular file of at most max_field_csv_bytes).
+/// Reads what write_field_csv wrote (a regular file of at most max_field_csv_bytes), with the
+/// library's CSV reader (io/csv.hpp).
 inline SpaceTimeField read_field_csv(const std::string& path) {
-  std::istringstream in(io::read_regular_file(path, max_field_csv_bytes, "space-time field"));
-  std::string row;
-  std::size_t line = 0;
+  const io::CsvTable table =
+      io::parse_csv(io::read_regular_file(path, max_field_csv_bytes, "space-time field"), path);
   model::ScaledCoordinates xy;
-  bool have_geometry = false, have_header = false;
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, row)) {
-    ++line;
-    if (row.empty()) continue;
-    if (row[0] == '#') {
-      double R_in = 0, R_out = 0, tau = 0;
-      if (std::sscanf(row.c_str(), "# R_in0_m=%lf,R_out0_m=%lf,tau_s=%lf", &R_in, &R_out, &tau) == 3) {
-        xy = model::ScaledCoordinates(R_in, R_out, tau);
-        have_geometry = true;
-      }
-      continue;
+  bool have_geometry = false;
+  for (const auto& comment : table.comments()) {
+    double R_in = 0, R_out = 0, tau = 0;
+    if (std::sscanf(comment.c_str(), "# R_in0_m=%lf,R_out0_m=%lf,tau_s=%lf", &R_in, &R_out, &tau) == 3) {
+      xy = model::ScaledCoordinates(R_in, R_out, tau);
+      have_geometry = true;
     }
-    if (!have_header) {
-      require(row == detail::field_columns, "{}:{}: expected the header \"{}\"", path, line,
-              detail::field_columns);
-      have_header = true;
-      continue;
-    }
-    rows.push_back(detail::parse_csv_row(row, path, line));
-    require(rows.back().size() == 9, "{}:{}: expected 9 columns, found {}", path, line, rows.back().size());
   }
-  require(have_geometry && have_header, "space-time field: {} lacks the geometry comment or the header",
-          path);
+  std::string header;
+  for (const auto& name : table.names()) header += (header.empty() ? "" : ",") + name;
+  require(header == detail::field_columns, "{}:{}: expected the header \"{}\"", path, table.header_line(),
+          detail::field_columns);
+  require(have_geometry, "space-time field: {} lacks the geometry comment or the header", path);
+  std::vector<std::vector<double>> rows(table.rows(), std::vector<double>(table.cols()));
+  for (std::size_t k = 0; k < table.cols(); ++k) {
+    const auto column = table.column(k);
+    for (std::size_t i = 0; i < table.rows(); ++i) rows[i][k] = column[i];
+  }
   // Bands: the r~ values of the first sample.
   std::vector<double> r;
   for (const auto& v : rows) {

@@ -60,6 +60,14 @@ class CsvTable {
   /// Where the table was read from (empty if built in memory); used in error messages.
   const std::string& source() const { return source_; }
   void set_source(std::string source) { source_ = std::move(source); }
+  /// The comment lines of a parsed table ('#' included, surrounding blanks trimmed), in file order,
+  /// and the line number of its header row (1-based; 0 if built in memory).
+  const std::vector<std::string>& comments() const { return comments_; }
+  std::size_t header_line() const { return header_line_; }
+  void set_read_metadata(std::vector<std::string> comments, std::size_t header_line) {
+    comments_ = std::move(comments);
+    header_line_ = header_line;
+  }
 
   /// The whole table as CSV text; `comment` lines (without '#') go first.
   std::string to_string(std::span<const std::string> comments = {}) const {
@@ -88,6 +96,8 @@ class CsvTable {
   std::vector<std::vector<double>> columns_;
   std::unordered_map<std::string, std::size_t> index_;  // name -> column (O(1) lookups, wide tables)
   std::string source_;
+  std::vector<std::string> comments_;
+  std::size_t header_line_ = 0;
 };
 
 /// Writes `table` to `path` atomically.
@@ -124,7 +134,8 @@ inline CsvTable parse_csv(std::string_view text, const std::string& source = "<m
   std::vector<std::string> names;
   std::unordered_set<std::string_view> seen;  // header names (a set: a header of 100k names is linear)
   std::vector<std::vector<double>> columns;
-  std::size_t line_number = 0;
+  std::size_t line_number = 0, header_line = 0;
+  std::vector<std::string> comments;
   bool header_seen = false;
   while (!text.empty()) {
     const std::size_t end = text.find('\n');
@@ -134,7 +145,11 @@ inline CsvTable parse_csv(std::string_view text, const std::string& source = "<m
     text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
     ++line_number;
     const std::string_view content = detail::trim(line);
-    if (content.empty() || content.front() == '#') continue;
+    if (content.empty()) continue;
+    if (content.front() == '#') {
+      comments.emplace_back(content);
+      continue;
+    }
     const auto fields = detail::split_fields(content);
     require(!has_control_bytes(content),
             "csv file '{}', line {}: control bytes in '{}' (not a text CSV file)", source, line_number,
@@ -149,6 +164,7 @@ inline CsvTable parse_csv(std::string_view text, const std::string& source = "<m
       }
       columns.resize(names.size());
       header_seen = true;
+      header_line = line_number;
       continue;
     }
     require(fields.size() == names.size(),
@@ -171,6 +187,7 @@ inline CsvTable parse_csv(std::string_view text, const std::string& source = "<m
   CsvTable table;
   for (std::size_t k = 0; k < names.size(); ++k) table.add_column(names[k], std::move(columns[k]));
   table.set_source(source);
+  table.set_read_metadata(std::move(comments), header_line);
   return table;
 }
 
