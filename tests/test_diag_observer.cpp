@@ -294,9 +294,18 @@ TEST_CASE("observer: the BW of a coupled run is found, ordered and at a sane spe
   const double t_dw = numbers.t_DW_in_s / numbers.tau_s;
   CHECK(*w.t_DW_in == Approx(t_dw).margin(0.15));
   CHECK(*w.t_BW_out > *w.t_DW_in);
-  if (w.t_REW_h_in) CHECK(*w.t_REW_h_in > *w.t_DW_in);
-  if (w.t_SSW_in) CHECK(*w.t_SSW_in > *w.t_BW_out);
-  if (w.V_TEW_t && std::isfinite(w.r_cr)) CHECK(*w.V_TEW_t > w.BW.fit.slope);
+  // The REW_h reaches the inner surface after the DW (t~ = 1.00 against 0.54 in this run) and
+  // starts the TEW_t: both are found in every run of this scene, so they are required (a guarded
+  // check passed when the tracker found nothing).
+  REQUIRE(w.t_REW_h_in);
+  CHECK(*w.t_REW_h_in > *w.t_DW_in);
+  REQUIRE(w.V_TEW_t);
+  CHECK(*w.V_TEW_t > 0.0);
+  // A TEW_t that catches the BW inside the ring (finite r_cr) is faster than it.
+  CHECK((std::isinf(w.r_cr) || *w.V_TEW_t > w.BW.fit.slope));
+  // The RW leaves the outer surface at t_BW_out (2.5 here) and has not come back to the inner
+  // surface by t~ = 5: no SSW in this run (a detection here would be a false one, e.g. on the BW).
+  CHECK_FALSE(w.t_SSW_in);
   // BW arrivals increase outward.
   for (std::size_t k = 1; k < w.BW.size(); ++k) CHECK(w.BW.t[k] >= w.BW.t[k - 1] - 0.05);
   // Speed bounds [m/s]: the front outruns the piston (mass balance, Eq. 22: V_BW = u phi_c /
