@@ -38,13 +38,17 @@ std::vector<double> velocity_history(const scene::SceneOptions& o, double* balan
 
 }  // namespace
 
-TEST_CASE("the coupled energy budget closes within 1 % through detonation and expansion", "[scene][energy]") {
+TEST_CASE("the coupled energy budget closes within 0.3 % through detonation and expansion",
+          "[scene][energy]") {
   double balance = 0.0;
   const auto v = velocity_history(small_ring(45.0, 1), &balance);
   INFO("mean ring velocity at t/tau = 5: " << v.back() << " m/s; worst balance error " << balance);
   CHECK(v.back() > 50.0);  // m/s: the charge did drive the ring
-  // chemical energy = products internal + kinetic + grain kinetic + elastic + dissipated (issue 5)
-  CHECK(balance < 0.01);
+  // chemical energy = products internal + kinetic + grain kinetic + elastic + dissipated (issue 5).
+  // This run sits at 1.3e-3 (the 22.5-degree wedges below at 1.5e-3, the default scene at 1.7e-3):
+  // 3e-3 leaves a factor 2 for seeds and compilers; the former 1 % let a missing term of 0.8 %
+  // of the chemical energy pass.
+  CHECK(balance < 3e-3);
 }
 
 TEST_CASE("a 90-degree wedge gives the mean ring velocity of the full ring", "[scene][symmetry]") {
@@ -151,7 +155,7 @@ TEST_CASE("a 22.5-degree wedge gives the mean ring velocity of the 90-degree wed
     quadrant.push_back(history<2>(quadrant_o, times));
   }
   INFO("worst energy balance error of the 22.5-degree runs " << balance);
-  CHECK(balance < 0.01);  // as the 45-degree wedge (the energy test above)
+  CHECK(balance < 3e-3);  // as the 45-degree wedge (the energy test above); measured 1.5e-3
   check_same_history(narrow, quadrant, "22.5 vs 90 deg");
 }
 
@@ -175,7 +179,7 @@ TEST_CASE("the 1/48 domain gives the mean shell velocity of the octant", "[scene
     octant.push_back(history<3>(shell("octant", 60 + k), times));
   }
   INFO("worst energy balance error of the 1/48 runs " << balance);
-  CHECK(balance < 0.01);
+  CHECK(balance < 5e-4);  // measured 1.0e-4 over two seeds: a factor 5 (the 3D shells sit lower)
   // Not equivalent within the seed scatter: the 1/48 shell moves 2.0-2.6 % slower (1862 +- 3 vs
   // 1901 +- 1 m/s at 3 us over 3 seeds; the thin shell scatters by 0.1 %). That is the charge
   // meshes' difference, not the grains': at 12 cells per radius the bare 1/48 charge carries 1.9 %
