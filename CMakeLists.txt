@@ -8,6 +8,7 @@ option(BLASTGRAN_BUILD_DRIVER "Build the blastgran command-line driver" ON)
 option(BLASTGRAN_USE_OPENMP "Use OpenMP threads where available" ON)
 option(BLASTGRAN_WERROR "Treat compiler warnings as errors" ON)
 option(BLASTGRAN_NATIVE "Tune for the build machine (-march=native)" OFF)
+option(BLASTGRAN_USE_HDF5 "HDF5 + XDMF frames (run --vtk-format xdmf) when libhdf5 is found" ON)
 option(BLASTGRAN_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang; see scripts/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -29,6 +30,15 @@ find_package(ZLIB REQUIRED)  # io/gzip.hpp: .gz inputs (LAMMPS data files)
 if(BLASTGRAN_USE_OPENMP)
   find_package(OpenMP)
 endif()
+set(BLASTGRAN_HAVE_HDF5 OFF)
+if(BLASTGRAN_USE_HDF5)
+  enable_language(C)  # FindHDF5 test-compiles a C program
+  find_package(HDF5 COMPONENTS C)  # optional: io/hdf5.hpp; without it xdmf frames are refused
+  if(HDF5_FOUND)
+    set(BLASTGRAN_HAVE_HDF5 ON)
+  endif()
+endif()
+message(STATUS "blastgran: HDF5 + XDMF frames ${BLASTGRAN_HAVE_HDF5}")
 
 # ---- the library: header-heavy, an INTERFACE target ---------------------------------
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/blastgran/version.hpp @ONLY)
@@ -40,6 +50,10 @@ target_include_directories(blastgran INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(blastgran INTERFACE Eigen3::Eigen fmt::fmt Boost::headers ZLIB::ZLIB)
+if(BLASTGRAN_HAVE_HDF5)
+  target_link_libraries(blastgran INTERFACE HDF5::HDF5)
+  target_compile_definitions(blastgran INTERFACE BLASTGRAN_HAVE_HDF5=1)
+endif()
 if(OpenMP_CXX_FOUND)
   target_link_libraries(blastgran INTERFACE OpenMP::OpenMP_CXX)
   target_compile_definitions(blastgran INTERFACE BLASTGRAN_HAVE_OPENMP=1)
@@ -82,4 +96,5 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/blastgranConfig.cmake ${CMAKE_CURRENT_
 # The build tree is a package too: find_package(blastgran) with blastgran_DIR=<build folder>.
 export(EXPORT blastgranTargets NAMESPACE blastgran:: FILE ${CMAKE_CURRENT_BINARY_DIR}/blastgranTargets.cmake)
 # The plot scripts go with the driver (it finds them next to itself: ../share/blastgran/scripts).
-install(DIRECTORY scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/blastgran/scripts FILES_MATCHING PATTERN "plot_*.py")
+install(DIRECTORY scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/blastgran/scripts FILES_MATCHING PATTERN "plot_*.py"
+  PATTERN "paraview_run.py")
