@@ -9,8 +9,8 @@
 #include <blastgran/io/csv.hpp>
 #include <blastgran/io/json.hpp>
 #include <blastgran/io/output_folder.hpp>
-#include <blastgran/io/vtk.hpp>
 #include <blastgran/scene/buried_blast.hpp>
+#include <blastgran/scene/snapshot.hpp>
 #include <blastgran/version.hpp>
 
 #include <fmt/core.h>
@@ -55,7 +55,8 @@ fs::path plot_script(const std::string& name) {
 bool is_run_output(std::string_view name) {
   static const std::regex outputs(
       R"((summary|status|analysis|waves)\.json|(timeseries|field|surfaces|surface|bands|fronts|peaks|profiles)\.csv|)"
-      R"(checkpoint\.bin|run\.log|(grains|charge)\.pvd|grains_[0-9]{4,}\.vtp|charge_[0-9]{4,}\.vtu|run\.png)");
+      R"(checkpoint\.bin|run\.log|(grains|charge)\.pvd|grains_[0-9]{4,}\.vtp|charge_[0-9]{4,}\.vtu|run\.png|)"
+      R"(blast\.xmf|frame_[0-9]{4,}\.h5)");
   return std::regex_match(name.begin(), name.end(), outputs);
 }
 
@@ -87,7 +88,7 @@ constexpr double memory_snapshot_every_tau = 0.2;
 constexpr std::int64_t finite_check_every = 10;
 
 struct VtkEntry {
-  double t_s;  // ParaView snapshot index k = position in the list: grains_k.vtp, charge_k.vtu
+  double t_s;  // ParaView frame index k = position in the list (scene/snapshot.hpp)
 };
 
 /// What the run loop carries besides the scene and the observer.
@@ -140,39 +141,6 @@ void check_step_count(const RunOptions& o, double from_tau = 0.0) {
           "--density {:.4g} kg/m^3), more than --max-steps {:.3g}; raise --max-steps to allow it",
           steps, o.scene.t_end_tau, o.scene.dt_fraction, o.scene.youngs_modulus, o.scene.grain_density,
           o.max_steps);
-}
-
-template <int D>
-void write_snapshot(const scene::BuriedBlast<D>& blast, const fs::path& folder, int index,
-                    io::PvdCollection& grains, io::PvdCollection& charge) {
-  const auto& g = blast.dem().particles();
-  std::vector<double> speed(g.size()), id(g.size());
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    speed[i] = g.velocity[i].norm();
-    id[i] = double(g.id[i]);
-  }
-  const std::vector<io::VtkField> fields{io::VtkField::vector<D>("velocity", g.velocity),
-                                         io::VtkField::scalar("speed", speed),
-                                         io::VtkField::scalar("id", id)};
-  const auto grains_file = folder / fmt::format("grains_{:04d}.vtp", index);
-  io::write_grains_vtp<D>(grains_file, g.position, g.radius, fields);
-  // Charge mesh with element pressure.
-  const auto& fem = blast.charge();
-  const auto& mesh = fem.mesh();
-  std::vector<std::int64_t> connectivity;
-  std::vector<double> pressure;
-  for (int e = 0; e < fem.element_count(); ++e) {
-    for (int n : mesh.elements[std::size_t(e)]) connectivity.push_back(n);
-    pressure.push_back(fem.element_pressure(e));
-  }
-  const std::vector<io::VtkField> cells{io::VtkField::scalar("pressure_Pa", pressure)};
-  const auto charge_file = folder / fmt::format("charge_{:04d}.vtu", index);
-  const auto positions = fem.positions();
-  io::write_mesh_vtu<D>(charge_file, positions, connectivity,
-                        D == 2 ? io::VtkCell::quad : io::VtkCell::hexahedron, {}, cells);
-  // Absolute paths: the collections then name the files relative to themselves.
-  grains.add(blast.time(), fs::absolute(grains_file));
-  charge.add(blast.time(), fs::absolute(charge_file));
 }
 
 void progress_bar(double fraction, double t_over_tau, double rate, bool tty) {
@@ -321,10 +289,9 @@ class Run {
                     version_string, options_.run_id, options_.scene.label, D, options_.scene.seed,
                     blast().dem().particles().size(), blast().dt(), blast().tau()),
         D == 2 ? "J/m" : "J");
-    for (std::size_t k = 0; k < state_.vtk.size(); ++k) {  // the collections as they were
-      grains_pvd_.add(state_.vtk[k].t_s, fs::absolute(out_ / fmt::format("grains_{:04d}.vtp", k)));
-      charge_pvd_.add(state_.vtk[k].t_s, fs::absolute(out_ / fmt::format("charge_{:04d}.vtu", k)));
-    }
+    std::vector<double> frame_times;  // the series as it was
+    for (const auto& entry : state_.vtk) frame_times.push_back(entry.t_s);
+    frames_.restore(frame_times, blast());
     write_status("running", "");
     loop_.restart();
     const double t_end = blast_->end_time();
@@ -406,7 +373,7 @@ class Run {
     }
     observer_->sample(b);
     if (vtk_due) {
-      write_snapshot(b, out_, int(state_.vtk.size()), grains_pvd_, charge_pvd_);
+      frames_.write(b);
       state_.vtk.push_back({b.time()});
       state_.next_vtk += options_.vtk_every_tau * b.tau();
     }
@@ -551,7 +518,7 @@ class Run {
     thermo_->line(b.steps(), final_sample,
                   double(steps_here) * double(b.dem().particles().size()) / loop_.seconds(), 0.0);
     if (options_.vtk_every_tau > 0.0) {
-      write_snapshot(b, out_, int(state_.vtk.size()), grains_pvd_, charge_pvd_);
+      frames_.write(b);
       state_.vtk.push_back({b.time()});
     }
     const double loop_s = loop_.seconds();
@@ -617,7 +584,7 @@ class Run {
           worst_balance, energy_balance_warning);
     if (options_.plot) plot();
     fmt::print("  results: {} (summary.json, timeseries.csv, field.csv{})\n", out_.string(),
-               options_.vtk_every_tau > 0.0 ? ", grains.pvd, charge.pvd" : "");
+               options_.vtk_every_tau > 0.0 ? fmt::format(", {}", frames_.series_files()) : "");
     return 0;
   }
 
@@ -659,7 +626,7 @@ class Run {
   std::unique_ptr<scene::BuriedBlast<D>> blast_;
   std::unique_ptr<diag::RunObserver<D>> observer_;
   LoopState state_;
-  io::PvdCollection grains_pvd_{out_ / "grains.pvd"}, charge_pvd_{out_ / "charge.pvd"};
+  scene::SnapshotSeries<D> frames_{out_, options_.vtk_format};
   double setup_s_ = 0.0, checkpoint_write_s_ = 0.0, check_s_ = 0.0, memory_s_ = 0.0;
   std::size_t checkpoint_bytes_ = 0;
   SavedState on_disk_, in_memory_;  // on_disk_.bytes stays empty: the file holds them
@@ -689,6 +656,7 @@ int run(const std::vector<std::string>& args) {
   RunOptions o;
   auto& s = o.scene;
   std::uint64_t seed = s.seed;
+  std::string vtk_format(scene::snapshot_format_name(o.vtk_format));
   po::options_description described("run");
   described.add_options()("system", cli::with_default(&s.label), "system label, e.g. C-12-50-0.84")(
       "seed", cli::with_default(&seed), "packing seed (a realization)")(
@@ -711,7 +679,9 @@ int run(const std::vector<std::string>& args) {
       "charge mesh: outermost / innermost radial layer outside the core (1: uniform)")(
       "dt-fraction", cli::with_default(&s.dt_fraction), "DEM step / shortest contact time")(
       "vtk-every", cli::with_default(&o.vtk_every_tau), "ParaView output interval [tau], 0: none")(
-      "no-plot", po::bool_switch(), "do not render run.png")(
+      "vtk-format", cli::with_default(&vtk_format),
+      "ParaView frames: compressed | binary (VTK XML, appended float32) | ascii (full precision, for "
+      "debugging) | xdmf (HDF5 + blast.xmf)")("no-plot", po::bool_switch(), "do not render run.png")(
       "checkpoint-every", cli::with_default(&o.checkpoint_every_tau),
       "write OUT/checkpoint.bin every this many tau (0: only on SIGINT/SIGTERM and failures)")(
       "threads", cli::with_default(&s.threads),
@@ -730,6 +700,7 @@ int run(const std::vector<std::string>& args) {
                           described, args, values))
     return 0;
   s.seed = seed;
+  o.vtk_format = scene::parse_snapshot_format(vtk_format);
   o.plot = !values["no-plot"].as<bool>();
   o.run_id = new_run_id();
   o.validate();
@@ -767,8 +738,9 @@ int resume_run(const ResumeRequest& request) {
   // copied in would otherwise continue its frames after this folder's.
   const std::string folder_id = folder_run_id(request.folder);
   require(
-      folder_id == options.run_id || (folder_id.empty() && !fs::exists(request.folder / "grains_0000.vtp") &&
-                                      !fs::exists(request.folder / "timeseries.csv")),
+      folder_id == options.run_id ||
+          (folder_id.empty() && !fs::exists(request.folder / "grains_0000.vtp") &&
+           !fs::exists(request.folder / "frame_0000.h5") && !fs::exists(request.folder / "timeseries.csv")),
       "resume: '{}' is the checkpoint of run {}, but the folder holds run {}; resume a run in its own "
       "folder (or copy the checkpoint alone into an empty folder)",
       path.string(), options.run_id,

@@ -6,6 +6,7 @@
 #include <blastgran/io/checkpoint.hpp>
 #include <blastgran/io/printable.hpp>
 #include <blastgran/scene/buried_blast.hpp>
+#include <blastgran/scene/snapshot.hpp>
 
 #include <cstdint>
 #include <string>
@@ -21,6 +22,7 @@ struct RunOptions {
   scene::SceneOptions scene;
   std::string out = "out/run";
   double vtk_every_tau = 0.5;
+  scene::SnapshotFormat vtk_format = scene::SnapshotFormat::compressed;  // --vtk-format
   bool plot = true;
   double checkpoint_every_tau = 1.0;  // periodic DIR/checkpoint.bin [tau]; 0 = none
   std::string run_id;                 // new_run_id() of the fresh run; a resume keeps it
@@ -43,9 +45,11 @@ struct RunOptions {
 
 // Checkpoint payload: run tag | format | D | run options | scene | observer | loop state.
 constexpr std::string_view run_tag = "blastgran-run";
-constexpr std::uint32_t run_format = 2;  // 2: run id and step limit in the run options
+// 2: run id and step limit in the run options; 3: the ParaView format (--vtk-format)
+constexpr std::uint32_t run_format = 3;
 void write_run_options(io::BinaryWriter& out, const RunOptions& o) {
   out.value(o.vtk_every_tau);
+  out.string(std::string(scene::snapshot_format_name(o.vtk_format)));
   out.value(o.plot);
   out.value(o.checkpoint_every_tau);
   out.string(o.run_id);
@@ -55,6 +59,8 @@ void write_run_options(io::BinaryWriter& out, const RunOptions& o) {
 
 void read_run_options(io::BinaryReader& in, RunOptions& o) {
   o.vtk_every_tau = in.value<double>();
+  const std::string format = in.string();
+  o.vtk_format = scene::parse_snapshot_format(format);
   o.plot = in.value<bool>();
   o.checkpoint_every_tau = in.value<double>();
   o.run_id = in.string();

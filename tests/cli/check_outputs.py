@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Checks that every result file in a run folder is complete (parses to its end) and holds no
-NaN or Inf: CSV rows of the header's width, JSON that loads, VTK XML that closes. Used by the
-signal and failure CLI tests."""
+NaN or Inf: CSV rows of the header's width, JSON that loads, VTK XML that closes (binary VTK and
+HDF5 frames read back and every array checked). Used by the signal and failure CLI tests."""
 import json
 import math
 import os
@@ -18,6 +18,27 @@ def finite(value, name):
     elif isinstance(value, list):
         for v in value:
             finite(v, name)
+
+
+def np_finite(values):
+    import numpy as np
+    return np.all(np.isfinite(values))
+
+
+def binary_vtk_finite(path, name):
+    """A binary (appended) VTK XML file: read with the vtk module, every array finite."""
+    import vtk
+    from vtk.util import numpy_support
+    reader = vtk.vtkXMLPolyDataReader() if name.endswith(".vtp") else vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    data = reader.GetOutput()
+    assert data.GetNumberOfPoints() > 0, f"{name}: no points read"
+    assert np_finite(numpy_support.vtk_to_numpy(data.GetPoints().GetData())), f"{name}: non-finite point"
+    for attributes in (data.GetPointData(), data.GetCellData()):
+        for k in range(attributes.GetNumberOfArrays()):
+            values = numpy_support.vtk_to_numpy(attributes.GetArray(k))
+            assert np_finite(values), f"{name}: {attributes.GetArrayName(k)} holds NaN or Inf"
 
 
 # Tables in which NaN is the documented "not found" marker: a band where a wave was not tracked
@@ -48,10 +69,21 @@ def check(folder, allow_nan_in_field=False):
         elif name.endswith(".json"):
             finite(json.load(open(path)), name)
         elif name.endswith((".vtp", ".vtu", ".pvd")):
-            text = open(path, errors="replace").read()
-            assert text.rstrip().endswith("</VTKFile>"), f"{name} is incomplete"
+            data = open(path, "rb").read()
+            assert data.rstrip().endswith(b"</VTKFile>"), f"{name} is incomplete"
+            if b'format="appended"' in data:
+                binary_vtk_finite(path, name)
+                continue
+            text = data.decode(errors="replace")
             assert "nan" not in text.lower() and "inf" not in text.lower().replace("information", ""), \
                 f"{name} holds NaN or Inf"
+        elif name.endswith(".h5"):
+            import h5py  # python3-h5py
+            with h5py.File(path, "r") as f:
+                def dataset_finite(key, item):
+                    if isinstance(item, h5py.Dataset) and item.dtype.kind == "f":
+                        assert np_finite(item[...]), f"{name}:{key} holds NaN or Inf"
+                f.visititems(dataset_finite)
     print(f"{folder}: every file complete and finite")
 
 

@@ -90,10 +90,10 @@ DomainFraction domain_fraction(const dem::Symmetry<D>& symmetry) {
   fail("observer: a periodic box is not a ring or shell (no radial bands)");
 }
 
-/// Per-grain quasistatic pressure [Pa] of a coupled run's grains (engine slots order), with the
-/// charge's penalty forces on the inner layer when `with_charge`.
+/// The contacts of a coupled run's grains (engine slots order): the engine's, with the charge's
+/// penalty contacts on the inner layer when `with_charge`.
 template <int D>
-std::vector<double> grain_pressures(const scene::BuriedBlast<D>& blast, bool with_charge = true) {
+std::vector<Contact<D>> coupled_contacts(const scene::BuriedBlast<D>& blast, bool with_charge = true) {
   auto contacts = engine_contacts(blast.dem());
   if (with_charge) {
     // The charge's images under the engine's symmetry, as the scene's penalty contact has them.
@@ -101,7 +101,15 @@ std::vector<double> grain_pressures(const scene::BuriedBlast<D>& blast, bool wit
     append_charge_contacts<D>(contacts, blast.dem().particles(), blast.charge().outer_boundary(),
                               blast.charge().positions(), k, blast.dem().symmetry().transforms());
   }
-  return particle_pressures<D>(contacts, blast.dem().particles().radius);
+  return contacts;
+}
+
+/// Per-grain quasistatic pressure [Pa] of a coupled run's grains (engine slots order), with the
+/// charge's penalty forces on the inner layer when `with_charge`.
+template <int D>
+std::vector<double> grain_pressures(const scene::BuriedBlast<D>& blast, bool with_charge = true) {
+  const auto contacts = coupled_contacts(blast, with_charge);
+  return particle_pressures<D>(std::span<const Contact<D>>(contacts), blast.dem().particles().radius);
 }
 
 template <int D>
