@@ -13,11 +13,11 @@
 // and more), and 6e-8 of a velocity or pressure, against their uses (pictures, probes, plots).
 // ascii keeps every value in full (Float64) for debugging.
 #include <blastgran/core/error.hpp>
-#include <blastgran/diag/run_observer.hpp>
 #include <blastgran/io/atomic_file.hpp>
 #include <blastgran/io/hdf5.hpp>
 #include <blastgran/io/vtk.hpp>
 #include <blastgran/scene/buried_blast.hpp>
+#include <blastgran/scene/run_observer.hpp>
 
 #include <fmt/core.h>
 
@@ -77,7 +77,7 @@ struct SnapshotFrame {
 };
 
 /// Gathers a frame: the grains' stress from the engine contacts and the charge's penalty
-/// contacts on the inner layer (diag::coupled_contacts, as the run's observer has them).
+/// contacts on the inner layer (coupled_contacts, as the run's observer has them).
 template <int D>
 SnapshotFrame<D> snapshot_frame(const BuriedBlast<D>& blast) {
   SnapshotFrame<D> f;
@@ -91,7 +91,7 @@ SnapshotFrame<D> snapshot_frame(const BuriedBlast<D>& blast) {
     f.id[i] = double(g.id[i]);
     f.max_id = std::max(f.max_id, std::uint64_t(g.id[i]));
   }
-  const auto contacts = diag::coupled_contacts(blast, true);
+  const auto contacts = coupled_contacts(blast, true);
   f.pressure = diag::particle_pressures<D>(contacts, g.radius);
   f.coordination.assign(g.size(), 0.0);
   for (const auto& c : contacts) {
@@ -117,6 +117,10 @@ inline std::string charge_file(int index) {
 }
 inline std::string frame_file(int index) {
   return fmt::format("frame_{:04d}.h5", index);
+}
+/// The VTK frame path of frame `index` in `folder`.
+inline std::filesystem::path grains_frame(const std::filesystem::path& folder, int index) {
+  return folder / grains_file(index);
 }
 
 namespace detail {
