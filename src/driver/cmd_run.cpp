@@ -94,7 +94,10 @@ int finish(const scene::Run<D>& run, const scene::RunOutcome& outcome, bool plot
   const fs::path out = run.options().out;
   if (plot_wanted && run.options().plot) plot(out);
   fmt::print("  results: {} (summary.json, timeseries.csv, field.csv{})\n", out.string(),
-             run.options().vtk_every_tau > 0.0 ? ", grains.pvd, charge.pvd" : "");
+             run.options().vtk_every_tau > 0.0
+                 ? (run.options().snapshot_format() == scene::SnapshotFormat::xdmf ? ", blast.xmf"
+                                                                            : ", grains.pvd, charge.pvd")
+                 : "");
   return 0;
 }
 

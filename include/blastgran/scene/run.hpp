@@ -74,7 +74,8 @@ struct RunOutcome {
 inline bool is_run_output(std::string_view name) {
   static const std::regex outputs(
       R"((summary|status|analysis|waves)\.json|(timeseries|field|surfaces|surface|bands|fronts|peaks|profiles)\.csv|)"
-      R"(checkpoint\.bin|run\.log|(grains|charge)\.pvd|grains_[0-9]{4,}\.vtp|charge_[0-9]{4,}\.vtu|run\.png)");
+      R"(checkpoint\.bin|run\.log|(grains|charge)\.pvd|grains_[0-9]{4,}\.vtp|charge_[0-9]{4,}\.vtu|run\.png|)"
+      R"(blast\.xmf|frame_[0-9]{4,}\.h5)");
   return std::regex_match(name.begin(), name.end(), outputs);
 }
 
@@ -140,7 +141,8 @@ inline ResumeFile open_resume(const std::filesystem::path& folder) {
   file.options.out = folder.string();  // the folder it is in now (the checkpoint names where it was)
   const std::string folder_id = folder_run_id(folder);
   require(folder_id == file.options.run_id ||
-              (folder_id.empty() && !fs::exists(grains_frame(folder, 0)) && !fs::exists(folder / "timeseries.csv")),
+              (folder_id.empty() && !fs::exists(grains_frame(folder, 0)) && !fs::exists(folder / frame_file(0)) &&
+               !fs::exists(folder / "timeseries.csv")),
           "resume: '{}' is the checkpoint of run {}, but the folder holds run {}; resume a run in its own "
           "folder (or copy the checkpoint alone into an empty folder)",
           path.string(), file.options.run_id,
@@ -242,10 +244,9 @@ class Run {
                     version_string, options_.run_id, options_.scene.system_name(), D, options_.scene.seed,
                     blast().dem().particles().size(), blast().dt(), blast().tau()),
         D == 2 ? "J/m" : "J");
-    for (std::size_t k = 0; k < state_.vtk.size(); ++k) {  // the collections as they were
-      grains_pvd_.add(state_.vtk[k].t_s, std::filesystem::absolute(grains_frame(out_, int(k))));
-      charge_pvd_.add(state_.vtk[k].t_s, std::filesystem::absolute(charge_frame(out_, int(k))));
-    }
+    std::vector<double> frame_times;  // the series as it was
+    for (const auto& entry : state_.vtk) frame_times.push_back(entry.t_s);
+    frames_.restore(frame_times, blast());
     write_status("running", "");
     loop_.restart();
     const double t_end = blast_->end_time();
@@ -418,7 +419,7 @@ class Run {
     }
     observer_->sample(b);
     if (vtk_due) {
-      write_snapshot(b, out_, int(state_.vtk.size()), grains_pvd_, charge_pvd_);
+      frames_.write(b);
       state_.vtk.push_back({b.time()});
       state_.next_vtk += options_.vtk_every_tau * b.tau();
     }
@@ -557,7 +558,7 @@ class Run {
     samples.push_back(final_sample);
     thermo_->line(b.steps(), final_sample, rate(), 0.0);
     if (options_.vtk_every_tau > 0.0) {
-      write_snapshot(b, out_, int(state_.vtk.size()), grains_pvd_, charge_pvd_);
+      frames_.write(b);
       state_.vtk.push_back({b.time()});
     }
     write_timeseries(out_, samples, b.numbers().V_G_phi_m_s);
@@ -666,7 +667,7 @@ class Run {
   std::unique_ptr<BuriedBlast<D>> blast_;
   std::unique_ptr<RunObserver<D>> observer_;
   LoopState state_;
-  io::PvdCollection grains_pvd_{out_ / "grains.pvd"}, charge_pvd_{out_ / "charge.pvd"};
+  SnapshotSeries<D> frames_{out_, options_.snapshot_format()};
   double setup_s_ = 0.0, checkpoint_write_s_ = 0.0, check_s_ = 0.0, memory_s_ = 0.0;
   std::size_t checkpoint_bytes_ = 0;
   SavedState on_disk_, in_memory_;  // on_disk_.bytes stays empty: the file holds them

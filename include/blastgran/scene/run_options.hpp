@@ -8,6 +8,7 @@
 #include <blastgran/scene/buried_blast.hpp>
 #include <blastgran/scene/option_table.hpp>
 #include <blastgran/scene/run_observer.hpp>
+#include <blastgran/scene/snapshot.hpp>
 
 #include <cmath>
 #include <cstdint>
@@ -27,13 +28,18 @@ struct RunOptions {
   std::string out = "out/run";
   std::string packing;  // a packing made elsewhere (CSV of `blastgran pack`, LAMMPS data); "" = pack
   double vtk_every_tau = 0.5;
+  std::string vtk_format = "compressed";  // --vtk-format: ascii | binary | compressed | xdmf
   bool plot = true;
   double checkpoint_every_tau = 1.0;  // periodic DIR/checkpoint.bin [tau]; 0 = none
   std::string run_id;                 // new_run_id() of the fresh run; a resume keeps it
   double max_steps = 1e7;             // refuse runs estimated to need more steps (--max-steps)
   std::int64_t thermo_every = 500;    // a thermo line every this many steps (0: only first and last)
 
+  /// The ParaView frame format; refuses a name outside the four, and xdmf without HDF5.
+  SnapshotFormat snapshot_format() const { return parse_snapshot_format(vtk_format); }
+
   void validate() const {
+    snapshot_format();
     require(vtk_every_tau == 0.0 || (vtk_every_tau >= min_output_interval_tau && vtk_every_tau <= 100.0),
             "--vtk-every {} tau must be 0 (none) or lie in [{}, 100]", vtk_every_tau,
             min_output_interval_tau);
@@ -75,6 +81,13 @@ inline const OptionTable<RunOptions>& run_option_table() {
        .range = {min_output_interval_tau, 100, false, false, true},
        .help = "ParaView output interval [tau], 0: none",
        .cli = "vtk-every"},
+      {.section = "run",
+       .key = "vtk_format",
+       .member = &O::vtk_format,
+       .choices = {"compressed", "binary", "ascii", "xdmf"},
+       .help = "ParaView frames: compressed | binary (VTK XML, appended float32) | ascii (full precision, "
+               "for debugging) | xdmf (HDF5 + blast.xmf)",
+       .cli = "vtk-format"},
       {.section = "run", .key = "plot", .member = &O::plot, .help = "render run.png (--no-plot: do not)"},
       {.section = "run",
        .key = "checkpoint_every_tau",
@@ -108,8 +121,9 @@ inline const OptionTable<RunOptions>& run_option_table() {
 // section) "run options", "scene", "observer", "loop".
 constexpr std::string_view run_tag = "blastgran-run";
 // 2: run id and step limit; 3: named, sized sections; 4: the run and scene options by name
-// (scene/option_table.hpp), with the scene's geometry, sizes and explosive.
-constexpr std::uint32_t run_format = 4;
+// (scene/option_table.hpp), with the scene's geometry, sizes and explosive; 5: the ParaView
+// format (--vtk-format), the automatic run length and the packing tolerance.
+constexpr std::uint32_t run_format = 5;
 inline void write_run_options(io::BinaryWriter& out, const RunOptions& o) {
   out.section("run options", [&](io::BinaryWriter& s) { write_option_section(s, run_option_table(), o); });
 }
