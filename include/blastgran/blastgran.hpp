@@ -55,12 +55,15 @@
 #include <blastgran/model/charge.hpp>
 #include <blastgran/model/gurney.hpp>
 #include <blastgran/model/mass_ratio.hpp>
+#include <blastgran/model/paper_systems.hpp>
+#include <blastgran/model/run_length.hpp>
 #include <blastgran/model/scaling.hpp>
 #include <blastgran/model/system_model.hpp>
 #include <blastgran/model/wave_timing.hpp>
 
 #include <blastgran/scene/buried_blast.hpp>
 #include <blastgran/scene/label.hpp>
+#include <blastgran/scene/motion_check.hpp>
 #include <blastgran/scene/sector.hpp>
 
 #include <blastgran/io/atomic_file.hpp>

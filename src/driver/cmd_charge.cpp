@@ -245,8 +245,10 @@ int run_charge(const std::vector<std::string>& args) {
       "radius", po::value(&radius_mm)->default_value(12.0), "charge radius [mm]")(
       "cells", po::value(&in.cells)->default_value(100),
       "cells per radius: [4, 2000] disc mesh, [4, 400] ball mesh, [4, 100000] radial")(
-      "t-end", po::value(&t_end_us),
+      "t-end-us", po::value(&t_end_us),
       "end time [us] (default: the front at 0.9 R, where the Taylor wave applies)")(
+      // The old spelling, refused: `run --t-end` is in tau, so an unmarked unit here misled.
+      "t-end", po::value<std::string>(), "retired: use --t-end-us (microseconds)")(
       "grading", po::value(&in.grading)->default_value(1.0),
       "mesh: outermost / innermost radial layer outside the core block (1 uniform, > 1 coarser outside)")(
       "inner-fraction", po::value(&in.inner_fraction)->default_value(0.5),
@@ -261,6 +263,10 @@ int run_charge(const std::vector<std::string>& args) {
                                                                        "output folder");
   po::variables_map values;
   if (!cli::parse_options("charge", "--out DIR [options]", options, args, values)) return 0;
+  require(
+      values.count("t-end") == 0,
+      "charge: --t-end was renamed --t-end-us (the charge's end time in microseconds; `run --t-end` is in "
+      "tau)");
   require(in.geometry == "cylinder" || in.geometry == "sphere", "--geometry '{}' must be cylinder or sphere",
           in.geometry);
   require(in.model == "mesh" || in.model == "radial", "--model '{}' must be mesh or radial", in.model);
@@ -274,8 +280,8 @@ int run_charge(const std::vector<std::string>& args) {
 
   const Jwl jwl;
   const CjState cj = jwl.cj_state();
-  if (values.count("t-end") == 0) t_end_us = 0.9 * in.radius_m / cj.D_m_s / units::us;
-  require(t_end_us > 0.0 && t_end_us <= 1e4, "--t-end {} us must lie in (0, 1e4]", t_end_us);
+  if (values.count("t-end-us") == 0) t_end_us = 0.9 * in.radius_m / cj.D_m_s / units::us;
+  require(t_end_us > 0.0 && t_end_us <= 1e4, "--t-end-us {} us must lie in (0, 1e4]", t_end_us);
   in.t_end_s = t_end_us * units::us;
   // Step count before the run: the stable step is about cfl * (R / N) / D (no wave in the
   // products outruns the detonation front, c + |u| <= D), so a run needs about this many.
@@ -283,7 +289,7 @@ int run_charge(const std::vector<std::string>& args) {
   const double steps = in.t_end_s * cj.D_m_s * double(in.cells) / (in.cfl * in.radius_m);
   require(
       steps <= max_steps,
-      "charge: the run needs about {:.3g} steps (--t-end {} us, --cells {}, --cfl {}, --radius {} mm), more "
+      "charge: the run needs about {:.3g} steps (--t-end-us {}, --cells {}, --cfl {}, --radius {} mm), more "
       "than --max-steps {:.3g}; raise --max-steps to allow it",
       steps, t_end_us, in.cells, in.cfl, radius_mm, max_steps);
 

@@ -11,6 +11,7 @@
 #include <blastgran/io/output_folder.hpp>
 #include <blastgran/io/vtk.hpp>
 #include <blastgran/scene/buried_blast.hpp>
+#include <blastgran/scene/motion_check.hpp>
 #include <blastgran/version.hpp>
 
 #include <fmt/core.h>
@@ -374,9 +375,10 @@ class Run {
     const auto& b = blast();
     const double ratio = state_.facet_ratio;
     fmt::print(
-        "  {} grains (phi0 {:.4f}), {} charge elements, dt = {:.3g} s, tau = {:.4g} s, setup {:.2f} s\n",
+        "  {} grains (phi0 {:.4f}), {} charge elements, dt = {:.3g} s, tau = {:.4g} s, t_end = {:.4g} tau{}, "
+        "setup {:.2f} s\n",
         b.dem().particles().size(), b.packing().phi_achieved, b.charge().element_count(), b.dt(), b.tau(),
-        setup_s_);
+        b.options().t_end_tau, b.options().t_end_auto ? " (auto)" : "", setup_s_);
     std::fflush(stdout);
     if (ratio < 3.0 || ratio > 10.0)
       fmt::print(
@@ -579,6 +581,8 @@ class Run {
     summary["charge_inner_fraction"] = b.charge_inner_fraction();
     summary["charge_grading"] = o.charge_grading;
     summary["t_end_over_tau"] = o.t_end_tau;
+    summary["t_end_auto"] = o.t_end_auto;  // chosen by scene::resolve_run_length (--t-end 0)
+    summary["phi_tolerance"] = o.phi_tolerance;
     summary["M_over_C"] = numbers.mass_ratio;
     summary["tau_s"] = numbers.tau_s;
     summary["V_G_phi_m_s"] = numbers.V_G_phi_m_s;
@@ -601,6 +605,8 @@ class Run {
     // though the run was not stopped (that takes SceneOptions::max_energy_error, 5 %).
     const bool balance_suspect = worst_balance > energy_balance_warning;
     summary["energy_balance_warning"] = balance_suspect;
+    const auto motion = scene::grains_moved(samples, numbers.V_G_phi_m_s);
+    summary["grains_moved"] = motion.moved;
     observer_->finish(out_, summary);  // field.csv, waves.json, ...; tracked waves into the summary
     write_status("complete", "");
     io::write_json_file(out_ / "summary.json", summary);  // last: its presence marks a finished run
@@ -615,6 +621,13 @@ class Run {
           "blastgran: warning: energy balance error reached {:.3g}, above {} (normal runs: about 1e-3); "
           "lower --dt-fraction (the step), or check --xi and --penalty-factor\n",
           worst_balance, energy_balance_warning);
+    if (!motion.moved)
+      fmt::print(stderr,
+                 "blastgran: warning: the grains of {} never moved (V_mean at most {:.3g} m/s, no charge "
+                 "contact) by t_end = {:.4g} tau = {:.4g} us; the detonation reaches them at {:.4g} tau: "
+                 "give a longer --t-end, or 0 for the automatic {:.4g} tau\n",
+                 o.label, motion.max_V_mean_m_s, o.t_end_tau, o.t_end_tau * numbers.tau_s * 1e6,
+                 numbers.t_DW_in_s / numbers.tau_s, scene::automatic_run_length(o).t_end_tau);
     if (options_.plot) plot();
     fmt::print("  results: {} (summary.json, timeseries.csv, field.csv{})\n", out_.string(),
                options_.vtk_every_tau > 0.0 ? ", grains.pvd, charge.pvd" : "");
@@ -697,8 +710,12 @@ int run(const std::vector<std::string>& args) {
       "45, "
       "36, 30, 22.5, ..., 2.8125; below 45 the charge mesh is polar and --charge-inner-fraction does not "
       "apply)")("domain", cli::with_default(&s.domain), "3D (S systems only): octant | 1/48 | full")(
-      "t-end", cli::with_default(&s.t_end_tau), "run length in units of tau (Eq. 5)")(
-      "xi", cli::with_default(&s.damping_ratio), "damping ratio of the grain contacts")(
+      "t-end", cli::with_default(&s.t_end_tau),
+      "run length in units of tau (Eq. 5); 0: automatic, past the BW's arrival at the outer surface and the "
+      "RW's return to the inner one (see `blastgran systems`)")(
+      "phi-tolerance", cli::with_default(&s.phi_tolerance),
+      "accepted shortfall of the packing's fraction below phi0")("xi", cli::with_default(&s.damping_ratio),
+                                                                 "damping ratio of the grain contacts")(
       "mu", cli::with_default(&s.friction), "friction coefficient")(
       "youngs-modulus", cli::with_default(&s.youngs_modulus), "grain Y [Pa]")(
       "shear-modulus", cli::with_default(&s.shear_modulus), "grain G [Pa]")(
@@ -736,6 +753,7 @@ int run(const std::vector<std::string>& args) {
   const auto label = scene::parse_label(s.label);
   // A --sector for a shell or a --domain for a ring would be ignored: refused instead.
   scene::check_domain_options(s, label, !values["sector"].defaulted(), !values["domain"].defaulted());
+  s = scene::resolve_run_length(s);  // --t-end 0: from the system's wave timing
   // Found before the packing, not after the run: too short a record, too many steps.
   const double min_t_end_tau = 3.0 * diag::ObserverOptions{}.interval_tau;
   require(s.t_end_tau >= min_t_end_tau,

@@ -43,7 +43,7 @@ struct RunOptions {
 
 // Checkpoint payload: run tag | format | D | run options | scene | observer | loop state.
 constexpr std::string_view run_tag = "blastgran-run";
-constexpr std::uint32_t run_format = 2;  // 2: run id and step limit in the run options
+constexpr std::uint32_t run_format = 3;  // 2: run id and step limit; 3: t_end_auto, phi_tolerance (scene)
 void write_run_options(io::BinaryWriter& out, const RunOptions& o) {
   out.value(o.vtk_every_tau);
   out.value(o.plot);

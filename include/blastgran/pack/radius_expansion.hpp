@@ -213,9 +213,16 @@ class RadiusExpansion {
     result.iterations = iterations_;
     result.expansions = expansions_;
     result.neighbour_builds = builds_;
-    require(result.phi_achieved >= options_.phi_target - options_.phi_tolerance,
-            "packing: phi0 = {} reached only {:.5f} in {} (tolerance {})", options_.phi_target,
-            result.phi_achieved, domain_.describe(), options_.phi_tolerance);
+    // The remedies, cheapest first: accept the fraction reached, another realisation, a lower phi0.
+    require(
+        result.phi_achieved >= options_.phi_target - options_.phi_tolerance,
+        "packing: phi0 = {} reached only {:.5f} in {} (shortfall {:.4f} > tolerance {}); remedies: a phi "
+        "tolerance of at least {:.3f} (--phi-tolerance), another seed (--seed), or a phi0 of at most {:.3f} "
+        "in the label",
+        options_.phi_target, result.phi_achieved, domain_.describe(),
+        options_.phi_target - result.phi_achieved, options_.phi_tolerance,
+        std::ceil(1000.0 * (options_.phi_target - result.phi_achieved)) / 1000.0,
+        std::floor(1000.0 * result.phi_achieved) / 1000.0);
     if (result.max_overlap_m > options_.overlap_tolerance * d_mean_)
       fail<NumericalError>("packing: overlap {:.3e} m left after packing exceeds {} d_mean (internal error)",
                            result.max_overlap_m, options_.overlap_tolerance);
@@ -711,10 +718,14 @@ class RadiusExpansion {
   }
 
   [[noreturn]] void jammed() {
+    const double reached = phi_after_shrink();
     fail(
         "packing: phi0 = {} is not reachable in {} by radius expansion: the grains jammed; highest fraction "
-        "reached {:.4f}",
-        options_.phi_target, domain_.describe(), phi_after_shrink());
+        "reached {:.4f} (shortfall {:.4f} > tolerance {}); remedies: a phi tolerance of at least {:.3f} "
+        "(--phi-tolerance), another seed (--seed), or a phi0 of at most {:.3f} in the label",
+        options_.phi_target, domain_.describe(), reached, options_.phi_target - reached,
+        options_.phi_tolerance, std::ceil(1000.0 * (options_.phi_target - reached)) / 1000.0,
+        std::floor(1000.0 * reached) / 1000.0);
   }
 
   const Domain<D>& domain_;

@@ -25,6 +25,7 @@
 #include <blastgran/fem/mesh_generators.hpp>
 #include <blastgran/fem/solver.hpp>
 #include <blastgran/io/checkpoint.hpp>
+#include <blastgran/model/run_length.hpp>
 #include <blastgran/model/system_model.hpp>
 #include <blastgran/pack/radius_expansion.hpp>
 #include <blastgran/pack/size_distribution.hpp>
@@ -76,7 +77,14 @@ struct SceneOptions {
   double charge_inner_fraction = 0.0;  // core block size a/R, sets the facets (0: facets ~4 d_mean)
   double charge_grading = 1.0;         // outermost / innermost radial layer outside the core block
   double dt_fraction = 0.02;           // DEM step as a fraction of the shortest contact time
-  double t_end_tau = 5.0;              // run length in units of tau (Eq. 5)
+  // Run length in units of tau (Eq. 5); 0: automatic, from the system's wave timing
+  // (model/run_length.hpp: breakout, BW at the outer surface, RW back at the inner one), set by
+  // resolve_run_length(), which also sets t_end_auto. A fixed 5 tau ended thin rings before
+  // their grains moved (C-12-15-0.8: the detonation reaches them at 6.7 tau).
+  double t_end_tau = 0.0;
+  bool t_end_auto = false;  // t_end_tau was chosen by resolve_run_length (reported in summary.json)
+  // Accepted shortfall of the packing's fraction below phi0 (pack::PackingOptions::phi_tolerance).
+  double phi_tolerance = 0.005;
   // k_n,p-e as a multiple of the grain-wall stiffness. At 1, grains of loose packings (phi0 0.40
   // and 0.52: C-12-50-0.4, C-12-50-0.52, C-48-150-0.52) struck by the breakout went through the
   // facets within 0.7-0.8 tau; at 2 they hold, and the default scene moves by 0.3 % (V_mean at
@@ -109,7 +117,10 @@ struct SceneOptions {
     check_charge_mesh();
     require(dt_fraction > 0.0 && dt_fraction <= 0.2,
             "dt fraction {} of the contact time must lie in (0, 0.2]", dt_fraction);
-    require(t_end_tau > 0.0 && t_end_tau <= 100.0, "t_end = {} tau must lie in (0, 100]", t_end_tau);
+    require(t_end_tau >= 0.0 && t_end_tau <= 100.0, "t_end = {} tau must be 0 (auto) or lie in (0, 100]",
+            t_end_tau);
+    require(phi_tolerance >= 0.0 && phi_tolerance <= 0.1, "phi tolerance {} must lie in [0, 0.1]",
+            phi_tolerance);
     require(penalty_factor > 0.0 && penalty_factor <= 100.0,
             "penalty factor {} must be positive and at most 100", penalty_factor);
     require(skin_m > 0.0 && skin_m <= 1e-2, "skin {} m must be positive and at most 0.01 m", skin_m);
@@ -174,6 +185,31 @@ inline void check_domain_options(const SceneOptions& o, const SystemLabel& label
   if (label.dimension == 2) check_charge_inner_fraction_applies(o);
 }
 
+/// Charge cells per radius N of a scene: the option, or for 0 radial layers about one mean grain
+/// diameter thick (the nominal mean of the size distribution, so every seed gets the same mesh).
+inline int charge_cells_per_radius(const SceneOptions& o, const SystemLabel& label) {
+  if (o.charge_cells > 0) return o.charge_cells;
+  const double d_mean_m = pack::SizeDistribution::paper(o.psd_sigma_m).mean();
+  return std::clamp(static_cast<int>(std::lround(label.R_in_m / d_mean_m)), 5, 2000);
+}
+
+/// The automatic run length of a scene (model/run_length.hpp with its charge's radial zones).
+inline model::RunLength automatic_run_length(const SceneOptions& o, const model::RunLengthModel& m = {}) {
+  const SystemLabel label = parse_label(o.label);
+  return model::run_length(label.R_in_m, label.R_out_m, label.phi0,
+                           label.R_in_m / charge_cells_per_radius(o, label), m);
+}
+
+/// Sets t_end_tau = 0 (auto) to the automatic run length and marks it (t_end_auto); a given
+/// t_end is kept. Idempotent: a resolved or resumed scene keeps its t_end.
+inline SceneOptions resolve_run_length(SceneOptions o) {
+  if (o.t_end_tau == 0.0) {
+    o.t_end_tau = automatic_run_length(o).t_end_tau;
+    o.t_end_auto = true;
+  }
+  return o;
+}
+
 /// One sample of the run's time series (SI; 2D extensive values per metre of depth).
 struct Sample {
   double t_s, t_over_tau;
@@ -193,8 +229,7 @@ class BuriedBlast {
   /// (pack::PackProgress; it may throw to cancel, e.g. blastgran::Interrupted); the packing is
   /// the same bit for bit with or without it.
   explicit BuriedBlast(const SceneOptions& options, pack::PackProgressCallback progress = {})
-      : BuriedBlast(options, make_packing(options, parse_label(options.label), std::move(progress)),
-                    nullptr) {}
+      : BuriedBlast(resolve_run_length(options), std::move(progress), nullptr) {}
 
   /// Rebuilds a scene from what save() wrote (options, packing, state) without packing again;
   /// `threads` >= 0 replaces the stored thread count (results on one thread are bitwise the same).
@@ -205,6 +240,11 @@ class BuriedBlast {
   BuriedBlast& operator=(const BuriedBlast&) = delete;
 
  private:
+  /// A fresh scene from options whose run length is resolved.
+  BuriedBlast(const SceneOptions& options, pack::PackProgressCallback progress, std::nullptr_t)
+      : BuriedBlast(options, make_packing(options, parse_label(options.label), std::move(progress)),
+                    nullptr) {}
+
   BuriedBlast(const SceneOptions& options, io::BinaryReader& in)
       : BuriedBlast(options, read_packing(in), &in) {}
 
@@ -332,7 +372,7 @@ class BuriedBlast {
   }
 
   /// Charge cells per radius N of the mesh in use (SceneOptions::charge_cells resolved).
-  int charge_cells() const { return charge_cells_per_radius(options_, label_); }
+  int charge_cells() const { return scene::charge_cells_per_radius(options_, label_); }
 
   /// Core block fraction a/R of the mesh in use (SceneOptions::charge_inner_fraction resolved);
   /// NaN where the mesh has none: a 2D polar wedge (< polar_wedge_below_deg), whose tangential
@@ -431,7 +471,7 @@ class BuriedBlast {
   // size check below trips otherwise), or a resumed run would silently take its default.
   static void write_options(io::BinaryWriter& out, const SceneOptions& o) {
 #if defined(__GLIBCXX__) && defined(__x86_64__)
-    static_assert(sizeof(SceneOptions) == 208, "SceneOptions changed: update write_options / read_options");
+    static_assert(sizeof(SceneOptions) == 224, "SceneOptions changed: update write_options / read_options");
 #endif
     out.string(o.label);
     out.value(o.seed);
@@ -447,6 +487,8 @@ class BuriedBlast {
          {o.dt_fraction, o.t_end_tau, o.penalty_factor, o.skin_m, o.max_overlap_fraction, o.max_energy_error})
       out.value(v);
     out.value(o.threads);
+    out.value(o.t_end_auto);
+    out.value(o.phi_tolerance);
   }
 
   static SceneOptions read_options(io::BinaryReader& in, int threads) {
@@ -469,6 +511,8 @@ class BuriedBlast {
                       &o.max_energy_error})
       *v = in.value<double>();
     o.threads = in.value<int>();
+    o.t_end_auto = in.value<bool>();
+    o.phi_tolerance = in.value<double>();
     if (threads >= 0) o.threads = threads;
     o.validate();
     return o;
@@ -522,6 +566,7 @@ class BuriedBlast {
     const auto sizes = pack::SizeDistribution::paper(o.psd_sigma_m);
     pack::PackingOptions p;
     p.phi_target = label.phi0;
+    p.phi_tolerance = o.phi_tolerance;
     p.seed = o.seed;
     p.progress = std::move(progress);
     return pack::pack_radius_expansion(
@@ -564,13 +609,6 @@ class BuriedBlast {
                           dem::LinearSpringDashpot<D>(contact_params(o)), s, grain_symmetry(o));
   }
 
-  /// Charge cells per radius: the option, or for 0 radial layers about one mean grain diameter
-  /// thick (the nominal mean of the size distribution, so every seed gets the same mesh).
-  static int charge_cells_per_radius(const SceneOptions& o, const SystemLabel& label) {
-    if (o.charge_cells > 0) return o.charge_cells;
-    return std::clamp(static_cast<int>(std::lround(label.R_in_m / nominal_grain_diameter(o))), 5, 2000);
-  }
-
   static double nominal_grain_diameter(const SceneOptions& o) {
     return pack::SizeDistribution::paper(o.psd_sigma_m).mean();
   }
@@ -608,7 +646,7 @@ class BuriedBlast {
     if constexpr (D == 2) {
       fem::DiscMeshOptions m;
       m.radius_m = label.R_in_m;
-      m.cells_per_radius = charge_cells_per_radius(o, label);
+      m.cells_per_radius = scene::charge_cells_per_radius(o, label);
       m.sector_angle_deg = o.sector_deg;  // 360 or 180/n <= 90 (validated)
       m.inner_fraction = charge_core_fraction(o, label, m.cells_per_radius);
       m.polar_min_arc_width = polar_arc_width(o, label, m.cells_per_radius);
@@ -617,7 +655,7 @@ class BuriedBlast {
     } else {
       fem::BallMeshOptions m;
       m.radius_m = label.R_in_m;
-      m.cells_per_radius = charge_cells_per_radius(o, label);
+      m.cells_per_radius = scene::charge_cells_per_radius(o, label);
       m.octant = o.domain == "octant";
       m.fundamental_48 = o.domain == "1/48";
       m.inner_fraction = charge_core_fraction(o, label, m.cells_per_radius);
