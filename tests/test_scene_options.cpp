@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 
 using namespace blastgran;
@@ -123,4 +124,34 @@ TEST_CASE("a polar wedge reports no core block; its facets follow the grains", "
   CHECK_FALSE(kite.polar_mesh());
   CHECK(kite.charge_inner_fraction() > 0.0);
   CHECK(std::isnan(kite.charge_polar_arc_width()));
+}
+
+TEST_CASE("the automatic polar mesh keeps the facets in 3-10 d where the arc allows (issue 12)",
+          "[scene][charge]") {
+  // C-20-60-0.7 at 22.5 deg: the arc R theta = 7.85 mm admits facets of R theta / (2 3^k): 7.14 d
+  // (2 cells) or 2.38 d (6 cells); aiming the arc width at 4 d alone gave the 2.38.
+  SceneOptions o;
+  o.label = "C-20-60-0.7";
+  o.sector_deg = 22.5;
+  const scene::BuriedBlast<2> blast(o);
+  REQUIRE(blast.polar_mesh());
+  const double arc_over_d = 20e-3 * std::numbers::pi / 8.0 / blast.packing().d_mean_m;
+  CHECK(blast.facet_to_grain_ratio() == Approx(arc_over_d / 2.0).epsilon(0.01));  // 2 cells across
+  CHECK(blast.facet_to_grain_ratio() >= 3.0);
+  CHECK(blast.facet_to_grain_ratio() <= 10.0);
+}
+
+TEST_CASE("mirror lines: the wall-layer allowance of a 2D wedge", "[pack][phi]") {
+  // phi0 x 0.08 d x 2 (R_out - R_in) / area: C-12-50-0.84 on 22.5 deg, d = 0.55 mm:
+  // 0.84 x 0.08 x 0.55 x 76 / (pi (50^2 - 12^2) / 16) [mm] = 0.006072.
+  using blastgran::pack::Domain;
+  const double theta = std::numbers::pi / 8.0;
+  const auto wedge = Domain<2>::ring_sector(12e-3, 50e-3, theta, /*mirror=*/true);
+  CHECK(blastgran::pack::mirror_wall_allowance(wedge, 0.84, 0.55e-3) ==
+        Approx(0.84 * 0.08 * 0.55 * 76.0 / (std::numbers::pi * (2500.0 - 144.0) / 16.0)).epsilon(1e-12));
+  CHECK(blastgran::pack::mirror_wall_allowance(wedge, 0.84, 0.55e-3) == Approx(0.006072).margin(1e-6));
+  // A rotationally periodic sector and the full ring have no mirror lines.
+  CHECK(blastgran::pack::mirror_wall_allowance(Domain<2>::ring_sector(12e-3, 50e-3, theta), 0.84, 0.55e-3) ==
+        0.0);
+  CHECK(blastgran::pack::mirror_wall_allowance(Domain<2>::annulus(12e-3, 50e-3), 0.84, 0.55e-3) == 0.0);
 }

@@ -102,6 +102,7 @@ int run_pack(const SystemLabel& s, const std::string& label, const po::variables
   options.phi_target = s.phi0;
   options.seed = seed;
   options.phi_tolerance = phi_tolerance;
+  options.wall_allowance = pack::mirror_wall_allowance(domain, s.phi0, sizes.mean());
   const io::FolderLock lock(out);  // one writer per folder
 
   const bool tty = isatty(fileno(stderr)) != 0;
@@ -130,6 +131,8 @@ int run_pack(const SystemLabel& s, const std::string& label, const po::variables
   summary["size_distribution"] = sizes.describe();
   summary["phi0_target"] = s.phi0;
   summary["phi0_achieved"] = packing.phi_achieved;
+  summary["phi_tolerance"] = phi_tolerance;
+  summary["mirror_wall_allowance"] = options.wall_allowance;  // accepted once every remedy is spent
   summary["particles"] = packing.size();
   summary["particles_full_body"] = double(packing.size()) * domain.copies();
   summary["d_mean_m"] = packing.d_mean_m;

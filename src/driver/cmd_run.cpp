@@ -23,7 +23,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <random>
 #include <regex>
@@ -380,7 +382,18 @@ class Run {
         b.dem().particles().size(), b.packing().phi_achieved, b.charge().element_count(), b.dt(), b.tau(),
         b.options().t_end_tau, b.options().t_end_auto ? " (auto)" : "", setup_s_);
     std::fflush(stdout);
-    if (ratio < 3.0 || ratio > 10.0)
+    // A polar wedge has at least 2 cells across (fem/mesh_generators.hpp): its facets are at most
+    // half its arc, R theta / 2, which for a narrow wedge of a small charge is below 3 d.
+    const double widest = b.polar_mesh() ? 0.5 * b.label().R_in_m * b.options().sector_deg *
+                                               std::numbers::pi / 180.0 / b.packing().d_mean_m
+                                         : std::numeric_limits<double>::infinity();
+    if (ratio < 3.0 && widest < 3.0)
+      fmt::print(stderr,
+                 "blastgran: warning: charge boundary elements are {:.2f} grain diameters, below the paper's "
+                 "converged range 3-10: a {} deg polar wedge of a {} mm charge has at least 2 cells across, "
+                 "so at most R theta / 2 = {:.2f} d (use a wider --sector)\n",
+                 ratio, b.options().sector_deg, b.label().R_in_m * 1e3, widest);
+    else if (ratio < 3.0 || ratio > 10.0)
       fmt::print(
           stderr,
           "blastgran: warning: charge boundary elements are {:.2f} grain diameters, outside the paper's "

@@ -78,6 +78,9 @@ struct PackingOptions {
   double relax_tolerance = 1e-4;    // overlap left before the final shrink [d_mean]
   double overlap_tolerance = 1e-6;  // max overlap accepted after packing [d_mean]
   double phi_tolerance = 0.005;     // accepted shortfall of the achieved fraction (issue 3's bound)
+  // Further shortfall accepted only once every remedy is spent (so packings that reach
+  // phi_tolerance are unchanged): the wall layer of mirror lines, mirror_wall_allowance().
+  double wall_allowance = 0.0;
   double skin = 0.0;      // neighbour-list skin [d_mean]; 0: 0.2 in 2D, 0.1 in 3D (3D: 22 % faster than 0.2)
   bool stage_rms = true;  // stage_tolerance bounds the rms overlap, not the largest
   double fire_dt_max = 0.3;                    // largest FIRE step [sqrt(m/k)]
@@ -149,6 +152,28 @@ double packing_fraction(const Domain<D>& domain, std::span<const double> radius)
   return volume / domain.volume();
 }
 
+/// Thickness of the wall layer's missing fraction at a mirror line [mean grain diameters]: a
+/// mirror line acts on the grains as a frictionless wall (a grain cannot straddle its image), and
+/// the grains next to it pack less densely. Measured on C-12-50-0.84 (22.5 deg, seed 1): a
+/// rotationally periodic sector reached 0.8359, the mirror wedge 0.8316 at the same settings, a
+/// deficit of 0.058 d_mean x phi0 per unit length of mirror line (C-12-84-0.84: about 0.045),
+/// while the wedge's interior (3 d from every wall) is at 0.85; 0.08 keeps a third above the largest.
+inline constexpr double mirror_wall_layer_diameters = 0.08;
+
+/// The shortfall the mirror lines of a 2D ring wedge add to the full ring's: phi0 x 0.08 d_mean
+/// x their length 2 (R_out - R_in) / the wedge's area (0 for other domains; 3D mirror planes are
+/// not covered: their shells fail for another reason, phi0 above random close packing).
+template <int D>
+double mirror_wall_allowance(const Domain<D>& domain, double phi0, double d_mean_m) {
+  if constexpr (D == 2) {
+    if (domain.shape() == Domain<D>::Shape::annulus &&
+        domain.symmetry().kind() == dem::Symmetry<D>::Kind::mirror)
+      return phi0 * mirror_wall_layer_diameters * d_mean_m * 2.0 * (domain.r_out() - domain.r_in()) /
+             domain.volume();
+  }
+  return 0.0;
+}
+
 namespace detail {
 
 template <int D>
@@ -179,8 +204,8 @@ class RadiusExpansion {
           ++shakes_;
           continue;
         }
-        // Out of remedies: accept if within phi_tolerance of the target, else report.
-        if (finish_acceptable()) break;
+        // Out of remedies: accept if within phi_tolerance + wall_allowance, else report.
+        if (finish_acceptable(options_.wall_allowance)) break;
         jammed();
       }
       if (last) break;
@@ -215,13 +240,15 @@ class RadiusExpansion {
     result.neighbour_builds = builds_;
     // The remedies, cheapest first: accept the fraction reached, another realisation, a lower phi0.
     require(
-        result.phi_achieved >= options_.phi_target - options_.phi_tolerance,
-        "packing: phi0 = {} reached only {:.5f} in {} (shortfall {:.4f} > tolerance {}); remedies: a phi "
+        result.phi_achieved >= options_.phi_target - options_.phi_tolerance - options_.wall_allowance,
+        "packing: phi0 = {} reached only {:.5f} in {} (shortfall {:.4f} > tolerance {} + mirror wall "
+        "allowance "
+        "{:.4f}); remedies: a phi "
         "tolerance of at least {:.3f} (--phi-tolerance), another seed (--seed), or a phi0 of at most {:.3f} "
         "in the label",
         options_.phi_target, result.phi_achieved, domain_.describe(),
-        options_.phi_target - result.phi_achieved, options_.phi_tolerance,
-        std::ceil(1000.0 * (options_.phi_target - result.phi_achieved)) / 1000.0,
+        options_.phi_target - result.phi_achieved, options_.phi_tolerance, options_.wall_allowance,
+        std::ceil(1000.0 * (options_.phi_target - result.phi_achieved - options_.wall_allowance)) / 1000.0,
         std::floor(1000.0 * result.phi_achieved) / 1000.0);
     if (result.max_overlap_m > options_.overlap_tolerance * d_mean_)
       fail<NumericalError>("packing: overlap {:.3e} m left after packing exceeds {} d_mean (internal error)",
@@ -611,9 +638,9 @@ class RadiusExpansion {
   // ---- finishing --------------------------------------------------------------------------
   /// At s = 1 the relaxation stalled: accept if shrinking the overlapping grains still keeps
   /// phi within tolerance of the target.
-  bool finish_acceptable() {
+  bool finish_acceptable(double allowance = 0.0) {
     const double phi = phi_after_shrink();
-    return phi >= options_.phi_target - options_.phi_tolerance;
+    return phi >= options_.phi_target - options_.phi_tolerance - allowance;
   }
 
   double phi_after_shrink() {
@@ -721,10 +748,13 @@ class RadiusExpansion {
     const double reached = phi_after_shrink();
     fail(
         "packing: phi0 = {} is not reachable in {} by radius expansion: the grains jammed; highest fraction "
-        "reached {:.4f} (shortfall {:.4f} > tolerance {}); remedies: a phi tolerance of at least {:.3f} "
-        "(--phi-tolerance), another seed (--seed), or a phi0 of at most {:.3f} in the label",
+        "reached {:.4f} (shortfall {:.4f} > tolerance {} + mirror wall allowance {:.4f}); remedies: a phi "
+        "tolerance of at least {:.3f} (--phi-tolerance), another seed (--seed), or a phi0 of at most {:.3f} "
+        "in "
+        "the label",
         options_.phi_target, domain_.describe(), reached, options_.phi_target - reached,
-        options_.phi_tolerance, std::ceil(1000.0 * (options_.phi_target - reached)) / 1000.0,
+        options_.phi_tolerance, options_.wall_allowance,
+        std::ceil(1000.0 * (options_.phi_target - reached - options_.wall_allowance)) / 1000.0,
         std::floor(1000.0 * reached) / 1000.0);
   }
 

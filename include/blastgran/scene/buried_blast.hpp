@@ -45,6 +45,8 @@ namespace blastgran::scene {
 /// Target length of the charge's surface facets in mean grain diameters when the mesh is chosen
 /// automatically: inside the paper's converged range 3-10 (section 2), near its fine end.
 inline constexpr double auto_charge_facet_diameters = 4.0;
+/// The paper's converged range of facet lengths [mean grain diameters] (section 2).
+inline constexpr double auto_facet_range_low = 3.0, auto_facet_range_high = 10.0;
 
 /// 2D charge wedges narrower than this [deg] get the polar mesh (fem/mesh_generators.hpp), which
 /// has no core block: SceneOptions::charge_inner_fraction does not apply to them.
@@ -569,8 +571,9 @@ class BuriedBlast {
     p.phi_tolerance = o.phi_tolerance;
     p.seed = o.seed;
     p.progress = std::move(progress);
-    return pack::pack_radius_expansion(
-        pack::Domain<D>::annulus(label.R_in_m, label.R_out_m, grain_symmetry(o)), sizes, p);
+    const auto domain = pack::Domain<D>::annulus(label.R_in_m, label.R_out_m, grain_symmetry(o));
+    p.wall_allowance = pack::mirror_wall_allowance(domain, label.phi0, sizes.mean());
+    return pack::pack_radius_expansion(domain, sizes, p);
   }
 
   static dem::Symmetry<D> grain_symmetry(const SceneOptions& o) {
@@ -632,12 +635,47 @@ class BuriedBlast {
     return std::clamp(nc / N, 0.05, 0.8);
   }
 
-  /// Polar wedges: arcs in [w, 3 w] h around the facet target (geometric mean sqrt(3) w). A
-  /// polar wedge has no core block, so a charge inner fraction is refused there; checkpoints of
-  /// runs made before that kept the mesh's default width with one, and resume with it.
+  /// Polar wedges: the arc count triples outward (M = 2, 6, 18, ... cells across the wedge,
+  /// fem/mesh_generators.hpp), so the surface facets can only be R theta / (2 3^k); aiming the
+  /// arc width at 4 d_mean alone gave 2.38 d_mean for C-20-60-0.7 at 22.5 deg, where M = 2 gives
+  /// 7.1 d_mean. The width chosen is the one whose mesh has the facets nearest 4 d_mean (in ratio)
+  /// among those inside the paper's converged 3-10 d_mean, else nearest that range; each candidate
+  /// sits in the middle (sqrt 3) of the widths giving M cells at the surface, and its mesh is built
+  /// to measure it (a few hundred elements). A polar wedge has no core block, so a charge inner
+  /// fraction is refused there; checkpoints of runs made before that kept the mesh's default
+  /// width with one, and resume with it.
   static double polar_arc_width(const SceneOptions& o, const SystemLabel& label, int N) {
     if (o.charge_inner_fraction != 0.0) return fem::DiscMeshOptions{}.polar_min_arc_width;
-    return std::clamp(auto_facet_m(o) * N / (std::sqrt(3.0) * label.R_in_m), 0.55, 10.0);
+    if (!polar_charge_wedge(o.sector_deg))  // not used by the kite layout
+      return std::clamp(auto_facet_m(o) * N / (std::sqrt(3.0) * label.R_in_m), 0.55, 10.0);
+    const double theta = o.sector_deg * std::numbers::pi / 180.0, h = label.R_in_m / N;
+    const double d = nominal_grain_diameter(o);
+    double best_w = 0.55, best_score = std::numeric_limits<double>::infinity();
+    for (double M = 2.0; label.R_in_m * theta / M > 0.5 * d || M == 2.0; M *= 3.0) {
+      const double w = std::clamp((label.R_in_m - h) * theta / (std::sqrt(3.0) * M * h), 0.55, 10.0);
+      fem::DiscMeshOptions m = polar_mesh_options(o, label, N, w);
+      const auto facets = double(fem::disc_mesh(m).outer_boundary.size());
+      const double ratio = label.R_in_m * theta / facets / d;
+      const double outside = ratio < auto_facet_range_low    ? auto_facet_range_low / ratio
+                             : ratio > auto_facet_range_high ? ratio / auto_facet_range_high
+                                                             : 1.0;
+      const double score = (outside > 1.0 ? 1e3 * std::log(outside) : 0.0) +
+                           std::abs(std::log(ratio / auto_charge_facet_diameters));
+      if (score < best_score) best_score = score, best_w = w;
+    }
+    return best_w;
+  }
+
+  static fem::DiscMeshOptions polar_mesh_options(const SceneOptions& o, const SystemLabel& label, int N,
+                                                 double arc_width) {
+    fem::DiscMeshOptions m;
+    m.radius_m = label.R_in_m;
+    m.cells_per_radius = N;
+    m.sector_angle_deg = o.sector_deg;
+    m.inner_fraction = charge_core_fraction(o, label, N);
+    m.polar_min_arc_width = arc_width;
+    m.radial_grading = o.charge_grading;
+    return m;
   }
 
   static fem::Solver<D> make_fem(const SceneOptions& o, const SystemLabel& label) {
