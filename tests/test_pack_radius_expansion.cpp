@@ -126,7 +126,9 @@ TEST_CASE("an unreachable fraction stops with the highest fraction reached") {
     const std::string message = e.what();
     INFO(message);
     CHECK(message.find("highest fraction reached") != std::string::npos);
-    const double reached = std::stod(message.substr(message.rfind(' ') + 1));
+    const std::string key = "highest fraction reached ";
+    const double reached = std::stod(message.substr(message.find(key) + key.size()));
+    CHECK(message.find("remedies: a phi tolerance of at least") != std::string::npos);
     CHECK(reached > 0.5);
     CHECK(reached < 0.68);
   }
