@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::abort();
     // The canonical form parses again (6 significant digits may merge R_in and R_out: then
     // the re-parse must refuse it cleanly, which the catch below accepts).
-    const auto again = blastgran::model::parse_label(blastgran::scene::format_label(label));
+    const auto again = blastgran::model::parse_label(blastgran::model::format_label(label));
     if (again.dimension != label.dimension) std::abort();
   } catch (const blastgran::InputError&) {
   }

@@ -5,16 +5,21 @@
 #include <blastgran/core/rng.hpp>
 #include <blastgran/diag/contact_adapter.hpp>
 #include <blastgran/diag/particle_stress.hpp>
+#include <blastgran/scene/run.hpp>
 #include <blastgran/scene/run_observer.hpp>
 #include <blastgran/model/blast_compaction.hpp>
 
 #include <catch2/catch.hpp>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 using namespace blastgran;
@@ -199,43 +204,64 @@ namespace {
 /// One shared coupled run: C-12-50-0.84 in the scene's default reduced domain (a 90-degree
 /// mirror-bounded wedge, 1/4 of the ring, about 6500 grains) to t~ = 5, sampled every tau/50
 /// (about 5 s in Release).
+/// The default scene run through the library's run protocol (scene::Run), as the driver runs
+/// it; the observe hook measures the charge contacts at the observer's sample times.
 struct CoupledRun {
-  scene::SceneOptions options;
-  std::unique_ptr<scene::BuriedBlast<2>> blast;
-  std::unique_ptr<scene::RunObserver<2>> observer;
-  diag::RunAnalysis analysis;
+  std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("blastgran-test-observer-run-" + std::to_string(getpid()));
+  std::unique_ptr<scene::Run<2>> run;
   double max_inner_velocity_m_s = 0.0;
   double charge_energy_error = 0.0;  // |sum F^2/2k - scene's penalty energy| / the latter, worst
   double worst_t = 0.0, worst_mine = 0.0, worst_scene = 0.0;
+  double k_penalty_N_m = 0.0;     // the scene's grain-facet stiffness
+  std::size_t samples_seen = 0;   // observer samples measured so far
 
   CoupledRun() {
-    options.label = "C-12-50-0.84";
-    options.t_end_tau = 5.0;
-    blast = std::make_unique<scene::BuriedBlast<2>>(options);
-    observer = std::make_unique<scene::RunObserver<2>>(*blast);
-    const double k = options.penalty_factor * blast->dem().law().normal_stiffness(
-                                                  0.5 * blast->packing().d_mean_m, dem::Wall<2>::radius_m);
-    while (blast->time() < blast->end_time()) {
-      if (observer->sample(*blast)) {
-        const auto s = blast->sample();
-        max_inner_velocity_m_s = std::max(max_inner_velocity_m_s, s.inner_velocity_m_s);
-        // The charge contacts the observer adds, against the scene's own penalty energy.
-        std::vector<diag::Contact<2>> charge;
-        diag::append_charge_contacts<2>(charge, blast->dem().particles(), blast->charge().outer_boundary(),
-                                        blast->charge().positions(), k, blast->dem().symmetry().transforms());
-        double energy = 0.0;
-        for (const auto& c : charge) energy += c.force_on_i.squaredNorm() / (2.0 * k);
-        const double scene_energy = s.elastic_J - blast->dem().energy().elastic();
-        if (scene_energy > 1e-12 * s.elastic_J &&
-            std::abs(energy - scene_energy) / scene_energy > charge_energy_error) {
-          charge_energy_error = std::abs(energy - scene_energy) / scene_energy;
-          worst_t = s.t_over_tau, worst_mine = energy, worst_scene = scene_energy;
-        }
-      }
-      blast->step();
+    scene::RunOptions o;
+    o.scene.label = "C-12-50-0.84";
+    o.scene.t_end_tau = 5.0;
+    o.out = folder.string();
+    o.plot = false;
+    o.vtk_every_tau = 0.0;
+    o.checkpoint_every_tau = 0.0;
+    o.thermo_every = 0;
+    scene::RunHooks<2> hooks;
+    hooks.print = [](const std::string&) {};
+    hooks.observe = [this](const scene::BuriedBlast<2>& b) { measure(b); };
+    std::filesystem::remove_all(folder);
+    run = std::make_unique<scene::Run<2>>(o, hooks);
+    k_penalty_N_m = o.scene.penalty_factor * blast().dem().law().normal_stiffness(0.5 * blast().packing().d_mean_m,
+                                                                                  dem::Wall<2>::radius_m);
+    const auto outcome = run->execute();
+    if (!outcome.complete()) throw std::runtime_error("coupled run did not complete: " + outcome.message);
+  }
+  ~CoupledRun() {
+    std::error_code ignored;
+    if (!std::getenv("BLASTGRAN_KEEP")) std::filesystem::remove_all(folder, ignored);
+  }
+
+  const scene::BuriedBlast<2>& blast() const { return run->scene(); }
+  const scene::RunObserver<2>& observer() const { return run->observer(); }
+  const diag::RunAnalysis& analysis() const { return *run->analysis(); }
+
+ private:
+  /// At each new observer sample: the inner surface's speed and the observer's charge contacts
+  /// against the scene's own penalty energy.
+  void measure(const scene::BuriedBlast<2>& b) {
+    if (observer().field().samples() == samples_seen) return;
+    samples_seen = observer().field().samples();
+    const auto s = b.sample();
+    max_inner_velocity_m_s = std::max(max_inner_velocity_m_s, s.inner_velocity_m_s);
+    std::vector<diag::Contact<2>> charge;
+    diag::append_charge_contacts<2>(charge, b.dem().particles(), b.charge().outer_boundary(), b.charge().positions(),
+                                    k_penalty_N_m, b.dem().symmetry().transforms());
+    double energy = 0.0;
+    for (const auto& c : charge) energy += c.force_on_i.squaredNorm() / (2.0 * k_penalty_N_m);
+    const double scene_energy = s.elastic_J - b.dem().energy().elastic();
+    if (scene_energy > 1e-12 * s.elastic_J && std::abs(energy - scene_energy) / scene_energy > charge_energy_error) {
+      charge_energy_error = std::abs(energy - scene_energy) / scene_energy;
+      worst_t = s.t_over_tau, worst_mine = energy, worst_scene = scene_energy;
     }
-    observer->sample_now(*blast);
-    analysis = observer->analyze();
   }
 };
 
@@ -255,9 +281,9 @@ TEST_CASE("observer: charge penalty contacts reproduce the scene's penalty energ
 TEST_CASE("observer: fields of a coupled run are finite and start at the packing's state",
           "[observer][coupled]") {
   const auto& run = coupled_run();
-  const auto& f = run.observer->field();
+  const auto& f = run.observer().field();
   REQUIRE(f.samples() > 200);  // 5 tau at tau/50
-  REQUIRE(f.bands() == std::size_t(std::ceil(0.038 / (2.0 * run.blast->packing().d_mean_m) - 1e-9)));
+  REQUIRE(f.bands() == std::size_t(std::ceil(0.038 / (2.0 * run.blast().packing().d_mean_m) - 1e-9)));
   CHECK(f.t.front() == 0.0);
   CHECK(f.t.back() == Approx(5.0).margin(0.01));
   for (std::size_t k = 0; k < f.pressure_Pa.size(); ++k) {
@@ -273,7 +299,7 @@ TEST_CASE("observer: fields of a coupled run are finite and start at the packing
   double phi = 0.0;
   int count = 0;
   for (std::size_t ir = 2; ir + 2 < f.bands(); ++ir, ++count) phi += f.volume_fraction[f.index(0, ir)];
-  CHECK(phi / count == Approx(run.blast->packing().phi_achieved).epsilon(0.03));
+  CHECK(phi / count == Approx(run.blast().packing().phi_achieved).epsilon(0.03));
   // Surfaces: at rest at 0 and 1 before the DW arrives, then moving out; gas pressure finite.
   CHECK(f.r_inner.front() == Approx(0.0).margin(1e-9));
   CHECK(f.r_outer.front() == Approx(1.0).margin(1e-12));
@@ -284,8 +310,8 @@ TEST_CASE("observer: fields of a coupled run are finite and start at the packing
 
 TEST_CASE("observer: the BW of a coupled run is found, ordered and at a sane speed", "[observer][coupled]") {
   const auto& run = coupled_run();
-  const auto& w = run.analysis.waves;
-  const auto& numbers = run.blast->numbers();
+  const auto& w = run.analysis().waves;
+  const auto& numbers = run.blast().numbers();
   INFO(diag::summary_json(w));
   REQUIRE(w.V_BW);
   REQUIRE(w.t_DW_in);
@@ -312,9 +338,9 @@ TEST_CASE("observer: the BW of a coupled run is found, ordered and at a sane spe
   // (phi_c - phi0) > u >= V_in), and a wave in a lattice of linear springs cannot exceed its
   // sound speed c0 = d sqrt(k_n / m) (of the mean grain).
   const double V_BW = *w.V_BW * numbers.velocity_scale_m_s;
-  const double d = run.blast->packing().d_mean_m;
-  const double c0 = d * std::sqrt(run.blast->dem().law().normal_stiffness(d / 2, d / 2) /
-                                  dem::grain_mass<2>(d / 2, run.options.grain_density));
+  const double d = run.blast().packing().d_mean_m;
+  const double c0 = d * std::sqrt(run.blast().dem().law().normal_stiffness(d / 2, d / 2) /
+                                  dem::grain_mass<2>(d / 2, run.blast().options().grain_density));
   INFO("V_BW = " << V_BW << " m/s, V_in,max = " << run.max_inner_velocity_m_s << " m/s, c0 = " << c0);
   CHECK(V_BW > run.max_inner_velocity_m_s);
   CHECK(V_BW < 1.1 * c0);
@@ -330,8 +356,8 @@ TEST_CASE("observer: the BW speed agrees with the blast compaction model on the 
   // run gives 0.495 measured against 0.452 (9.6 %). Note that with phi_comp - phi0 ~ 0.04 the
   // model's speed is set mostly by mass and momentum balance across the front (Eqs. 22-23).
   const auto& run = coupled_run();
-  const auto& w = run.analysis.waves;
-  const auto& f = run.observer->field();
+  const auto& w = run.analysis().waves;
+  const auto& f = run.observer().field();
   REQUIRE(w.V_BW);
   REQUIRE(w.t_DW_in);
   const double t0 = *w.t_DW_in;
@@ -348,7 +374,7 @@ TEST_CASE("observer: the BW speed agrees with the blast compaction model on the 
     }
   REQUIRE(count > 3);
   phi_comp /= count;
-  const double phi0 = run.blast->packing().phi_achieved;
+  const double phi0 = run.blast().packing().phi_achieved;
   INFO("phi_comp = " << phi_comp << ", phi0 = " << phi0);
   REQUIRE(phi_comp > phi0);
   const auto& xy = f.coordinates;
@@ -358,7 +384,7 @@ TEST_CASE("observer: the BW speed agrees with the blast compaction model on the 
   in.R_out0_m = xy.R_out0_m;
   in.phi0 = phi0;
   in.phi_comp = phi_comp;
-  in.grain_density_kg_m3 = run.options.grain_density;
+  in.grain_density_kg_m3 = run.blast().options().grain_density;
   in.time_step_s = xy.tau_s / 2000;
   in.max_time_s = 20 * xy.tau_s;
   in.inner_overpressure_Pa = [&](double t_s, double) {
@@ -379,7 +405,7 @@ TEST_CASE("observer: finish writes the field and the summary keys, and they read
   const auto folder = std::filesystem::temp_directory_path() / "blastgran_test_observer";
   std::filesystem::remove_all(folder);
   auto summary = io::Json::object();
-  const auto analysis = run.observer->finish(folder, summary);
+  const auto analysis = run.observer().finish(folder, summary);
   // BLASTGRAN_KEEP=1 keeps the folder (in the system temp folder) for inspection.
   for (const char* name : {"field.csv", "surfaces.csv", "waves.json", "bands.csv", "peaks.csv", "fronts.csv"})
     CHECK(std::filesystem::exists(folder / name));
@@ -389,7 +415,7 @@ TEST_CASE("observer: finish writes the field and the summary keys, and they read
     CHECK(text.find(key) != std::string::npos);
   // Re-analysing the saved field gives the same numbers (the CSV carries 17 digits).
   const auto again = diag::analyze_field(diag::read_field_csv((folder / "field.csv").string()),
-                                         run.observer->options().tracking);
+                                         run.observer().options().tracking);
   REQUIRE(again.waves.V_BW);
   CHECK(*again.waves.V_BW == Approx(*analysis.waves.V_BW).epsilon(1e-12));
   CHECK(diag::summary_json(again.waves) == diag::summary_json(analysis.waves));

@@ -6,7 +6,7 @@
 #include <string>
 
 using blastgran::InputError;
-using blastgran::scene::format_label;
+using blastgran::model::format_label;
 using blastgran::model::parse_label;
 
 TEST_CASE("labels of the paper parse into geometry, radii in metres and phi0", "[label]") {

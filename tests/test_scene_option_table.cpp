@@ -9,7 +9,7 @@
 #include <set>
 #include <string>
 
-#include "../src/driver/run_options.hpp"
+#include <blastgran/scene/run_options.hpp>
 
 using namespace blastgran;
 using scene::SceneOptions;
@@ -76,10 +76,10 @@ bool members_distinct(const scene::OptionTable<O>& table) {
 
 TEST_CASE("the option tables cover every field of SceneOptions and RunOptions once", "[scene][options]") {
   const auto& scene_table = scene::scene_option_table();
-  const auto& run_table = driver::run_option_table();
+  const auto& run_table = scene::run_option_table();
   // A field added to the struct without a row fails here (the row is the field's only description).
   CHECK(member_count<SceneOptions>() == scene_table.size());
-  CHECK(member_count<driver::RunOptions>() == run_table.size() + 1);  // + RunOptions::scene
+  CHECK(member_count<scene::RunOptions>() == run_table.size() + 1);  // + RunOptions::scene
   CHECK(members_distinct(scene_table));
   CHECK(members_distinct(run_table));
   CHECK(names(scene_table).size() == scene_table.size());
@@ -104,12 +104,12 @@ TEST_CASE("checkpoint options section: every field round trips, by name", "[scen
   CHECK(back == changed);
   CHECK(in.done());
 
-  const auto& run_table = driver::run_option_table();
-  driver::RunOptions run = perturbed(run_table, driver::RunOptions{});
+  const auto& run_table = scene::run_option_table();
+  scene::RunOptions run = perturbed(run_table, scene::RunOptions{});
   io::BinaryWriter run_out;
   scene::write_option_section(run_out, run_table, run);
   io::BinaryReader run_in(run_out.bytes(), "memory");
-  driver::RunOptions run_back;
+  scene::RunOptions run_back;
   scene::read_option_section(run_in, run_table, run_back, "run");
   CHECK(scene::section_toml("run", run_table, run_back) == scene::section_toml("run", run_table, run));
   CHECK(run_back.run_id == run.run_id);

@@ -58,9 +58,9 @@ int main(int argc, char** argv) {
       const double mc2500 = blastgran::model::mass_ratio(system.dimension, system.R_in_m, system.R_out_m,
                                                          system.phi0, 2500.0, 1630.0);
       fmt::print("{:<16} {:>9.2f} {:>9.2f} {:>9.4f} {:>10.1f} {:>10.1f} {:>8.4f}\n",
-                 blastgran::scene::format_label(system), n.mass_ratio, mc2500, n.tau_s * 1e6, n.V_G_phi_m_s,
+                 blastgran::model::format_label(system), n.mass_ratio, mc2500, n.tau_s * 1e6, n.V_G_phi_m_s,
                  n.V_G_classic_m_s, n.t_DW_in_s / n.tau_s);
-      csv << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", blastgran::scene::format_label(system),
+      csv << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", blastgran::model::format_label(system),
                          system.dimension, system.R_in_m, system.R_out_m, system.phi0, n.mass_ratio, mc2500,
                          n.tau_s, n.velocity_scale_m_s, n.V_G_phi_m_s, n.V_G_classic_m_s,
                          n.t_DW_in_s / n.tau_s);

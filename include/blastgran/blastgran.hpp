@@ -11,6 +11,10 @@
 #include <blastgran/core/vec.hpp>
 
 #include <blastgran/dem/cell_grid.hpp>
+#include <blastgran/dem/contact/damping_viscous.hpp>
+#include <blastgran/dem/contact/normal_hooke.hpp>
+#include <blastgran/dem/contact/params.hpp>
+#include <blastgran/dem/contact/tangential_coulomb.hpp>
 #include <blastgran/dem/contact_law.hpp>
 #include <blastgran/dem/engine.hpp>
 #include <blastgran/dem/particle_set.hpp>
@@ -18,6 +22,7 @@
 #include <blastgran/dem/wall.hpp>
 
 #include <blastgran/fem/charge_material.hpp>
+#include <blastgran/fem/charge_model.hpp>
 #include <blastgran/fem/element_geometry.hpp>
 #include <blastgran/fem/jwl.hpp>
 #include <blastgran/fem/mesh.hpp>
@@ -28,6 +33,7 @@
 #include <blastgran/fem/solver.hpp>
 #include <blastgran/fem/taylor_wave.hpp>
 
+#include <blastgran/couple/facet_penalty.hpp>
 #include <blastgran/couple/penalty_contact.hpp>
 
 #include <blastgran/pack/domain.hpp>
@@ -57,6 +63,8 @@
 #include <blastgran/model/gurney.hpp>
 #include <blastgran/model/label.hpp>
 #include <blastgran/model/mass_ratio.hpp>
+#include <blastgran/model/paper_systems.hpp>
+#include <blastgran/model/run_length.hpp>
 #include <blastgran/model/scaling.hpp>
 #include <blastgran/model/system_model.hpp>
 #include <blastgran/model/wave_timing.hpp>
@@ -67,6 +75,7 @@
 #include <blastgran/scene/run_options.hpp>
 #include <blastgran/scene/option_table.hpp>
 #include <blastgran/scene/scene_options.hpp>
+#include <blastgran/scene/motion_check.hpp>
 #include <blastgran/scene/sector.hpp>
 #include <blastgran/scene/snapshot.hpp>
 
@@ -74,6 +83,7 @@
 #include <blastgran/io/checkpoint.hpp>
 #include <blastgran/io/csv.hpp>
 #include <blastgran/io/gzip.hpp>
+#include <blastgran/io/hdf5.hpp>
 #include <blastgran/io/json.hpp>
 #include <blastgran/io/lammps_data.hpp>
 #include <blastgran/io/output_folder.hpp>

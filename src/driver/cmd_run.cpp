@@ -197,6 +197,7 @@ int run(const std::vector<std::string>& args) {
     fmt::print("{}", scene_toml(o));
     return 0;
   }
+  s = scene::resolve_run_length(s);  // --t-end 0: from the system's wave timing (model/run_length.hpp)
   scene::check_run_length(o);  // before the packing, not after the run
   return label.dimension == 2 ? run_scene<2>(o) : run_scene<3>(o);
 }

@@ -19,9 +19,12 @@
 #include <string_view>
 
 #include "cli.hpp"
-#include "run_options.hpp"
+#include <blastgran/scene/run_options.hpp>
 
 namespace blastgran::driver {
+
+using scene::RunOptions;
+using scene::run_option_table;
 
 /// Largest scene file read [bytes]: a scene is a few kB; a size table of 10,000 entries ~200 kB.
 constexpr std::uint64_t max_scene_file_bytes = 1u << 20;
@@ -166,7 +169,7 @@ inline void settle_geometry(scene::SceneOptions& s, const SceneFileKeys& keys, c
   s.label.clear();
   try {
     const auto g = s.geometry();
-    const std::string canonical = scene::format_label(g);
+    const std::string canonical = model::format_label(g);
     if (model::parse_label(canonical) == g) s.label = canonical;
   } catch (const InputError& error) {
     fail("scene file '{}': {}", source, error.what());

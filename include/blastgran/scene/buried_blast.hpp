@@ -26,6 +26,7 @@
 #include <blastgran/fem/mesh_generators.hpp>
 #include <blastgran/fem/solver.hpp>
 #include <blastgran/io/checkpoint.hpp>
+#include <blastgran/model/run_length.hpp>
 #include <blastgran/model/system_model.hpp>
 #include <blastgran/pack/radius_expansion.hpp>
 #include <blastgran/pack/size_distribution.hpp>
@@ -46,6 +47,8 @@ namespace blastgran::scene {
 /// Target length of the charge's surface facets in mean grain diameters when the mesh is chosen
 /// automatically: inside the paper's converged range 3-10 (section 2), near its fine end.
 inline constexpr double auto_charge_facet_diameters = 4.0;
+/// The paper's converged range of facet lengths [mean grain diameters] (section 2).
+inline constexpr double auto_facet_range_low = 3.0, auto_facet_range_high = 10.0;
 
 /// 2D charge wedges narrower than this [deg] get the polar mesh (fem/mesh_generators.hpp), which
 /// has no core block: SceneOptions::charge_inner_fraction does not apply to them.
@@ -84,6 +87,31 @@ inline void check_domain_options(const SceneOptions& o, const model::SystemLabel
   if (label.dimension == 2) check_charge_inner_fraction_applies(o);
 }
 
+/// Charge cells per radius N of a scene: the option, or for 0 radial layers about one mean grain
+/// diameter thick (the nominal mean of the size distribution, so every seed gets the same mesh).
+inline int charge_cells_per_radius(const SceneOptions& o, const model::SystemLabel& label) {
+  if (o.charge_cells > 0) return o.charge_cells;
+  const double d_mean_m = o.size_distribution().mean();
+  return std::clamp(static_cast<int>(std::lround(label.R_in_m / d_mean_m)), 5, 2000);
+}
+
+/// The automatic run length of a scene (model/run_length.hpp with its charge's radial zones).
+inline model::RunLength automatic_run_length(const SceneOptions& o, const model::RunLengthModel& m = {}) {
+  const model::SystemLabel label = o.geometry();
+  return model::run_length(label.R_in_m, label.R_out_m, label.phi0,
+                           label.R_in_m / charge_cells_per_radius(o, label), m);
+}
+
+/// Sets t_end_tau = 0 (auto) to the automatic run length and marks it (t_end_auto); a given
+/// t_end is kept. Idempotent: a resolved or resumed scene keeps its t_end.
+inline SceneOptions resolve_run_length(SceneOptions o) {
+  if (o.t_end_tau == 0.0) {
+    o.t_end_tau = automatic_run_length(o).t_end_tau;
+    o.t_end_auto = true;
+  }
+  return o;
+}
+
 /// One sample of the run's time series (SI; 2D extensive values per metre of depth).
 struct Sample {
   double t_s, t_over_tau;
@@ -116,10 +144,11 @@ class BuriedBlast {
   /// `threads` >= 0 replaces the stored thread count (results on one thread are bitwise the same).
   explicit BuriedBlast(io::BinaryReader& in, int threads = -1) : BuriedBlast(read_options(in, threads), in) {}
 
-  /// The options with the geometry fields taken from the label (SceneOptions::resolve_geometry).
+  /// The options with the geometry fields taken from the label (SceneOptions::resolve_geometry)
+  /// and the run length resolved (resolve_run_length: t_end 0 = automatic).
   static SceneOptions resolved(SceneOptions o) {
     o.resolve_geometry();
-    return o;
+    return resolve_run_length(o);
   }
 
   /// The packing domain of the options: the ring / shell reduced by the scene's symmetry.
@@ -298,7 +327,7 @@ class BuriedBlast {
   }
 
   /// Charge cells per radius N of the mesh in use (SceneOptions::charge_cells resolved).
-  int charge_cells() const { return charge_cells_per_radius(options_, label_); }
+  int charge_cells() const { return scene::charge_cells_per_radius(options_, label_); }
 
   /// Core block fraction a/R of the mesh in use (SceneOptions::charge_inner_fraction resolved);
   /// NaN where the mesh has none: a 2D polar wedge (< polar_wedge_below_deg), whose tangential
@@ -457,10 +486,14 @@ class BuriedBlast {
     o.validate();
     if constexpr (D == 2) check_charge_inner_fraction_applies(o);
     pack::PackingOptions p;
+    const auto domain = packing_domain(o);
+    const auto sizes = o.size_distribution();
     p.phi_target = o.geometry().phi0;
+    p.phi_tolerance = o.phi_tolerance;
     p.seed = o.seed;
     p.progress = std::move(progress);
-    return pack::pack_radius_expansion(packing_domain(o), o.size_distribution(), p);
+    p.wall_allowance = pack::mirror_wall_allowance(domain, p.phi_target, sizes.mean());
+    return pack::pack_radius_expansion(domain, sizes, p);
   }
 
   /// A packing from elsewhere, checked, with the statistics the packer would have computed.
@@ -518,13 +551,6 @@ class BuriedBlast {
                           dem::LinearSpringDashpot<D>(contact_params(o)), s, grain_symmetry(o));
   }
 
-  /// Charge cells per radius: the option, or for 0 radial layers about one mean grain diameter
-  /// thick (the nominal mean of the size distribution, so every seed gets the same mesh).
-  static int charge_cells_per_radius(const SceneOptions& o, const model::SystemLabel& label) {
-    if (o.charge_cells > 0) return o.charge_cells;
-    return std::clamp(static_cast<int>(std::lround(label.R_in_m / nominal_grain_diameter(o))), 5, 2000);
-  }
-
   static double nominal_grain_diameter(const SceneOptions& o) { return o.size_distribution().mean(); }
 
   /// Facet length the automatic charge mesh aims at [m].
@@ -546,12 +572,48 @@ class BuriedBlast {
     return std::clamp(nc / N, 0.05, 0.8);
   }
 
-  /// Polar wedges: arcs in [w, 3 w] h around the facet target (geometric mean sqrt(3) w). A
-  /// polar wedge has no core block, so a charge inner fraction is refused there; checkpoints of
-  /// runs made before that kept the mesh's default width with one, and resume with it.
+  /// Polar wedges: the arc count triples outward (M = 2, 6, 18, ... cells across the wedge,
+  /// fem/mesh_generators.hpp), so the surface facets can only be R theta / (2 3^k); aiming the
+  /// arc width at 4 d_mean alone gave 2.38 d_mean for C-20-60-0.7 at 22.5 deg, where M = 2 gives
+  /// 7.1 d_mean. The width chosen is the one whose mesh has the facets nearest 4 d_mean (in ratio)
+  /// among those inside the paper's converged 3-10 d_mean, else nearest that range; each candidate
+  /// sits in the middle (sqrt 3) of the widths giving M cells at the surface, and its mesh is built
+  /// to measure it (a few hundred elements). A polar wedge has no core block, so a charge inner
+  /// fraction is refused there; checkpoints of runs made before that kept the mesh's default
+  /// width with one, and resume with it.
   static double polar_arc_width(const SceneOptions& o, const model::SystemLabel& label, int N) {
     if (o.charge_inner_fraction != 0.0) return fem::DiscMeshOptions{}.polar_min_arc_width;
-    return std::clamp(auto_facet_m(o) * N / (std::sqrt(3.0) * label.R_in_m), 0.55, 10.0);
+    if (!polar_charge_wedge(o.sector_deg))  // not used by the kite layout
+      return std::clamp(auto_facet_m(o) * N / (std::sqrt(3.0) * label.R_in_m), 0.55, 10.0);
+    const double theta = o.sector_deg * std::numbers::pi / 180.0, h = label.R_in_m / N;
+    const double d = nominal_grain_diameter(o);
+    double best_w = 0.55, best_score = std::numeric_limits<double>::infinity();
+    for (double M = 2.0; label.R_in_m * theta / M > 0.5 * d || M == 2.0; M *= 3.0) {
+      const double w = std::clamp((label.R_in_m - h) * theta / (std::sqrt(3.0) * M * h), 0.55, 10.0);
+      fem::DiscMeshOptions m = polar_mesh_options(o, label, N, w);
+      const auto facets = double(fem::disc_mesh(m).outer_boundary.size());
+      const double ratio = label.R_in_m * theta / facets / d;
+      const double outside = ratio < auto_facet_range_low    ? auto_facet_range_low / ratio
+                             : ratio > auto_facet_range_high ? ratio / auto_facet_range_high
+                                                             : 1.0;
+      const double score = (outside > 1.0 ? 1e3 * std::log(outside) : 0.0) +
+                           std::abs(std::log(ratio / auto_charge_facet_diameters));
+      if (score < best_score) best_score = score, best_w = w;
+    }
+    return best_w;
+  }
+
+  static fem::DiscMeshOptions polar_mesh_options(const SceneOptions& o, const model::SystemLabel& label,
+                                                 int N,
+                                                 double arc_width) {
+    fem::DiscMeshOptions m;
+    m.radius_m = label.R_in_m;
+    m.cells_per_radius = N;
+    m.sector_angle_deg = o.sector_deg;
+    m.inner_fraction = charge_core_fraction(o, label, N);
+    m.polar_min_arc_width = arc_width;
+    m.radial_grading = o.charge_grading;
+    return m;
   }
 
   static fem::Solver<D> make_fem(const SceneOptions& o, const model::SystemLabel& label) {
@@ -561,7 +623,7 @@ class BuriedBlast {
     if constexpr (D == 2) {
       fem::DiscMeshOptions m;
       m.radius_m = label.R_in_m;
-      m.cells_per_radius = charge_cells_per_radius(o, label);
+      m.cells_per_radius = scene::charge_cells_per_radius(o, label);
       m.sector_angle_deg = o.sector_deg;  // 360 or 180/n <= 90 (validated)
       m.inner_fraction = charge_core_fraction(o, label, m.cells_per_radius);
       m.polar_min_arc_width = polar_arc_width(o, label, m.cells_per_radius);
@@ -570,7 +632,7 @@ class BuriedBlast {
     } else {
       fem::BallMeshOptions m;
       m.radius_m = label.R_in_m;
-      m.cells_per_radius = charge_cells_per_radius(o, label);
+      m.cells_per_radius = scene::charge_cells_per_radius(o, label);
       m.octant = o.domain == "octant";
       m.fundamental_48 = o.domain == "1/48";
       m.inner_fraction = charge_core_fraction(o, label, m.cells_per_radius);

@@ -26,6 +26,7 @@
 #include <blastgran/io/vtk.hpp>
 #include <blastgran/pack/packing_file.hpp>
 #include <blastgran/scene/buried_blast.hpp>
+#include <blastgran/scene/motion_check.hpp>
 #include <blastgran/scene/run_observer.hpp>
 #include <blastgran/scene/run_options.hpp>
 #include <blastgran/scene/snapshot.hpp>
@@ -38,7 +39,9 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <regex>
 #include <string>
@@ -388,11 +391,22 @@ class Run {
   void print_setup() {
     const auto& b = blast();
     const double ratio = state_.facet_ratio;
-    hooks_.print(
-        fmt::format("  {} grains (phi0 {:.4f}), {} charge elements, dt = {:.3g} s, tau = {:.4g} s, setup {:.2f} s",
-                    b.dem().particles().size(), b.packing().phi_achieved, b.charge().element_count(), b.dt(),
-                    b.tau(), setup_s_));
-    if (ratio < 3.0 || ratio > 10.0)
+    hooks_.print(fmt::format("  {} grains (phi0 {:.4f}), {} charge elements, dt = {:.3g} s, tau = {:.4g} s, "
+                             "t_end = {:.4g} tau{}, setup {:.2f} s",
+                             b.dem().particles().size(), b.packing().phi_achieved, b.charge().element_count(),
+                             b.dt(), b.tau(), b.options().t_end_tau, b.options().t_end_auto ? " (auto)" : "",
+                             setup_s_));
+    // A polar wedge has at least 2 cells across (fem/mesh_generators.hpp): its facets are at most
+    // half its arc, R theta / 2, which for a narrow wedge of a small charge is below 3 d.
+    const double widest = b.polar_mesh() ? 0.5 * b.label().R_in_m * b.options().sector_deg *
+                                               std::numbers::pi / 180.0 / b.packing().d_mean_m
+                                         : std::numeric_limits<double>::infinity();
+    if (ratio < 3.0 && widest < 3.0)
+      hooks_.warn(fmt::format("charge boundary elements are {:.2f} grain diameters, below the paper's "
+                              "converged range 3-10: a {} deg polar wedge of a {} mm charge has at least 2 "
+                              "cells across, so at most R theta / 2 = {:.2f} d (use a wider --sector)",
+                              ratio, b.options().sector_deg, b.label().R_in_m * 1e3, widest));
+    else if (ratio < 3.0 || ratio > 10.0)
       hooks_.warn(
           fmt::format("charge boundary elements are {:.2f} grain diameters, outside the paper's converged "
                       "range 3-10 (change --cells)",
@@ -578,6 +592,15 @@ class Run {
       hooks_.warn(fmt::format("energy balance error reached {:.3g}, above {} (normal runs: about 1e-3); lower "
                               "--dt-fraction (the step), or check --xi and --penalty-factor",
                               worst_balance_, energy_balance_warning));
+    if (!motion_.moved) {
+      const auto& o = b.options();
+      hooks_.warn(fmt::format("the grains of {} never moved (V_mean at most {:.3g} m/s, no charge contact) by "
+                              "t_end = {:.4g} tau = {:.4g} us; the detonation reaches them at {:.4g} tau: give "
+                              "a longer --t-end, or 0 for the automatic {:.4g} tau",
+                              o.system_name(), motion_.max_V_mean_m_s, o.t_end_tau,
+                              o.t_end_tau * numbers.tau_s * 1e6, numbers.t_DW_in_s / numbers.tau_s,
+                              automatic_run_length(o).t_end_tau));
+    }
     return {};
   }
 
@@ -637,6 +660,8 @@ class Run {
     summary["energy_balance_error"] = last.energy_balance_error;
     summary["energy_balance_error_max"] = worst_balance_;
     summary["energy_balance_warning"] = worst_balance_ > energy_balance_warning;
+    motion_ = grains_moved(samples, numbers.V_G_phi_m_s);
+    summary["grains_moved"] = motion_.moved;
     // Every input, as the descriptions name it ([section] key, SI values).
     auto& inputs = summary["inputs"];
     echo_options(inputs, scene_option_table(), o);
@@ -675,6 +700,7 @@ class Run {
   std::optional<diag::RunAnalysis> analysis_;
   diag::Convergence convergence_;
   double worst_balance_ = 0.0;
+  MotionCheck motion_;  // did the grains move (make_summary)
 };
 
 }  // namespace blastgran::scene

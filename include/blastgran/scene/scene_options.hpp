@@ -70,7 +70,14 @@ struct SceneOptions {
   double mach_number = 3.22;            // M_exp of Eq. 5
   double gurney_energy = 2.8e6;         // E_G [J/kg] (V_G,phi, Eq. 2)
   double dt_fraction = 0.02;            // DEM step as a fraction of the shortest contact time
-  double t_end_tau = 5.0;               // run length in units of tau (Eq. 5)
+  // Run length in units of tau (Eq. 5); 0: automatic, from the system's wave timing
+  // (model/run_length.hpp: breakout, BW at the outer surface, RW back at the inner one), set by
+  // resolve_run_length() (scene/buried_blast.hpp), which also sets t_end_auto. A fixed 5 tau
+  // ended thin rings before their grains moved (C-12-15-0.8: the detonation reaches them at 6.7 tau).
+  double t_end_tau = 0.0;
+  bool t_end_auto = false;  // t_end_tau was chosen by resolve_run_length (reported in summary.json)
+  // Accepted shortfall of the packing's fraction below phi0 (pack::PackingOptions::phi_tolerance).
+  double phi_tolerance = 0.005;
   // k_n,p-e as a multiple of the grain-wall stiffness. At 1, grains of loose packings (phi0 0.40
   // and 0.52: C-12-50-0.4, C-12-50-0.52, C-48-150-0.52) struck by the breakout went through the
   // facets within 0.7-0.8 tau; at 2 they hold, and the default scene moves by 0.3 % (V_mean at
@@ -156,7 +163,10 @@ struct SceneOptions {
     check_explosive();
     require(dt_fraction > 0.0 && dt_fraction <= 0.2,
             "dt fraction {} of the contact time must lie in (0, 0.2]", dt_fraction);
-    require(t_end_tau > 0.0 && t_end_tau <= 100.0, "t_end = {} tau must lie in (0, 100]", t_end_tau);
+    require(t_end_tau >= 0.0 && t_end_tau <= 100.0, "t_end = {} tau must be 0 (auto) or lie in (0, 100]",
+            t_end_tau);
+    require(phi_tolerance >= 0.0 && phi_tolerance <= 0.1, "phi tolerance {} must lie in [0, 0.1]",
+            phi_tolerance);
     require(penalty_factor > 0.0 && penalty_factor <= 100.0,
             "penalty factor {} must be positive and at most 100", penalty_factor);
     require(skin_m > 0.0 && skin_m <= 1e-2, "skin {} m must be positive and at most 0.01 m", skin_m);
@@ -515,10 +525,23 @@ inline const OptionTable<SceneOptions>& scene_option_table() {
        .key = "t_end_tau",
        .member = &O::t_end_tau,
        .unit = "tau",
-       .range = open_closed(0, 100),
-       .help = "run length in units of tau (Eq. 5)",
+       .range = closed(0, 100),
+       .help = "run length in units of tau (Eq. 5); 0: automatic, past the BW's arrival at the outer surface "
+               "and the RW's return to the inner one (see `blastgran systems`)",
        .cli = "t-end",
        .json = "t_end_over_tau"},
+      {.section = "",
+       .key = "t_end_auto",
+       .member = &O::t_end_auto,
+       .help = "t_end_tau was chosen automatically (--t-end 0)",
+       .json = "t_end_auto"},
+      {.section = "grains",
+       .key = "phi_tolerance",
+       .member = &O::phi_tolerance,
+       .range = closed(0, 0.1),
+       .help = "accepted shortfall of the packing's fraction below phi0",
+       .cli = "phi-tolerance",
+       .json = "phi_tolerance"},
       {.section = "run",
        .key = "seed",
        .member = &O::seed,
