@@ -5,12 +5,12 @@
 #include <blastgran/core/rng.hpp>
 #include <blastgran/diag/contact_adapter.hpp>
 #include <blastgran/diag/particle_stress.hpp>
+#include <blastgran/model/blast_compaction.hpp>
 #include <blastgran/scene/run.hpp>
 #include <blastgran/scene/run_observer.hpp>
-#include <blastgran/model/blast_compaction.hpp>
 
-#include <catch2/catch.hpp>
 #include <unistd.h>
+#include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -213,8 +213,8 @@ struct CoupledRun {
   double max_inner_velocity_m_s = 0.0;
   double charge_energy_error = 0.0;  // |sum F^2/2k - scene's penalty energy| / the latter, worst
   double worst_t = 0.0, worst_mine = 0.0, worst_scene = 0.0;
-  double k_penalty_N_m = 0.0;     // the scene's grain-facet stiffness
-  std::size_t samples_seen = 0;   // observer samples measured so far
+  double k_penalty_N_m = 0.0;    // the scene's grain-facet stiffness
+  std::size_t samples_seen = 0;  // observer samples measured so far
 
   CoupledRun() {
     scene::RunOptions o;
@@ -230,8 +230,8 @@ struct CoupledRun {
     hooks.observe = [this](const scene::BuriedBlast<2>& b) { measure(b); };
     std::filesystem::remove_all(folder);
     run = std::make_unique<scene::Run<2>>(o, hooks);
-    k_penalty_N_m = o.scene.penalty_factor * blast().dem().law().normal_stiffness(0.5 * blast().packing().d_mean_m,
-                                                                                  dem::Wall<2>::radius_m);
+    k_penalty_N_m = o.scene.penalty_factor * blast().dem().law().normal_stiffness(
+                                                 0.5 * blast().packing().d_mean_m, dem::Wall<2>::radius_m);
     const auto outcome = run->execute();
     if (!outcome.complete()) throw std::runtime_error("coupled run did not complete: " + outcome.message);
   }
@@ -253,12 +253,13 @@ struct CoupledRun {
     const auto s = b.sample();
     max_inner_velocity_m_s = std::max(max_inner_velocity_m_s, s.inner_velocity_m_s);
     std::vector<diag::Contact<2>> charge;
-    diag::append_charge_contacts<2>(charge, b.dem().particles(), b.charge().outer_boundary(), b.charge().positions(),
-                                    k_penalty_N_m, b.dem().symmetry().transforms());
+    diag::append_charge_contacts<2>(charge, b.dem().particles(), b.charge().outer_boundary(),
+                                    b.charge().positions(), k_penalty_N_m, b.dem().symmetry().transforms());
     double energy = 0.0;
     for (const auto& c : charge) energy += c.force_on_i.squaredNorm() / (2.0 * k_penalty_N_m);
     const double scene_energy = s.elastic_J - b.dem().energy().elastic();
-    if (scene_energy > 1e-12 * s.elastic_J && std::abs(energy - scene_energy) / scene_energy > charge_energy_error) {
+    if (scene_energy > 1e-12 * s.elastic_J &&
+        std::abs(energy - scene_energy) / scene_energy > charge_energy_error) {
       charge_energy_error = std::abs(energy - scene_energy) / scene_energy;
       worst_t = s.t_over_tau, worst_mine = energy, worst_scene = scene_energy;
     }

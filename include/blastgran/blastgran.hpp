@@ -70,12 +70,12 @@
 #include <blastgran/model/wave_timing.hpp>
 
 #include <blastgran/scene/buried_blast.hpp>
+#include <blastgran/scene/motion_check.hpp>
+#include <blastgran/scene/option_table.hpp>
 #include <blastgran/scene/run.hpp>
 #include <blastgran/scene/run_observer.hpp>
 #include <blastgran/scene/run_options.hpp>
-#include <blastgran/scene/option_table.hpp>
 #include <blastgran/scene/scene_options.hpp>
-#include <blastgran/scene/motion_check.hpp>
 #include <blastgran/scene/sector.hpp>
 #include <blastgran/scene/snapshot.hpp>
 

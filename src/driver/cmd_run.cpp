@@ -12,14 +12,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
-#include <type_traits>
-#include <variant>
 #include <string>
 #include <vector>
 
 #include "cli.hpp"
-#include "scene_file.hpp"
+#include "option_cli.hpp"
+#include "plot.hpp"
 #include "run_loop.hpp"
+#include "scene_file.hpp"
 #include "stop_signals.hpp"
 
 namespace {
@@ -28,30 +28,6 @@ using namespace blastgran;
 using namespace blastgran::driver;
 using scene::RunOptions;
 namespace fs = std::filesystem;
-
-/// A plot script: installed next to the driver (PREFIX/bin/blastgran ->
-/// PREFIX/share/blastgran/scripts), else in the source tree the driver was built from.
-fs::path plot_script(const std::string& name) {
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  if (!error) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "blastgran" / "scripts" / name;
-    if (fs::is_regular_file(installed, error)) return installed;
-  }
-  return fs::path(BLASTGRAN_SCRIPTS_DIR) / name;
-}
-
-/// run.png from the time series, by the plot script run without a shell (argument vector).
-void plot(const fs::path& out) {
-  const fs::path script = plot_script("plot_run.py");
-  const auto result = run_program({BLASTGRAN_PYTHON, script.string(), out.string()});
-  if (result.ok())
-    fmt::print("  plot: {}\n", (out / "run.png").string());
-  else
-    fmt::print(stderr, "blastgran: warning: no run.png: {} {} {} (exit {}); the results are complete\n",
-               BLASTGRAN_PYTHON, script.string(), result.started ? "failed" : "could not be started",
-               result.exit_code);
-}
 
 /// The terminal side of a run: a progress bar on stderr (a terminal only), lines on stdout (the
 /// bar cleared first), warnings on stderr, stop signals.
@@ -93,11 +69,12 @@ int finish(const scene::Run<D>& run, const scene::RunOutcome& outcome, bool plot
   }
   const fs::path out = run.options().out;
   if (plot_wanted && run.options().plot) plot(out);
-  fmt::print("  results: {} (summary.json, timeseries.csv, field.csv{})\n", out.string(),
-             run.options().vtk_every_tau > 0.0
-                 ? (run.options().snapshot_format() == scene::SnapshotFormat::xdmf ? ", blast.xmf"
+  fmt::print(
+      "  results: {} (summary.json, timeseries.csv, field.csv{})\n", out.string(),
+      run.options().vtk_every_tau > 0.0
+          ? (run.options().snapshot_format() == scene::SnapshotFormat::xdmf ? ", blast.xmf"
                                                                             : ", grains.pvd, charge.pvd")
-                 : "");
+          : "");
   return 0;
 }
 
@@ -121,40 +98,6 @@ int resume_scene(scene::ResumeFile file, const driver::ResumeRequest& request) {
   scene::Run<D> run(std::move(file), request.threads, request.t_end_tau, terminal_hooks<D>(label));
   const auto outcome = run.execute();
   return finish(run, outcome, request.plot);
-}
-
-/// The command-line options of the fields of `table` that have a name there, bound to `o`'s
-/// members with their current values as defaults (after a scene file: the file's values).
-template <class O>
-void add_cli_options(cli::po::options_description& described, const scene::OptionTable<O>& table, O& o) {
-  for (const auto& f : table) {
-    if (f.cli.empty()) continue;
-    const std::string name(f.cli), help(f.help);
-    std::visit(
-        [&](auto member) {
-          using T = std::remove_cvref_t<decltype(o.*member)>;
-          if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::vector<double>>)
-            fail("internal: option --{} has no command-line form", name);
-          else if (!f.shown_default.empty())
-            described.add_options()(
-                name.c_str(),
-                cli::po::value(&(o.*member))->default_value(o.*member, std::string(f.shown_default)),
-                help.c_str());
-          else
-            described.add_options()(name.c_str(), cli::with_default(&(o.*member)), help.c_str());
-        },
-        f.member);
-  }
-}
-
-/// The value of --scene in `args` ("" if none): the file is read before the command line, whose
-/// options then override it.
-std::string scene_argument(const std::vector<std::string>& args) {
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--scene" && i + 1 < args.size()) return args[i + 1];
-    if (args[i].rfind("--scene=", 0) == 0) return args[i].substr(8);
-  }
-  return {};
 }
 
 int run(const std::vector<std::string>& args) {
@@ -198,7 +141,7 @@ int run(const std::vector<std::string>& args) {
     return 0;
   }
   s = scene::resolve_run_length(s);  // --t-end 0: from the system's wave timing (model/run_length.hpp)
-  scene::check_run_length(o);  // before the packing, not after the run
+  scene::check_run_length(o);        // before the packing, not after the run
   return label.dimension == 2 ? run_scene<2>(o) : run_scene<3>(o);
 }
 

@@ -18,13 +18,13 @@
 #include <string>
 #include <string_view>
 
-#include "cli.hpp"
 #include <blastgran/scene/run_options.hpp>
+#include "cli.hpp"
 
 namespace blastgran::driver {
 
-using scene::RunOptions;
 using scene::run_option_table;
+using scene::RunOptions;
 
 /// Largest scene file read [bytes]: a scene is a few kB; a size table of 10,000 entries ~200 kB.
 constexpr std::uint64_t max_scene_file_bytes = 1u << 20;
@@ -262,6 +262,16 @@ inline std::string scene_markdown() {
     out += scene::section_markdown(section, run_option_table(), defaults);
   }
   return out;
+}
+
+/// The value of --scene in `args` ("" if none): the file is read before the command line, whose
+/// options then override it.
+inline std::string scene_argument(const std::vector<std::string>& args) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--scene" && i + 1 < args.size()) return args[i + 1];
+    if (args[i].rfind("--scene=", 0) == 0) return args[i].substr(8);
+  }
+  return {};
 }
 
 }  // namespace blastgran::driver

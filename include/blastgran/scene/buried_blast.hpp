@@ -26,11 +26,11 @@
 #include <blastgran/fem/mesh_generators.hpp>
 #include <blastgran/fem/solver.hpp>
 #include <blastgran/io/checkpoint.hpp>
+#include <blastgran/model/label.hpp>
 #include <blastgran/model/run_length.hpp>
 #include <blastgran/model/system_model.hpp>
 #include <blastgran/pack/radius_expansion.hpp>
 #include <blastgran/pack/size_distribution.hpp>
-#include <blastgran/model/label.hpp>
 #include <blastgran/scene/scene_options.hpp>
 #include <blastgran/scene/sector.hpp>
 
@@ -604,8 +604,7 @@ class BuriedBlast {
   }
 
   static fem::DiscMeshOptions polar_mesh_options(const SceneOptions& o, const model::SystemLabel& label,
-                                                 int N,
-                                                 double arc_width) {
+                                                 int N, double arc_width) {
     fem::DiscMeshOptions m;
     m.radius_m = label.R_in_m;
     m.cells_per_radius = N;

@@ -144,8 +144,8 @@ inline ResumeFile open_resume(const std::filesystem::path& folder) {
   file.options.out = folder.string();  // the folder it is in now (the checkpoint names where it was)
   const std::string folder_id = folder_run_id(folder);
   require(folder_id == file.options.run_id ||
-              (folder_id.empty() && !fs::exists(grains_frame(folder, 0)) && !fs::exists(folder / frame_file(0)) &&
-               !fs::exists(folder / "timeseries.csv")),
+              (folder_id.empty() && !fs::exists(grains_frame(folder, 0)) &&
+               !fs::exists(folder / frame_file(0)) && !fs::exists(folder / "timeseries.csv")),
           "resume: '{}' is the checkpoint of run {}, but the folder holds run {}; resume a run in its own "
           "folder (or copy the checkpoint alone into an empty folder)",
           path.string(), file.options.run_id,
@@ -177,8 +177,8 @@ class Run {
     if (options_.run_id.empty()) options_.run_id = new_run_id();
     lock_ = std::make_unique<io::FolderLock>(out_);
     prepare_folder(/*fresh=*/true);
-    hooks_.print(
-        fmt::format("blastgran run: {} ({}D), seed {}", options_.scene.system_name(), D, options_.scene.seed));
+    hooks_.print(fmt::format("blastgran run: {} ({}D), seed {}", options_.scene.system_name(), D,
+                             options_.scene.seed));
     try {
       if (!options_.packing.empty()) {  // a packing made elsewhere, checked against the geometry
         auto packing = pack::read_packing_file<D>(options_.packing);
@@ -228,9 +228,10 @@ class Run {
     prepare_folder(/*fresh=*/false);
     options_.scene = blast_->options();
     on_disk_ = {io::BinaryWriter(), blast_->steps(), t_over_tau};
-    hooks_.print(fmt::format("blastgran resume: {} ({}D), seed {}, from step {} (t/tau = {:.4g}) to t/tau = {:.4g}",
-                             options_.scene.system_name(), D, options_.scene.seed, blast_->steps(), t_over_tau,
-                             options_.scene.t_end_tau));
+    hooks_.print(
+        fmt::format("blastgran resume: {} ({}D), seed {}, from step {} (t/tau = {:.4g}) to t/tau = {:.4g}",
+                    options_.scene.system_name(), D, options_.scene.seed, blast_->steps(), t_over_tau,
+                    options_.scene.t_end_tau));
     setup_s_ = wall_.seconds();
   }
 
@@ -258,7 +259,8 @@ class Run {
     thermo();
     try {
       while (blast_->time() < t_end) {
-        if (const int signal = hooks_.stop_requested ? hooks_.stop_requested() : 0) return interrupted(signal);
+        if (const int signal = hooks_.stop_requested ? hooks_.stop_requested() : 0)
+          return interrupted(signal);
         save_if_due();
         iterate();
         if (hooks_.progress && blast_->steps() % 200 == 0)
@@ -331,19 +333,19 @@ class Run {
     void header(const std::string& title, const std::string& energy_unit) {
       const std::string e = "[" + energy_unit + "]";
       put(title);
-      put(fmt::format("{:>9} {:>8} {:>10} {:>10} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9} {:>9} {:>7}", "step",
-                      "t/tau", "V_mean", "P_gas_in", "E_grains", "E_gas_int", "E_gas_kin", "E_elastic",
-                      "E_dissip", "balance", "p-steps/s", "ETA"));
-      put(fmt::format("{:>9} {:>8} {:>10} {:>10} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9} {:>9} {:>7}", "", "",
-                      "[m/s]", "[Pa]", e, e, e, e, e, "", "", "[s]"));
+      put(fmt::format("{:>9} {:>8} {:>10} {:>10} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9} {:>9} {:>7}",
+                      "step", "t/tau", "V_mean", "P_gas_in", "E_grains", "E_gas_int", "E_gas_kin",
+                      "E_elastic", "E_dissip", "balance", "p-steps/s", "ETA"));
+      put(fmt::format("{:>9} {:>8} {:>10} {:>10} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9} {:>9} {:>7}", "",
+                      "", "[m/s]", "[Pa]", e, e, e, e, e, "", "", "[s]"));
     }
     void line(std::int64_t step, const Sample& s, double rate, double eta_s) {
-      put(fmt::format(
-          "{:>9} {:>8.4f} {:>10.4g} {:>10.4g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} "
-          "{:>9.2e} {:>9.3g} {:>7.1f}",
-          step, s.t_over_tau, s.mean_ring_velocity_m_s, s.gas_pressure_Pa, s.grain_kinetic_J,
-          s.products_internal_J, s.products_kinetic_J, s.elastic_J, s.dissipated_J, s.energy_balance_error,
-          rate, eta_s));
+      put(
+          fmt::format("{:>9} {:>8.4f} {:>10.4g} {:>10.4g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} "
+                      "{:>9.2e} {:>9.3g} {:>7.1f}",
+                      step, s.t_over_tau, s.mean_ring_velocity_m_s, s.gas_pressure_Pa, s.grain_kinetic_J,
+                      s.products_internal_J, s.products_kinetic_J, s.elastic_J, s.dissipated_J,
+                      s.energy_balance_error, rate, eta_s));
     }
     void put(const std::string& text) {
       print_(text);
@@ -362,7 +364,8 @@ class Run {
         fmt::print("{}\n", line);
         std::fflush(stdout);
       };
-    if (!hooks.warn) hooks.warn = [](const std::string& line) { fmt::print(stderr, "blastgran: warning: {}\n", line); };
+    if (!hooks.warn)
+      hooks.warn = [](const std::string& line) { fmt::print(stderr, "blastgran: warning: {}\n", line); };
     return hooks;
   }
 
@@ -391,21 +394,22 @@ class Run {
   void print_setup() {
     const auto& b = blast();
     const double ratio = state_.facet_ratio;
-    hooks_.print(fmt::format("  {} grains (phi0 {:.4f}), {} charge elements, dt = {:.3g} s, tau = {:.4g} s, "
-                             "t_end = {:.4g} tau{}, setup {:.2f} s",
-                             b.dem().particles().size(), b.packing().phi_achieved, b.charge().element_count(),
-                             b.dt(), b.tau(), b.options().t_end_tau, b.options().t_end_auto ? " (auto)" : "",
-                             setup_s_));
+    hooks_.print(
+        fmt::format("  {} grains (phi0 {:.4f}), {} charge elements, dt = {:.3g} s, tau = {:.4g} s, "
+                    "t_end = {:.4g} tau{}, setup {:.2f} s",
+                    b.dem().particles().size(), b.packing().phi_achieved, b.charge().element_count(), b.dt(),
+                    b.tau(), b.options().t_end_tau, b.options().t_end_auto ? " (auto)" : "", setup_s_));
     // A polar wedge has at least 2 cells across (fem/mesh_generators.hpp): its facets are at most
     // half its arc, R theta / 2, which for a narrow wedge of a small charge is below 3 d.
     const double widest = b.polar_mesh() ? 0.5 * b.label().R_in_m * b.options().sector_deg *
                                                std::numbers::pi / 180.0 / b.packing().d_mean_m
                                          : std::numeric_limits<double>::infinity();
     if (ratio < 3.0 && widest < 3.0)
-      hooks_.warn(fmt::format("charge boundary elements are {:.2f} grain diameters, below the paper's "
-                              "converged range 3-10: a {} deg polar wedge of a {} mm charge has at least 2 "
-                              "cells across, so at most R theta / 2 = {:.2f} d (use a wider --sector)",
-                              ratio, b.options().sector_deg, b.label().R_in_m * 1e3, widest));
+      hooks_.warn(
+          fmt::format("charge boundary elements are {:.2f} grain diameters, below the paper's "
+                      "converged range 3-10: a {} deg polar wedge of a {} mm charge has at least 2 "
+                      "cells across, so at most R theta / 2 = {:.2f} d (use a wider --sector)",
+                      ratio, b.options().sector_deg, b.label().R_in_m * 1e3, widest));
     else if (ratio < 3.0 || ratio > 10.0)
       hooks_.warn(
           fmt::format("charge boundary elements are {:.2f} grain diameters, outside the paper's converged "
@@ -456,7 +460,8 @@ class Run {
     const WallTimer timer;
     blast().check_state(blast().sample());
     // Advance the marks first: the saved state must not be due again when it is resumed.
-    while (to_disk && state_.next_checkpoint <= t) state_.next_checkpoint += options_.checkpoint_every_tau * tau;
+    while (to_disk && state_.next_checkpoint <= t)
+      state_.next_checkpoint += options_.checkpoint_every_tau * tau;
     while (to_memory && state_.next_memory <= t) state_.next_memory += memory_snapshot_every_tau * tau;
     SavedState saved{serialize(), blast().steps(), t / tau};
     if (!to_disk) memory_s_ += timer.seconds();  // check, sample and copy: the snapshot's whole cost
@@ -537,8 +542,9 @@ class Run {
     write_timeseries(out_, state_.samples, blast().numbers().V_G_phi_m_s);
     write_status("interrupted", fmt::format("signal {}", signal));
     return {RunOutcome::Status::interrupted, 128 + signal,
-            fmt::format("interrupted at step {}, t/tau = {:.6g}; checkpoint {}; continue with: blastgran resume {}",
-                        blast().steps(), blast().time() / blast().tau(), checkpoint_path().string(), out_.string())};
+            fmt::format(
+                "interrupted at step {}, t/tau = {:.6g}; checkpoint {}; continue with: blastgran resume {}",
+                blast().steps(), blast().time() / blast().tau(), checkpoint_path().string(), out_.string())};
   }
 
   /// A numerical failure: the last good state (the newer of the periodic checkpoint and the
@@ -556,9 +562,10 @@ class Run {
     }
     write_status("failed", what);
     const std::string message =
-        on_disk_.step >= 0 ? fmt::format("blastgran: numerical failure: {}; last good state (step {}, t/tau = "
-                                         "{:.6g}) in {}",
-                                         what, on_disk_.step, on_disk_.t_over_tau, checkpoint_path().string())
+        on_disk_.step >= 0 ? fmt::format(
+                                 "blastgran: numerical failure: {}; last good state (step {}, t/tau = "
+                                 "{:.6g}) in {}",
+                                 what, on_disk_.step, on_disk_.t_over_tau, checkpoint_path().string())
                            : fmt::format("blastgran: numerical failure: {}; no good state was saved", what);
     return {RunOutcome::Status::failed, 3, message};
   }
@@ -582,24 +589,25 @@ class Run {
     io::write_json_file(out_ / "summary.json", summary_);  // last: its presence marks a finished run
     const auto& numbers = b.numbers();
     const auto& last = samples.back();
-    hooks_.print(fmt::format("  V_mean = {:.1f} m/s = {:.3f} V_G,phi ({:.1f} m/s) at t/tau = {:.3g}{}, energy "
-                             "balance error {:.2e}, {:.1f} s",
-                             last.mean_ring_velocity_m_s, last.mean_ring_velocity_m_s / numbers.V_G_phi_m_s,
-                             numbers.V_G_phi_m_s, last.t_over_tau,
-                             convergence_.converged ? " (converged)" : " (not converged)",
-                             last.energy_balance_error, wall_.seconds()));
+    hooks_.print(fmt::format(
+        "  V_mean = {:.1f} m/s = {:.3f} V_G,phi ({:.1f} m/s) at t/tau = {:.3g}{}, energy "
+        "balance error {:.2e}, {:.1f} s",
+        last.mean_ring_velocity_m_s, last.mean_ring_velocity_m_s / numbers.V_G_phi_m_s, numbers.V_G_phi_m_s,
+        last.t_over_tau, convergence_.converged ? " (converged)" : " (not converged)",
+        last.energy_balance_error, wall_.seconds()));
     if (worst_balance_ > energy_balance_warning)
-      hooks_.warn(fmt::format("energy balance error reached {:.3g}, above {} (normal runs: about 1e-3); lower "
-                              "--dt-fraction (the step), or check --xi and --penalty-factor",
-                              worst_balance_, energy_balance_warning));
+      hooks_.warn(
+          fmt::format("energy balance error reached {:.3g}, above {} (normal runs: about 1e-3); lower "
+                      "--dt-fraction (the step), or check --xi and --penalty-factor",
+                      worst_balance_, energy_balance_warning));
     if (!motion_.moved) {
       const auto& o = b.options();
-      hooks_.warn(fmt::format("the grains of {} never moved (V_mean at most {:.3g} m/s, no charge contact) by "
-                              "t_end = {:.4g} tau = {:.4g} us; the detonation reaches them at {:.4g} tau: give "
-                              "a longer --t-end, or 0 for the automatic {:.4g} tau",
-                              o.system_name(), motion_.max_V_mean_m_s, o.t_end_tau,
-                              o.t_end_tau * numbers.tau_s * 1e6, numbers.t_DW_in_s / numbers.tau_s,
-                              automatic_run_length(o).t_end_tau));
+      hooks_.warn(
+          fmt::format("the grains of {} never moved (V_mean at most {:.3g} m/s, no charge contact) by "
+                      "t_end = {:.4g} tau = {:.4g} us; the detonation reaches them at {:.4g} tau: give "
+                      "a longer --t-end, or 0 for the automatic {:.4g} tau",
+                      o.system_name(), motion_.max_V_mean_m_s, o.t_end_tau, o.t_end_tau * numbers.tau_s * 1e6,
+                      numbers.t_DW_in_s / numbers.tau_s, automatic_run_length(o).t_end_tau));
     }
     return {};
   }

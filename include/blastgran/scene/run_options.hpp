@@ -60,7 +60,7 @@ struct RunOptions {
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 inline const OptionTable<RunOptions>& run_option_table() {
   using O = RunOptions;
-  
+
   static const OptionTable<O> table = {
       {.section = "run",
        .key = "out",
@@ -129,7 +129,8 @@ inline void write_run_options(io::BinaryWriter& out, const RunOptions& o) {
 }
 
 inline void read_run_options(io::BinaryReader& in, RunOptions& o) {
-  in.section("run options", [&](io::BinaryReader& s) { read_option_section(s, run_option_table(), o, "run"); });
+  in.section("run options",
+             [&](io::BinaryReader& s) { read_option_section(s, run_option_table(), o, "run"); });
   require(o.run_id.size() == 16 && o.run_id.find_first_not_of("0123456789abcdef") == std::string::npos,
           "checkpoint '{}' is corrupt: run id '{}'", in.source(), io::printable(o.run_id));
   o.validate();
@@ -140,10 +141,11 @@ inline void read_run_options(io::BinaryReader& in, RunOptions& o) {
 inline std::uint32_t read_run_header(io::BinaryReader& in, const std::string& path) {
   require(in.string() == run_tag, "resume: '{}' is not the checkpoint of a 'blastgran run'", path);
   const auto format = in.value<std::uint32_t>();
-  require(format == run_format,
-          "resume: '{}' holds run format {}; this blastgran reads format {} only (format 4 stores the options "
-          "by name): finish that run with the blastgran that wrote it, or start it again",
-          path, format, run_format);
+  require(
+      format == run_format,
+      "resume: '{}' holds run format {}; this blastgran reads format {} only (format 4 stores the options "
+      "by name): finish that run with the blastgran that wrote it, or start it again",
+      path, format, run_format);
   const auto dimension = in.value<std::uint32_t>();
   require(dimension == 2 || dimension == 3, "resume: '{}' is corrupt: dimension {}", path, dimension);
   return dimension;

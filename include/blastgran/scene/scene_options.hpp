@@ -13,8 +13,8 @@
 #include <blastgran/core/units.hpp>
 #include <blastgran/fem/jwl.hpp>
 #include <blastgran/model/charge.hpp>
-#include <blastgran/pack/size_distribution.hpp>
 #include <blastgran/model/label.hpp>
+#include <blastgran/pack/size_distribution.hpp>
 #include <blastgran/scene/option_table.hpp>
 #include <blastgran/scene/sector.hpp>
 
