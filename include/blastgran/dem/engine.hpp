@@ -15,6 +15,9 @@
 #include <blastgran/core/vec.hpp>
 #include <blastgran/dem/cell_grid.hpp>
 #include <blastgran/dem/contact_law.hpp>
+#include <blastgran/dem/contact_list.hpp>
+#include <blastgran/dem/ghosts.hpp>
+#include <blastgran/dem/history_carry.hpp>
 #include <blastgran/dem/particle_set.hpp>
 #include <blastgran/dem/symmetry.hpp>
 #include <blastgran/dem/wall.hpp>
@@ -154,7 +157,7 @@ class Engine {
     if (force_rebuild_ || needs_rebuild())
       rebuild();
     else
-      update_ghosts();
+      ghosts_.update(symmetry_, particles_.position, particles_.velocity);
     compute_forces(dt_);
 #pragma omp parallel for schedule(static) num_threads(kick_threads) if (kick_threads > 1)
     for (std::size_t i = 0; i < n; ++i) p.velocity[i] += half * p.inv_mass[i] * p.force[i];
@@ -187,19 +190,10 @@ class Engine {
     out.value(budget_);
     out.value(force_rebuild_);
     out.vector(build_position_);
-    out.vector(rr_start_);
-    out.vector(rr_partner_);
-    out.vector(rr_history_);
-    out.vector(rg_start_);
-    out.vector(rg_ghost_);
-    out.vector(rg_history_);
-    out.vector(ghost_owner_);
-    out.vector(ghost_transform_);
-    out.vector(ghost_pos_);
-    out.vector(ghost_vel_);
-    out.vector(wall_start_);
-    out.vector(wall_index_);
-    out.vector(wall_history_);
+    grain_list_.save(out);
+    image_list_.save(out);
+    ghosts_.save(out);
+    wall_list_.save(out);
     std::vector<VecD> wall_points;
     for (const auto& w : walls_) wall_points.push_back(w.point);
     out.vector(wall_points);
@@ -256,38 +250,19 @@ class Engine {
             in.source(), dt_, time_, steps_);
     check_time_step(dt_);  // the same guard as at construction
     in.vector(build_position_);
-    in.vector(rr_start_);
-    in.vector(rr_partner_);
-    in.vector(rr_history_);
-    in.vector(rg_start_);
-    in.vector(rg_ghost_);
-    in.vector(rg_history_);
-    in.vector(ghost_owner_);
-    in.vector(ghost_transform_);
-    in.vector(ghost_pos_);
-    in.vector(ghost_vel_);
-    in.vector(wall_start_);
-    in.vector(wall_index_);
-    in.vector(wall_history_);
+    grain_list_.load(in);
+    image_list_.load(in);
+    ghosts_.load(in);
+    wall_list_.load(in);
     std::vector<VecD> wall_points;
     in.vector(wall_points);
     require(wall_points.size() == walls_.size(), "checkpoint '{}' has {} walls, the scene {}", in.source(),
             wall_points.size(), walls_.size());
     for (std::size_t w = 0; w < walls_.size(); ++w) walls_[w].point = wall_points[w];
     // Cross-check the lists against the grain count so that a damaged file cannot index out of range.
-    auto rows_ok = [&](const std::vector<std::uint32_t>& start, std::size_t entries) {
-      return start.size() == n + 1 && start.back() == entries && std::is_sorted(start.begin(), start.end());
-    };
-    bool ok = rows_ok(rr_start_, rr_partner_.size()) && rr_history_.size() == rr_partner_.size() &&
-              rows_ok(rg_start_, rg_ghost_.size()) && rg_history_.size() == rg_ghost_.size() &&
-              rows_ok(wall_start_, wall_index_.size()) && wall_history_.size() == wall_index_.size() &&
-              build_position_.size() == n && ghost_transform_.size() == ghost_owner_.size() &&
-              ghost_pos_.size() == ghost_owner_.size() && ghost_vel_.size() == ghost_owner_.size();
-    for (auto j : rr_partner_) ok = ok && j < n;
-    for (auto g : rg_ghost_) ok = ok && g < ghost_owner_.size();
-    for (auto o : ghost_owner_) ok = ok && o < n;
-    for (auto t : ghost_transform_) ok = ok && t > 0 && std::size_t(t) < symmetry_.size();
-    for (auto w : wall_index_) ok = ok && w < walls_.size();
+    const bool ok = grain_list_.valid(n, n) && image_list_.valid(n, ghosts_.size()) &&
+                    wall_list_.valid(n, walls_.size()) && build_position_.size() == n &&
+                    ghosts_.valid(n, symmetry_);
     require(ok, "checkpoint '{}' does not match this scene (lists, ghosts or walls out of range)",
             in.source());
   }
@@ -314,28 +289,29 @@ class Engine {
   void for_each_contact(Visit&& visit) const {
     const auto& p = particles_;
     for (std::uint32_t i = 0; i < p.size(); ++i) {
-      for (std::uint32_t e = rr_start_[i]; e < rr_start_[i + 1]; ++e) {
-        const std::uint32_t j = rr_partner_[e];
+      for (std::uint32_t e = grain_list_.begin(i); e < grain_list_.end(i); ++e) {
+        const std::uint32_t j = grain_list_.partner[e];
         emit(i, p.position[j], p.velocity[j], p.radius[j], p.inv_mass[j], std::int64_t(j), 0, 1.0,
-             rr_history_[e], visit);
+             grain_list_.history[e], visit);
       }
-      for (std::uint32_t e = rg_start_[i]; e < rg_start_[i + 1]; ++e) {
-        const std::uint32_t g = rg_ghost_[e];
-        emit(i, ghost_pos_[g], ghost_vel_[g], p.radius[ghost_owner_[g]], p.inv_mass[ghost_owner_[g]],
-             std::int64_t(ghost_owner_[g]), ghost_transform_[g], rg_weight(e), rg_history_[e], visit);
+      for (std::uint32_t e = image_list_.begin(i); e < image_list_.end(i); ++e) {
+        const std::uint32_t g = image_list_.partner[e];
+        emit(i, ghosts_.position[g], ghosts_.velocity[g], p.radius[ghosts_.owner[g]],
+             p.inv_mass[ghosts_.owner[g]], std::int64_t(ghosts_.owner[g]), ghosts_.transform[g],
+             ghosts_.weight(g, i, symmetry_), image_list_.history[e], visit);
       }
-      for (std::uint32_t e = wall_start_[i]; e < wall_start_[i + 1]; ++e) {
-        const auto& wall = walls_[wall_index_[e]];
+      for (std::uint32_t e = wall_list_.begin(i); e < wall_list_.end(i); ++e) {
+        const auto& wall = walls_[wall_list_.partner[e]];
         const double overlap = p.radius[i] - wall.distance(p.position[i]);
         if (overlap <= 0.0) continue;
-        VecD history = wall_history_[e];
+        VecD history = wall_list_.history[e];
         const VecD v_rel = p.velocity[i] - wall.velocity;
         const VecD force = law_.evaluate(wall.normal, overlap, v_rel, p.radius[i], Wall<D>::radius_m,
                                          p.inv_mass[i], history, 0.0)
                                .force;
-        visit(ContactView<D>{i, -1 - std::int64_t(wall_index_[e]), 0, wall.normal, overlap, force,
+        visit(ContactView<D>{i, -1 - std::int64_t(wall_list_.partner[e]), 0, wall.normal, overlap, force,
                              VecD(p.position[i] - (p.radius[i] - overlap) * wall.normal), 1.0},
-              wall_history_[e]);
+              wall_list_.history[e]);
       }
     }
   }
@@ -349,21 +325,22 @@ class Engine {
   }
 
   std::size_t neighbour_pairs() const {
-    return rr_partner_.size() + rg_ghost_.size();
+    return grain_list_.size() + image_list_.size();
   }
   std::size_t ghosts() const {
-    return ghost_owner_.size();
+    return ghosts_.size();
   }
   /// Bytes held per grain by the engine's arrays (particles, lists, history, ghosts).
   double bytes_per_particle() const {
     const double n = std::max<double>(1.0, double(particles_.size()));
     double bytes = double(particles_.size()) * (3 * sizeof(VecD) + 3 * sizeof(double) + sizeof(std::int64_t));
-    bytes += double(rr_partner_.capacity()) * (sizeof(std::uint32_t) + sizeof(VecD));
-    bytes += double(rg_ghost_.capacity()) * (sizeof(std::uint32_t) + sizeof(VecD));
+    bytes += double(grain_list_.partner.capacity()) * (sizeof(std::uint32_t) + sizeof(VecD));
+    bytes += double(image_list_.partner.capacity()) * (sizeof(std::uint32_t) + sizeof(VecD));
     bytes += double(build_position_.capacity()) * sizeof(build_position_[0]);
     bytes +=
-        double(rr_start_.capacity() + rg_start_.capacity() + wall_start_.capacity()) * sizeof(std::uint32_t);
-    bytes += double(ghost_owner_.capacity()) * (2 * sizeof(VecD) + sizeof(std::uint32_t) + sizeof(int));
+        double(grain_list_.start.capacity() + image_list_.start.capacity() + wall_list_.start.capacity()) *
+        sizeof(std::uint32_t);
+    bytes += double(ghosts_.bytes());
     bytes += double(grid_.bytes());
     return bytes / n;
   }
@@ -457,23 +434,15 @@ class Engine {
                          particles_.id[i], steps_, time_);
   }
 
-  struct Carry {
-    std::int64_t partner_id;  // grain id, or -1 - wall index
-    int transform;
-    VecD history;
-  };
-
   void rebuild() {
     auto& p = particles_;
     const std::size_t n = p.size();
     // 1. Save the tangential history of open contacts, indexed by grain id.
-    std::vector<std::uint32_t> carry_start(n + 1, 0);
-    std::vector<Carry> carry;
-    collect_history(carry_start, carry);
+    HistoryCarry<D> carry(p.id, grain_list_, image_list_, ghosts_, wall_list_);
     // 2. Wrap grains that left a periodic domain; rotate their history along.
-    std::vector<int> wrap_of_id(n, 0);
     if (symmetry_.kind() == Symmetry<D>::Kind::periodic_box ||
         symmetry_.kind() == Symmetry<D>::Kind::rotational_sector) {
+      std::vector<int> wrap_of_id(n, 0);
       for (std::size_t i = 0; i < n; ++i) {
         const int wrap = symmetry_.wrap(p.position[i], p.velocity[i]);
         if (wrap < 0)  // more than one period away: not an image in the table (a blown-up state)
@@ -482,14 +451,7 @@ class Engine {
               p.id[i], p.position[i].norm(), steps_);
         wrap_of_id[std::size_t(p.id[i])] = wrap;
       }
-      for (std::size_t id = 0; id < n; ++id)
-        for (std::uint32_t k = carry_start[id]; k < carry_start[id + 1]; ++k) {
-          auto& c = carry[k];
-          const int wrap_i = wrap_of_id[id];
-          const int wrap_o = c.partner_id >= 0 ? wrap_of_id[std::size_t(c.partner_id)] : 0;
-          if (c.partner_id >= 0) c.transform = symmetry_.rewrap(c.transform, wrap_i, wrap_o);
-          if (wrap_i != 0) c.history = symmetry_.transforms()[std::size_t(wrap_i)].linear * c.history;
-        }
+      carry.rewrap(wrap_of_id, symmetry_);
     }
     // 3. Reorder grains along the cell grid for memory locality.
     const double reach = 2.0 * p.max_radius() + settings_.skin_m;
@@ -499,160 +461,62 @@ class Engine {
       p.permute(order);
     }
     // 4. Ghost images near the symmetry boundaries.
-    make_ghosts(reach);
+    ghosts_.make(symmetry_, p.position, p.velocity, reach);
     // 5. Bin grains and ghosts together; build the half list (grain pairs), the ghost list and
     //    the wall list, carrying the history over.
     std::vector<VecD> all(p.position);
-    all.insert(all.end(), ghost_pos_.begin(), ghost_pos_.end());
+    all.insert(all.end(), ghosts_.position.begin(), ghosts_.position.end());
     grid_.build(std::span<const VecD>(all), reach);
     const double skin = settings_.skin_m;
-    rr_start_.assign(n + 1, 0);
-    rg_start_.assign(n + 1, 0);
-    wall_start_.assign(n + 1, 0);
-    rr_partner_.clear();
-    rr_history_.clear();
-    rg_ghost_.clear();
-    rg_history_.clear();
-    wall_index_.clear();
-    wall_history_.clear();
+    grain_list_.reset(n);
+    image_list_.reset(n);
+    wall_list_.reset(n);
     for (std::uint32_t i = 0; i < n; ++i) {
       const VecD xi = p.position[i];
       const double ri = p.radius[i];
       const auto id_i = p.id[i];
-      const std::size_t rr_begin = rr_partner_.size();
+      const std::size_t rr_begin = grain_list_.partner.size();
       grid_.for_each_near(xi, [&](std::uint32_t k) {
         if (k < n) {
           if (k <= i) return;
           const double cut = ri + p.radius[k] + skin;
-          if ((xi - p.position[k]).squaredNorm() < cut * cut) rr_partner_.push_back(k);
+          if ((xi - p.position[k]).squaredNorm() < cut * cut) grain_list_.partner.push_back(k);
         } else {
           const std::uint32_t g = k - std::uint32_t(n);
-          const std::uint32_t o = ghost_owner_[g];
-          const int t = ghost_transform_[g];
+          const std::uint32_t o = ghosts_.owner[g];
+          const int t = ghosts_.transform[g];
           if (o < i) return;
           if (o == i && !symmetry_.is_involution(t) && t > symmetry_.transforms()[std::size_t(t)].inverse)
             return;
           const double cut = ri + p.radius[o] + skin;
-          if ((xi - ghost_pos_[g]).squaredNorm() >= cut * cut) return;
-          rg_ghost_.push_back(g);
-          rg_history_.push_back(find_history(carry_start, carry, id_i, p.id[o], t));
+          if ((xi - ghosts_.position[g]).squaredNorm() >= cut * cut) return;
+          image_list_.partner.push_back(g);
+          image_list_.history.push_back(carry.find(id_i, p.id[o], t, symmetry_));
         }
       });
       // Sorted partners walk memory forwards; history follows the sort.
-      std::sort(rr_partner_.begin() + std::ptrdiff_t(rr_begin), rr_partner_.end());
-      for (std::size_t e = rr_begin; e < rr_partner_.size(); ++e)
-        rr_history_.push_back(find_history(carry_start, carry, id_i, p.id[rr_partner_[e]], 0));
-      rr_start_[i + 1] = std::uint32_t(rr_partner_.size());
-      rg_start_[i + 1] = std::uint32_t(rg_ghost_.size());
+      std::sort(grain_list_.partner.begin() + std::ptrdiff_t(rr_begin), grain_list_.partner.end());
+      for (std::size_t e = rr_begin; e < grain_list_.partner.size(); ++e)
+        grain_list_.history.push_back(carry.find(id_i, p.id[grain_list_.partner[e]], 0, symmetry_));
+      grain_list_.close_row(i);
+      image_list_.close_row(i);
       for (std::uint32_t w = 0; w < walls_.size(); ++w) {
         if (walls_[w].distance(xi) < ri + skin) {
-          wall_index_.push_back(w);
-          wall_history_.push_back(find_history(carry_start, carry, id_i, -1 - std::int64_t(w), 0));
+          wall_list_.partner.push_back(w);
+          wall_list_.history.push_back(carry.find(id_i, -1 - std::int64_t(w), 0, symmetry_));
         }
       }
-      wall_start_[i + 1] = std::uint32_t(wall_index_.size());
+      wall_list_.close_row(i);
     }
-    trim(rr_partner_, rr_history_);
-    trim(rg_ghost_, rg_history_);
-    trim(wall_index_, wall_history_);
+    grain_list_.trim();
+    image_list_.trim();
+    wall_list_.trim();
     build_position_.resize(n);
     for (std::size_t i = 0; i < n; ++i) build_position_[i] = p.position[i].template cast<float>();
     force_rebuild_ = false;
     ++builds_;
   }
 
-  // Lists grow by doubling while they are built; give back slack above 10 % (memory per grain
-  // is a budget: 300 bytes in 3D).
-  template <class A, class B>
-  static void trim(A& a, B& b) {
-    if (a.capacity() > a.size() + a.size() / 10 + 64) a.shrink_to_fit();
-    if (b.capacity() > b.size() + b.size() / 10 + 64) b.shrink_to_fit();
-  }
-
-  void collect_history(std::vector<std::uint32_t>& start, std::vector<Carry>& carry) const {
-    const auto& p = particles_;
-    if (rr_start_.size() != p.size() + 1) return;  // first build
-    auto for_each_row = [&](auto&& visit) {
-      for (std::uint32_t i = 0; i < p.size(); ++i) visit(i);
-    };
-    std::vector<std::uint32_t> per_id(p.size(), 0);
-    for_each_row([&](std::uint32_t i) {
-      auto& c = per_id[std::size_t(p.id[i])];
-      for (auto e = rr_start_[i]; e < rr_start_[i + 1]; ++e) c += !rr_history_[e].isZero();
-      for (auto e = rg_start_[i]; e < rg_start_[i + 1]; ++e) c += !rg_history_[e].isZero();
-      for (auto e = wall_start_[i]; e < wall_start_[i + 1]; ++e) c += !wall_history_[e].isZero();
-    });
-    for (std::size_t id = 0; id < p.size(); ++id) start[id + 1] = start[id] + per_id[id];
-    carry.resize(start.back());
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for_each_row([&](std::uint32_t i) {
-      auto& f = fill[std::size_t(p.id[i])];
-      for (auto e = rr_start_[i]; e < rr_start_[i + 1]; ++e)
-        if (!rr_history_[e].isZero()) carry[f++] = {p.id[rr_partner_[e]], 0, rr_history_[e]};
-      for (auto e = rg_start_[i]; e < rg_start_[i + 1]; ++e)
-        if (!rg_history_[e].isZero()) {
-          const auto g = rg_ghost_[e];
-          carry[f++] = {p.id[ghost_owner_[g]], ghost_transform_[g], rg_history_[e]};
-        }
-      for (auto e = wall_start_[i]; e < wall_start_[i + 1]; ++e)
-        if (!wall_history_[e].isZero()) carry[f++] = {-1 - std::int64_t(wall_index_[e]), 0, wall_history_[e]};
-    });
-  }
-
-  /// History of the contact (id_i, partner T(id_o)) as seen from i: stored on i's side, or on
-  /// the partner's side as (id_o, T^-1(id_i)) and then seen from i as -A_T xi_o.
-  VecD find_history(const std::vector<std::uint32_t>& start, const std::vector<Carry>& carry,
-                    std::int64_t id_i, std::int64_t partner, int t) const {
-    if (carry.empty()) return VecD::Zero();
-    for (auto k = start[std::size_t(id_i)]; k < start[std::size_t(id_i) + 1]; ++k)
-      if (carry[k].partner_id == partner && carry[k].transform == t) return carry[k].history;
-    if (partner < 0) return VecD::Zero();
-    const int t_inv = symmetry_.transforms()[std::size_t(t)].inverse;
-    for (auto k = start[std::size_t(partner)]; k < start[std::size_t(partner) + 1]; ++k)
-      if (carry[k].partner_id == id_i && carry[k].transform == t_inv)
-        return -(symmetry_.transforms()[std::size_t(t)].linear * carry[k].history);
-    return VecD::Zero();
-  }
-
-  void make_ghosts(double reach) {
-    ghost_owner_.clear();
-    ghost_transform_.clear();
-    ghost_pos_.clear();
-    ghost_vel_.clear();
-    if (symmetry_.kind() == Symmetry<D>::Kind::none) return;
-    const auto& p = particles_;
-    const auto& table = symmetry_.transforms();
-    for (std::uint32_t i = 0; i < p.size(); ++i) {
-      if (symmetry_.depth_inside(p.position[i]) > reach) continue;  // far from every boundary
-      for (std::size_t t = 1; t < table.size(); ++t) {
-        const VecD image = table[t].apply(p.position[i]);
-        if (!symmetry_.near_domain(image, reach)) continue;
-        if ((image - p.position[i]).squaredNorm() < 1e-24) continue;  // on a mirror plane: itself
-        ghost_owner_.push_back(i);
-        ghost_transform_.push_back(int(t));
-        ghost_pos_.push_back(image);
-        ghost_vel_.push_back(table[t].linear * p.velocity[i]);
-      }
-    }
-  }
-
-  void update_ghosts() {
-    const auto& table = symmetry_.transforms();
-    for (std::size_t g = 0; g < ghost_owner_.size(); ++g) {
-      const auto& t = table[std::size_t(ghost_transform_[g])];
-      ghost_pos_[g] = t.apply(particles_.position[ghost_owner_[g]]);
-      ghost_vel_[g] = t.linear * particles_.velocity[ghost_owner_[g]];
-    }
-  }
-
-  double rg_weight(std::uint32_t e) const {
-    const auto g = rg_ghost_[e];
-    return symmetry_.is_involution(ghost_transform_[g]) && ghost_owner_[g] == owner_of_entry(e) ? 0.5 : 1.0;
-  }
-  std::uint32_t owner_of_entry(std::uint32_t e) const {
-    // Row of entry e in the ghost list (binary search over rg_start_).
-    return std::uint32_t(std::upper_bound(rg_start_.begin(), rg_start_.end(), e) - rg_start_.begin() - 1);
-  }
   double partner_radius(const ContactView<D>& c) const {
     return particles_.radius[std::size_t(c.partner)];
   }
@@ -754,13 +618,13 @@ class Engine {
       const VecD xi = p.position[i], vi = p.velocity[i];
       const double ri = p.radius[i], inv_mi = p.inv_mass[i];
       VecD fi = VecD::Zero();
-      for (std::uint32_t e = rr_start_[i]; e < rr_start_[i + 1]; ++e) {
-        const std::uint32_t j = rr_partner_[e];
+      for (std::uint32_t e = grain_list_.begin(i); e < grain_list_.end(i); ++e) {
+        const std::uint32_t j = grain_list_.partner[e];
         const VecD d = xi - p.position[j];
         const double r2 = d.squaredNorm();
         const double rsum = ri + p.radius[j];
         if (r2 >= rsum * rsum) {
-          rr_history_[e].setZero();
+          grain_list_.history[e].setZero();
           continue;
         }
         const double dist = std::sqrt(r2);
@@ -773,7 +637,7 @@ class Engine {
         if (overlap > limit * std::min(ri, p.radius[j]))
           tally.track(overlap, std::min(ri, p.radius[j]), i, j);
         const auto c = law_.evaluate(normal, overlap, vi - p.velocity[j], ri, p.radius[j],
-                                     inv_mi + p.inv_mass[j], rr_history_[e], history_dt);
+                                     inv_mi + p.inv_mass[j], grain_list_.history[e], history_dt);
         fi += c.force;
         force[j] -= c.force;
         tally.damping_power += c.damping_power;
@@ -784,14 +648,14 @@ class Engine {
     // Grain-image pairs.
     const auto& table = symmetry_.transforms();
     for (std::uint32_t i = begin; i < end; ++i) {
-      for (std::uint32_t e = rg_start_[i]; e < rg_start_[i + 1]; ++e) {
-        const std::uint32_t g = rg_ghost_[e];
-        const std::uint32_t o = ghost_owner_[g];
-        const VecD d = p.position[i] - ghost_pos_[g];
+      for (std::uint32_t e = image_list_.begin(i); e < image_list_.end(i); ++e) {
+        const std::uint32_t g = image_list_.partner[e];
+        const std::uint32_t o = ghosts_.owner[g];
+        const VecD d = p.position[i] - ghosts_.position[g];
         const double r2 = d.squaredNorm();
         const double rsum = p.radius[i] + p.radius[o];
         if (r2 >= rsum * rsum) {
-          rg_history_[e].setZero();
+          image_list_.history[e].setZero();
           continue;
         }
         const double dist = std::sqrt(r2);
@@ -799,10 +663,11 @@ class Engine {
         const double overlap = rsum - dist;
         if (overlap > limit * std::min(p.radius[i], p.radius[o]))
           tally.track(overlap, std::min(p.radius[i], p.radius[o]), i, o);
-        const bool self_mirror = (o == i) && symmetry_.is_involution(ghost_transform_[g]);
-        const auto& linear = table[std::size_t(ghost_transform_[g])].linear;
-        const auto c = law_.evaluate(normal, overlap, p.velocity[i] - ghost_vel_[g], p.radius[i], p.radius[o],
-                                     p.inv_mass[i] + p.inv_mass[o], rg_history_[e], history_dt);
+        const bool self_mirror = ghosts_.self_mirror(g, i, symmetry_);
+        const auto& linear = table[std::size_t(ghosts_.transform[g])].linear;
+        const auto c =
+            law_.evaluate(normal, overlap, p.velocity[i] - ghosts_.velocity[g], p.radius[i], p.radius[o],
+                          p.inv_mass[i] + p.inv_mass[o], image_list_.history[e], history_dt);
         force[i] += c.force;
         if (!self_mirror) force[o] -= linear.transpose() * c.force;
         const double weight = self_mirror ? 0.5 : 1.0;
@@ -812,17 +677,17 @@ class Engine {
     }
     // Walls.
     for (std::uint32_t i = begin; i < end; ++i) {
-      for (std::uint32_t e = wall_start_[i]; e < wall_start_[i + 1]; ++e) {
-        const auto& wall = walls_[wall_index_[e]];
+      for (std::uint32_t e = wall_list_.begin(i); e < wall_list_.end(i); ++e) {
+        const auto& wall = walls_[wall_list_.partner[e]];
         const double overlap = p.radius[i] - wall.distance(p.position[i]);
         if (overlap <= 0.0) {
-          wall_history_[e].setZero();
+          wall_list_.history[e].setZero();
           continue;
         }
         if (overlap > limit * p.radius[i])
-          tally.track(overlap, p.radius[i], i, -1 - std::int64_t(wall_index_[e]));
+          tally.track(overlap, p.radius[i], i, -1 - std::int64_t(wall_list_.partner[e]));
         const auto c = law_.evaluate(wall.normal, overlap, p.velocity[i] - wall.velocity, p.radius[i],
-                                     Wall<D>::radius_m, p.inv_mass[i], wall_history_[e], history_dt);
+                                     Wall<D>::radius_m, p.inv_mass[i], wall_list_.history[e], history_dt);
         force[i] += c.force;
         tally.wall_power += c.force.dot(wall.velocity);  // the wall pushes the grain along its motion
         tally.damping_power += c.damping_power;
@@ -860,19 +725,10 @@ class Engine {
   // Positions at the last list build, in single precision (only compared with skin/2 = 50 um;
   // float resolves 1e-8 m at 0.1 m): 12 bytes a grain saved.
   std::vector<Eigen::Matrix<float, D, 1>> build_position_;
-  // Grain-grain half list (CSR by row i), history and last force per entry.
-  std::vector<std::uint32_t> rr_start_, rr_partner_;
-  std::vector<VecD> rr_history_;
-  // Grain-image list.
-  std::vector<std::uint32_t> rg_start_, rg_ghost_;
-  std::vector<VecD> rg_history_;
-  // Ghost images: owner grain, transform, current position and velocity.
-  std::vector<std::uint32_t> ghost_owner_;
-  std::vector<int> ghost_transform_;
-  std::vector<VecD> ghost_pos_, ghost_vel_;
-  // Wall candidates.
-  std::vector<std::uint32_t> wall_start_, wall_index_;
-  std::vector<VecD> wall_history_;
+  // Candidate contacts by row i, with their tangential history: grain pairs (half list,
+  // partner j > i), grain-image pairs (partner a ghost index) and walls (partner a wall index).
+  ContactList<D> grain_list_, image_list_, wall_list_;
+  GhostImages<D> ghosts_;  // images of the grains near the symmetry boundaries
 };
 
 }  // namespace blastgran::dem

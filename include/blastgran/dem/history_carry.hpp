@@ -1,0 +1,108 @@
+#pragma once
+// HistoryCarry<D>: the tangential spring history of the open contacts, saved before a
+// neighbour-list rebuild and looked up while the new lists are built. Grains are reordered
+// and wrapped at a rebuild, so the carry is indexed by grain identity (ids 0..N-1), not by
+// position in the arrays, and names a contact by (partner id, image transform).
+//
+// A pair of grain i with the image T(o) of grain o is listed on one side only, and the side
+// may change between builds (after a wrap or a reorder). Seen from o the same contact is the
+// pair (o, T^-1(i)), whose history is -A_T^-1 of the one seen from i: so find() looks on both
+// sides and maps the partner's history back by -A_T.
+#include <blastgran/core/vec.hpp>
+#include <blastgran/dem/contact_list.hpp>
+#include <blastgran/dem/ghosts.hpp>
+#include <blastgran/dem/symmetry.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace blastgran::dem {
+
+template <int D>
+class HistoryCarry {
+ public:
+  struct Entry {
+    std::int64_t partner_id;  // grain id, or -1 - wall index
+    int transform;            // of the partner image (0 = the grain itself, or a wall)
+    Vec<D> history;           // tangential displacement [m] as seen from the row's grain
+  };
+
+  /// Nothing carried (the first build): every contact starts with zero history.
+  HistoryCarry() = default;
+
+  /// The non-zero histories of the lists of the last build. Row i of each list is grain i,
+  /// of identity id[i]; grain partners are indices, image partners indices into `ghosts`, wall
+  /// partners wall indices. Lists of another grain count (none built yet) carry nothing.
+  HistoryCarry(std::span<const std::int64_t> id, const ContactList<D>& grains, const ContactList<D>& images,
+               const GhostImages<D>& ghosts, const ContactList<D>& walls) {
+    const std::size_t n = id.size();
+    if (grains.start.size() != n + 1) return;
+    std::vector<std::uint32_t> per_id(n, 0);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      auto& c = per_id[std::size_t(id[i])];
+      for (auto e = grains.begin(i); e < grains.end(i); ++e) c += !grains.history[e].isZero();
+      for (auto e = images.begin(i); e < images.end(i); ++e) c += !images.history[e].isZero();
+      for (auto e = walls.begin(i); e < walls.end(i); ++e) c += !walls.history[e].isZero();
+    }
+    start_.assign(n + 1, 0);
+    for (std::size_t k = 0; k < n; ++k) start_[k + 1] = start_[k] + per_id[k];
+    entries_.resize(start_.back());
+    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      auto& f = fill[std::size_t(id[i])];
+      for (auto e = grains.begin(i); e < grains.end(i); ++e)
+        if (!grains.history[e].isZero()) entries_[f++] = {id[grains.partner[e]], 0, grains.history[e]};
+      for (auto e = images.begin(i); e < images.end(i); ++e)
+        if (!images.history[e].isZero()) {
+          const auto g = images.partner[e];
+          entries_[f++] = {id[ghosts.owner[g]], ghosts.transform[g], images.history[e]};
+        }
+      for (auto e = walls.begin(i); e < walls.end(i); ++e)
+        if (!walls.history[e].isZero())
+          entries_[f++] = {-1 - std::int64_t(walls.partner[e]), 0, walls.history[e]};
+    }
+  }
+
+  /// Number of carried (non-zero) histories.
+  std::size_t size() const { return entries_.size(); }
+  bool empty() const { return entries_.empty(); }
+
+  /// History of the contact of grain id_i with partner T(id_o) (partner = id_o, or -1 - wall
+  /// index with transform 0), as seen from id_i: stored on id_i's side, or on the partner's
+  /// side as (id_o, T^-1(id_i)) and then seen from id_i as -A_T xi_o. Zero when not carried.
+  Vec<D> find(std::int64_t id_i, std::int64_t partner, int transform, const Symmetry<D>& symmetry) const {
+    if (entries_.empty()) return Vec<D>::Zero();
+    for (auto k = start_[std::size_t(id_i)]; k < start_[std::size_t(id_i) + 1]; ++k)
+      if (entries_[k].partner_id == partner && entries_[k].transform == transform) return entries_[k].history;
+    if (partner < 0) return Vec<D>::Zero();  // a wall keeps no history of its own
+    const auto& table = symmetry.transforms();
+    const int t_inv = table[std::size_t(transform)].inverse;
+    for (auto k = start_[std::size_t(partner)]; k < start_[std::size_t(partner) + 1]; ++k)
+      if (entries_[k].partner_id == id_i && entries_[k].transform == t_inv)
+        return -(table[std::size_t(transform)].linear * entries_[k].history);
+    return Vec<D>::Zero();
+  }
+
+  /// Follows the wrap of grains back into a periodic domain: wrap_of_id[id] is the transform
+  /// W applied to grain id (0 = none). A pair (i, T(o)) becomes (i, W_i T W_o^-1), and i's
+  /// history turns with i: xi -> A_Wi xi.
+  void rewrap(std::span<const int> wrap_of_id, const Symmetry<D>& symmetry) {
+    const std::size_t rows = start_.empty() ? 0 : start_.size() - 1;
+    for (std::size_t id = 0; id < rows; ++id)
+      for (std::uint32_t k = start_[id]; k < start_[id + 1]; ++k) {
+        auto& c = entries_[k];
+        const int wrap_i = wrap_of_id[id];
+        const int wrap_o = c.partner_id >= 0 ? wrap_of_id[std::size_t(c.partner_id)] : 0;
+        if (c.partner_id >= 0) c.transform = symmetry.rewrap(c.transform, wrap_i, wrap_o);
+        if (wrap_i != 0) c.history = symmetry.transforms()[std::size_t(wrap_i)].linear * c.history;
+      }
+  }
+
+ private:
+  std::vector<std::uint32_t> start_;  // entries of grain id: [start_[id], start_[id + 1])
+  std::vector<Entry> entries_;
+};
+
+}  // namespace blastgran::dem
