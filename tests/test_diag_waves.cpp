@@ -128,6 +128,8 @@ TEST_CASE("wave tracking recovers a planted wave system to sampling accuracy wit
   CHECK(tracked.r_cr == Approx(0.5).margin(0.01));
   REQUIRE(tracked.rw_reaches_inner_surface);
   CHECK_FALSE(tracked.r_RW_died);
+  CHECK_FALSE(tracked.BW_record_ended);
+  CHECK_FALSE(tracked.RW_record_ended);
   CHECK(*tracked.t_SSW_in == Approx(planted_t_SSW(planted)).margin(0.01));
   CHECK(*tracked.V_RW == Approx(0.6).epsilon(0.01));
   CHECK(*tracked.V_RW_fit == Approx(0.6).epsilon(0.005));
@@ -251,6 +253,9 @@ TEST_CASE("a rarefaction wave that dies inside the ring is reported as such", "[
   CHECK(*tracked.r_RW_died == Approx(0.41).margin(0.021));  // innermost released band centre
   REQUIRE(tracked.V_RW_fit);
   CHECK(*tracked.V_RW_fit == Approx(0.6).epsilon(0.03));  // the part it did travel
+  // It died well before the record's end: settled, not "record ended" (a sweep counts it apart).
+  CHECK_FALSE(tracked.BW_record_ended);
+  CHECK_FALSE(tracked.RW_record_ended);
   const std::string json = diag::summary_json(tracked);
   CHECK(json.find("\"V_RW\": null") != std::string::npos);
   CHECK(json.find("\"t_SSW_in\": null") != std::string::npos);
@@ -270,6 +275,22 @@ TEST_CASE("a record that ends before the BW reaches the outer surface", "[diag][
   CHECK(*tracked.V_BW_fit == Approx(0.5).epsilon(0.003));  // the noise-only bands were rejected
   CHECK(tracked.BW.r.back() < 0.52);
   CHECK_FALSE(tracked.rw_reaches_inner_surface);
+  CHECK(tracked.BW_record_ended);  // the BW line reaches r~ = 1 at t~ = 2.5, after the end
+  CHECK(tracked.RW_record_ended);
+  CHECK(diag::summary_json(tracked).find("\"BW_record_ended\": true") != std::string::npos);
+}
+
+TEST_CASE("a record that ends while the RW is on its way in", "[diag][waves]") {
+  // t~_BW,out = 2.5, the RW (V~ 0.6) at r~ = 0.7 when the record ends at t~ = 3: the BW is
+  // settled, the RW's return is not (a sweep counts V_RW and t_SSW_in as record-ended).
+  auto planted = catching_up();
+  planted.noise = 0.03;
+  planted.t_end = 3.0;
+  const auto tracked = diag::track_waves(planted.field());
+  REQUIRE(tracked.t_BW_out);
+  CHECK_FALSE(tracked.BW_record_ended);
+  CHECK_FALSE(tracked.t_SSW_in);
+  CHECK(tracked.RW_record_ended);
 }
 
 TEST_CASE("a TEW_t slower than needed never catches the BW: r_cr is infinite", "[diag][waves]") {

@@ -79,12 +79,17 @@
 #include <blastgran/scene/sector.hpp>
 #include <blastgran/scene/snapshot.hpp>
 
+#include <blastgran/study/job_runner.hpp>
+#include <blastgran/study/sweep_folder.hpp>
+#include <blastgran/study/sweep_table.hpp>
+
 #include <blastgran/io/atomic_file.hpp>
 #include <blastgran/io/checkpoint.hpp>
 #include <blastgran/io/csv.hpp>
 #include <blastgran/io/gzip.hpp>
 #include <blastgran/io/hdf5.hpp>
 #include <blastgran/io/json.hpp>
+#include <blastgran/io/json_read.hpp>
 #include <blastgran/io/lammps_data.hpp>
 #include <blastgran/io/output_folder.hpp>
 #include <blastgran/io/printable.hpp>

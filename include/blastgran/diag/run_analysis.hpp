@@ -79,6 +79,8 @@ inline void add_summary_keys(io::Json& summary, const WaveTracking& w) {
   for (const auto& [key, value] : summary_fields(w)) summary[key] = value ? io::Json(*value) : io::Json();
   summary["TEW_t_catches_BW"] = std::isfinite(w.r_cr);
   summary["RW_reaches_inner_surface"] = w.rw_reaches_inner_surface;
+  summary["BW_record_ended"] = w.BW_record_ended;
+  summary["RW_record_ended"] = w.RW_record_ended;
 }
 
 namespace detail {

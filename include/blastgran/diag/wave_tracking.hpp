@@ -160,6 +160,11 @@ struct WaveTracking {
   double r_cr_extrapolated = std::numeric_limits<double>::infinity();  // of the two fitted lines
   bool rw_reaches_inner_surface = false;
   std::optional<double> r_RW_died;  // innermost r~ the RW was followed to, when it dies
+  // The record ended before the wave could be settled (a sweep counts these apart from waves
+  // that died; see track_waves): the BW had not (visibly) reached the outer surface, or the RW
+  // had neither come back to the inner surface nor shown, before the end, that it stops.
+  bool BW_record_ended = false;
+  bool RW_record_ended = false;
 };
 
 namespace detail {
@@ -568,6 +573,39 @@ inline WaveTracking track_waves(const SpaceTimeField& field, const WaveTrackingO
       out.r_RW_died = b.r;
     }
   }
+
+  // Record ended or died? Judged by the tracker's own rules against the record's end t~_end:
+  //  * BW: without t~_BW,out, the outermost BW arrivals' line (or, with one arrival, the whole
+  //    line) is extrapolated to r~ = 1. A band's arrival counts only once its peak, a rise time
+  //    (t~_peak - t~_BW of the outermost band with a BW) later, lies peak_end_guard before the
+  //    end; if the extrapolated arrival is later than t~_end minus both, the record could not have
+  //    shown it. No BW arrival at all: the BW never entered the record.
+  //  * RW: without t~_SSW,in, a live RW releases the next band within rw_max_step of the last
+  //    accepted one, and a release is seen release_persistence samples later; if t~_end comes
+  //    before the last accepted release (t~_BW,out when none) plus both, or the BW record ended,
+  //    the RW's death is not settled.
+  const double t_end = field.t.back();
+  if (!out.t_BW_out) {
+    const BandWaveTimes* outermost = nullptr;
+    for (const auto& b : out.bands)
+      if (b.valid) outermost = &b;
+    if (!outermost) {
+      out.BW_record_ended = true;
+    } else {
+      const std::size_t mo =
+          nbw >= 2 ? detail::surface_points(raw_BW, options.surface_fit_fraction, true) : 0;
+      const LineFit local = mo >= 2 ? detail::fit_part(raw_BW, nbw - mo, mo) : out.BW.fit;
+      const double rise = std::max(0.0, outermost->t_peak - outermost->t_BW);
+      if (local.valid() && local.slope > 0.0)
+        out.BW_record_ended = local.solve(1.0) > t_end - options.peak_end_guard - rise;
+    }
+  }
+  if (!out.rw_reaches_inner_surface) {
+    const std::optional<double> last_release = innermost ? out.bands[*innermost].t_RW : out.t_BW_out;
+    out.RW_record_ended =
+        out.BW_record_ended ||
+        (last_release && *last_release + options.rw_max_step + options.release_persistence * dt > t_end);
+  }
   return out;
 }
 
@@ -597,6 +635,8 @@ inline io::Json summary_object(const WaveTracking& w) {
   for (const auto& [key, value] : summary_fields(w)) out[key] = value ? io::Json(*value) : io::Json();
   out["TEW_t_catches_BW"] = std::isfinite(w.r_cr);
   out["RW_reaches_inner_surface"] = w.rw_reaches_inner_surface;
+  out["BW_record_ended"] = w.BW_record_ended;
+  out["RW_record_ended"] = w.RW_record_ended;
   return out;
 }
 

@@ -1,0 +1,258 @@
+#pragma once
+// Reading back the JSON files blastgran writes (summary.json, status.json, a sweep's sweep.json):
+// the scalar members of the top-level object (null, booleans, numbers, strings). Nested objects
+// and arrays are checked for syntax and skipped (at most max_json_depth deep). Numbers are read
+// with from_chars, so the shortest round-trip form io::Json writes reads back to the same bits.
+// Every error is an InputError naming the source and the byte offset; the text is bounded by the
+// caller (read_json_scalars_file: io::read_regular_file with a size limit).
+#include <blastgran/core/error.hpp>
+#include <blastgran/io/printable.hpp>
+#include <blastgran/io/read_file.hpp>
+
+#include <charconv>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+
+namespace blastgran::io {
+
+/// Deepest nesting of objects and arrays accepted (a summary nests two levels).
+inline constexpr int max_json_depth = 64;
+
+/// A top-level scalar member: null (monostate), bool, number or string.
+using JsonScalar = std::variant<std::monostate, bool, double, std::string>;
+
+class JsonScalars {
+ public:
+  std::map<std::string, JsonScalar> members;
+
+  bool has(const std::string& key) const { return members.count(key) != 0; }
+  /// The number under `key`; nullopt when absent, null or not a number.
+  std::optional<double> number(const std::string& key) const {
+    const auto it = members.find(key);
+    if (it == members.end()) return std::nullopt;
+    if (const double* d = std::get_if<double>(&it->second)) return *d;
+    return std::nullopt;
+  }
+  std::optional<bool> boolean(const std::string& key) const {
+    const auto it = members.find(key);
+    if (it == members.end()) return std::nullopt;
+    if (const bool* b = std::get_if<bool>(&it->second)) return *b;
+    return std::nullopt;
+  }
+  std::optional<std::string> string(const std::string& key) const {
+    const auto it = members.find(key);
+    if (it == members.end()) return std::nullopt;
+    if (const std::string* s = std::get_if<std::string>(&it->second)) return *s;
+    return std::nullopt;
+  }
+};
+
+namespace detail {
+
+class JsonScanner {
+ public:
+  JsonScanner(std::string_view text, std::string source) : text_(text), source_(std::move(source)) {}
+
+  JsonScalars top_level() {
+    JsonScalars out;
+    skip_space();
+    expect('{');
+    skip_space();
+    if (peek() == '}') {
+      ++pos_;
+    } else {
+      for (;;) {
+        skip_space();
+        std::string key = string();
+        skip_space();
+        expect(':');
+        skip_space();
+        if (peek() == '{' || peek() == '[')
+          skip_nested(1);
+        else
+          out.members[std::move(key)] = scalar();
+        skip_space();
+        if (peek() == ',') {
+          ++pos_;
+          continue;
+        }
+        expect('}');
+        break;
+      }
+    }
+    skip_space();
+    require(pos_ == text_.size(), "{}: unexpected text after the JSON object at byte {}", source_, pos_);
+    return out;
+  }
+
+ private:
+  [[noreturn]] void bad(const char* what) const {
+    fail("{}: malformed JSON at byte {}: {}", source_, pos_, what);
+  }
+  char peek() const { return pos_ < text_.size() ? text_[pos_] : '\0'; }
+  void expect(char c) {
+    if (peek() != c)
+      bad(c == '}' ? "expected '}' or ','" : c == ':' ? "expected ':'" : "unexpected character");
+    ++pos_;
+  }
+  void skip_space() {
+    while (pos_ < text_.size() &&
+           (text_[pos_] == ' ' || text_[pos_] == '\n' || text_[pos_] == '\r' || text_[pos_] == '\t'))
+      ++pos_;
+  }
+  bool literal(std::string_view word) {
+    if (text_.substr(pos_, word.size()) != word) return false;
+    pos_ += word.size();
+    return true;
+  }
+
+  static void append_utf8(std::string& out, std::uint32_t code) {
+    if (code < 0x80) {
+      out += char(code);
+    } else if (code < 0x800) {
+      out += char(0xC0 | (code >> 6));
+      out += char(0x80 | (code & 0x3F));
+    } else {
+      out += char(0xE0 | (code >> 12));
+      out += char(0x80 | ((code >> 6) & 0x3F));
+      out += char(0x80 | (code & 0x3F));
+    }
+  }
+
+  std::string string() {
+    expect('"');
+    std::string out;
+    while (pos_ < text_.size()) {
+      const char c = text_[pos_++];
+      if (c == '"') return out;
+      if (static_cast<unsigned char>(c) < 0x20) bad("control character in a string");
+      if (c != '\\') {
+        out += c;
+        continue;
+      }
+      const char e = peek();
+      ++pos_;
+      switch (e) {
+        case '"':
+          out += '"';
+          break;
+        case '\\':
+          out += '\\';
+          break;
+        case '/':
+          out += '/';
+          break;
+        case 'b':
+          out += '\b';
+          break;
+        case 'f':
+          out += '\f';
+          break;
+        case 'n':
+          out += '\n';
+          break;
+        case 'r':
+          out += '\r';
+          break;
+        case 't':
+          out += '\t';
+          break;
+        case 'u': {
+          std::uint32_t code = 0;
+          const auto digits = text_.substr(pos_, 4);
+          const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), code, 16);
+          if (digits.size() != 4 || error != std::errc() || end != digits.data() + 4) bad("bad \\u escape");
+          pos_ += 4;
+          append_utf8(out, code);  // surrogate pairs are not written by io::Json; kept as is
+          break;
+        }
+        default:
+          bad("bad escape in a string");
+      }
+    }
+    bad("unterminated string");
+  }
+
+  double number() {
+    const std::size_t start = pos_;
+    while (pos_ < text_.size() &&
+           (std::string_view("+-0123456789.eE").find(text_[pos_]) != std::string_view::npos))
+      ++pos_;
+    double value = 0.0;
+    const char* first = text_.data() + start;
+    const char* last = text_.data() + pos_;
+    const auto [end, error] = std::from_chars(first, last, value);
+    if (pos_ == start || error != std::errc() || end != last) bad("bad number");
+    return value;
+  }
+
+  JsonScalar scalar() {
+    const char c = peek();
+    if (c == '"') return string();
+    if (literal("null")) return std::monostate{};
+    if (literal("true")) return true;
+    if (literal("false")) return false;
+    if (c == '-' || (c >= '0' && c <= '9')) return number();
+    bad("expected a value");
+  }
+
+  /// Skips the object or array at pos_ (its syntax checked) at nesting `depth`.
+  void skip_nested(int depth) {
+    if (depth > max_json_depth) bad("nested deeper than 64 levels");
+    const char open = peek();
+    const char close = open == '{' ? '}' : ']';
+    ++pos_;
+    skip_space();
+    if (peek() == close) {
+      ++pos_;
+      return;
+    }
+    for (;;) {
+      skip_space();
+      if (open == '{') {
+        string();
+        skip_space();
+        expect(':');
+        skip_space();
+      }
+      if (peek() == '{' || peek() == '[')
+        skip_nested(depth + 1);
+      else
+        scalar();
+      skip_space();
+      if (peek() == ',') {
+        ++pos_;
+        continue;
+      }
+      if (peek() != close) bad(open == '{' ? "expected '}' or ','" : "expected ']' or ','");
+      ++pos_;
+      return;
+    }
+  }
+
+  std::string_view text_;
+  std::string source_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace detail
+
+/// The top-level scalar members of a JSON object; InputError naming `source` if malformed.
+inline JsonScalars parse_json_scalars(std::string_view text, const std::string& source) {
+  return detail::JsonScanner(text, source).top_level();
+}
+
+/// Largest JSON file read back [bytes]: a summary is a few kB.
+inline constexpr std::uint64_t max_json_bytes = 16 * mib;
+
+/// Reads `path` (a regular file of at most max_json_bytes) and parses its scalar members.
+inline JsonScalars read_json_scalars_file(const std::filesystem::path& path, const std::string& what) {
+  return parse_json_scalars(read_regular_file(path, max_json_bytes, what), path.string());
+}
+
+}  // namespace blastgran::io
