@@ -20,7 +20,7 @@ max_len="${FUZZ_MAX_LEN:-4096}"
 large_max_len="${FUZZ_LARGE_MAX_LEN:-1048576}"
 large_seconds="${FUZZ_LARGE_SECONDS:-$seconds}"
 build="${FUZZ_BUILD_DIR:-$here/build-fuzz}"
-targets=(label config csv lammps checkpoint scene_checkpoint)
+targets=(label config csv lammps checkpoint scene_checkpoint json)
 large_targets=(config csv lammps)
 cxx="$(command -v clang++ || command -v clang++-14 || true)"
 [ -n "$cxx" ] || { echo "fuzz: clang++ not found (scripts/setup.sh installs it)" >&2; exit 1; }
