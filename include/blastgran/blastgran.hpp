@@ -1,6 +1,6 @@
 #pragma once
 // Umbrella header: every public header of blastgran, folder by folder (core, dem, fem, couple,
-// pack, diag, model, scene, io). tests/cli/umbrella.sh checks that none is left out.
+// pack, diag, model, scene, study, io). tests/cli/umbrella.sh checks that none is left out.
 #include <blastgran/version.hpp>
 
 #include <blastgran/core/error.hpp>
@@ -16,7 +16,10 @@
 #include <blastgran/dem/contact/params.hpp>
 #include <blastgran/dem/contact/tangential_coulomb.hpp>
 #include <blastgran/dem/contact_law.hpp>
+#include <blastgran/dem/contact_list.hpp>
 #include <blastgran/dem/engine.hpp>
+#include <blastgran/dem/ghosts.hpp>
+#include <blastgran/dem/history_carry.hpp>
 #include <blastgran/dem/particle_set.hpp>
 #include <blastgran/dem/symmetry.hpp>
 #include <blastgran/dem/wall.hpp>

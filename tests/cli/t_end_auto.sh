@@ -28,9 +28,9 @@ t_end = math.ceil(10 * (max(breakout, t_dw + 1 / V_BW) + 1 / (0.75 * 0.42) + 0.5
 assert auto["t_end_auto"] is True and abs(auto["t_end_over_tau"] - t_end) < 1e-9, (auto["t_end_over_tau"], t_end)
 assert auto["t_end_over_tau"] > t_dw + 5, auto["t_end_over_tau"]  # past the breakout by far
 # The ring moved: well on its way to the Gurney velocity (thin ring, M/C = 1.9).
-assert auto["grains_moved"] is True and auto["V_mean_con_m_s"] > 0.5 * auto["V_G_phi_m_s"], auto["V_mean_con_m_s"]
+assert auto["grains_moved"] is True and auto["V_mean_m_s"] > 0.5 * auto["V_G_phi_m_s"], auto["V_mean_m_s"]
 # The short run ended before the breakout: exactly at rest, and it says so.
 assert short["t_end_auto"] is False and short["t_end_over_tau"] == 3.0, short["t_end_over_tau"]
-assert short["grains_moved"] is False and short["V_mean_con_m_s"] == 0.0, short
+assert short["grains_moved"] is False and short["V_mean_m_s"] == 0.0, short
 print("t_end_auto: ok, t_end", auto["t_end_over_tau"], "tau, V_mean", auto["V_mean_con_m_s"], "m/s")
 PY
