@@ -25,9 +25,12 @@ stamp "release tests passed"
 # labels, checkpoints, DEM kernels and symmetry images, meshes, diagnostics). Left to the Release
 # pass above: the coupled-scene tests and study-scale runs (ASan makes the DEM 10-50x slower, so
 # each takes minutes with nothing the unit tests here do not exercise) and the packaging test.
+# The packing-structure diagnostics (test_pack_diagnostics: Voronoi, bond order) run offline on
+# finished packings and took 4 of the ASan pass's 5.4 minutes; they stay in the Release pass.
 asan_tests=(test_label test_io_files test_io_vtk test_dem_checkpoint test_dem_collision test_dem_symmetry
-  test_dem_engine test_fem_jwl test_fem_mesh test_fem_radial_charge test_pack_size_distribution
-  test_pack_diagnostics test_diag_stress test_diag_waves test_model_systems)
+  test_dem_engine test_dem_history_carry test_dem_ghosts test_dem_contact_list test_dem_contact_law
+  test_couple_facet_penalty test_fem_jwl test_fem_mesh test_fem_radial_charge test_pack_size_distribution
+  test_diag_stress test_diag_waves test_model_systems test_scene_option_table test_sweep_table)
 asan_run="^($(IFS='|'; echo "${asan_tests[*]}")):|^cli:(bad_input|stability_map)$"
 asan_skip='^test_dem_engine:elastic frictionless assembly conserves energy - 3'
 asan="${BLASTGRAN_ASAN_DIR:-$here/build-asan}"
