@@ -3,9 +3,9 @@
 // steps and the cost per particle-step. The targets: C-12-50-0.84 (about 26 thousand
 // discs) under 5 s. Run: bench_pack --benchmark_filter=... (the full-ring cases take minutes).
 #include <benchmark/benchmark.h>
-#include <blastgran/pack/radius_expansion.hpp>
 #include <blastgran/diag/structure.hpp>
 #include <blastgran/diag/voronoi.hpp>
+#include <blastgran/pack/radius_expansion.hpp>
 
 #include <numbers>
 

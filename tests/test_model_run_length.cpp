@@ -1,10 +1,10 @@
 // The automatic run length (model/run_length.hpp), the motion check (scene/motion_check.hpp) and
 // the paper's system list (model/paper_systems.hpp).
+#include <blastgran/model/label.hpp>
 #include <blastgran/model/paper_systems.hpp>
 #include <blastgran/model/run_length.hpp>
 #include <blastgran/model/system_model.hpp>
 #include <blastgran/scene/buried_blast.hpp>
-#include <blastgran/model/label.hpp>
 #include <blastgran/scene/motion_check.hpp>
 
 #include <catch2/catch.hpp>

@@ -7,9 +7,9 @@
 // Without labels it lists the 12 systems whose labels the paper prints. M/C is reported with
 // the grain density given (default 2700 kg/m^3, the paper's); the paper's quoted M/C match
 // 2500 kg/m^3 (shared/reference/README.md, section 2, item 3), so both are listed.
+#include <blastgran/model/label.hpp>
 #include <blastgran/model/mass_ratio.hpp>
 #include <blastgran/model/system_model.hpp>
-#include <blastgran/model/label.hpp>
 
 #include <fmt/core.h>
 

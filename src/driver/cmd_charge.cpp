@@ -98,8 +98,7 @@ class SurfaceRecorder {
 /// Runs any charge model (fem::ChargeModel) to the end time, sampling its outer surface on a
 /// uniform time grid; a numerical breakdown ends the run with its state kept and the failure noted.
 template <class Charge>
-  requires ChargeModel<Charge>
-ChargeRun run_model(Charge& charge, const Inputs& in) {
+requires ChargeModel<Charge> ChargeRun run_model(Charge& charge, const Inputs& in) {
   ChargeRun run;
   SurfaceRecorder recorder(in.t_end_s);
   auto sample = [&](const Charge& c) {
@@ -269,7 +268,9 @@ int run_charge(const std::vector<std::string>& args) {
   write_profiles(dir, run);
   write_surface(dir, run);
   // NaN and Inf are written as null (io::Json), so are the Taylor errors of a run past D t = R.
-  const auto or_null = [&](double TaylorComparison::*member) { return cmp ? io::Json((*cmp).*member) : io::Json(); };
+  const auto or_null = [&](double TaylorComparison::*member) {
+    return cmp ? io::Json((*cmp).*member) : io::Json();
+  };
   auto summary = io::Json::object();
   summary["command"] = "charge";
   summary["geometry"] = in.geometry;

@@ -6,9 +6,9 @@
 #include <blastgran/io/atomic_file.hpp>
 #include <blastgran/io/json.hpp>
 #include <blastgran/io/output_folder.hpp>
+#include <blastgran/model/label.hpp>
 #include <blastgran/pack/packing_io.hpp>
 #include <blastgran/pack/radius_expansion.hpp>
-#include <blastgran/model/label.hpp>
 #include <blastgran/scene/sector.hpp>
 
 #include <fmt/core.h>
