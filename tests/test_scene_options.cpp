@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "input_error.hpp"
+
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -15,16 +17,7 @@ using scene::SceneOptions;
 
 namespace {
 
-/// The InputError message of `f`, or "" if it throws none.
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return {};
-}
+using blastgran::testing::error_of;
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 

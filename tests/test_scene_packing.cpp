@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "input_error.hpp"
+
 #include <string>
 
 using namespace blastgran;
@@ -19,15 +21,7 @@ scene::SceneOptions tiny_wedge() {
   return o;
 }
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return {};
-}
+using blastgran::testing::error_of;
 
 }  // namespace
 

@@ -152,6 +152,23 @@ double packing_fraction(const Domain<D>& domain, std::span<const double> radius)
   return volume / domain.volume();
 }
 
+/// The statistics the packer reports of a packing in `domain`: its fraction, largest overlap
+/// (images and walls included) and the mean and sample standard deviation of the diameters. Also
+/// for packings made elsewhere (scene::BuriedBlast(options, packing)), so they compare bit for bit.
+template <int D>
+void measure_packing(const Domain<D>& domain, Packing<D>& p) {
+  p.phi_achieved = packing_fraction<D>(domain, p.radius);
+  p.max_overlap_m = std::max(0.0, max_overlap<D>(domain, p.position, p.radius));
+  double sum = 0.0, sum2 = 0.0;
+  for (double r : p.radius) {
+    sum += 2.0 * r;
+    sum2 += 4.0 * r * r;
+  }
+  const double n = double(p.radius.size());
+  p.d_mean_m = sum / n;
+  p.d_std_m = std::sqrt(std::max(0.0, sum2 / n - p.d_mean_m * p.d_mean_m) * n / std::max(1.0, n - 1));
+}
+
 /// Thickness of the wall layer's missing fraction at a mirror line [mean grain diameters]: a
 /// mirror line acts on the grains as a frictionless wall (a grain cannot straddle its image), and
 /// the grains next to it pack less densely. Measured on C-12-50-0.84 (22.5 deg, seed 1): a
@@ -224,17 +241,7 @@ class RadiusExpansion {
     result.position = x_;
     result.radius = radius_;
     result.phi_target = options_.phi_target;
-    result.phi_achieved = packing_fraction<D>(domain_, radius_);
-    result.max_overlap_m = std::max(0.0, max_overlap<D>(domain_, result.position, result.radius));
-    double sum = 0.0, sum2 = 0.0;
-    for (double r : radius_) {
-      sum += 2.0 * r;
-      sum2 += 4.0 * r * r;
-    }
-    const double n = double(radius_.size());
-    result.d_mean_m = sum / n;
-    result.d_std_m =
-        std::sqrt(std::max(0.0, sum2 / n - result.d_mean_m * result.d_mean_m) * n / std::max(1.0, n - 1));
+    measure_packing<D>(domain_, result);
     result.iterations = iterations_;
     result.expansions = expansions_;
     result.neighbour_builds = builds_;

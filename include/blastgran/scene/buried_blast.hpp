@@ -500,18 +500,8 @@ class BuriedBlast {
   static pack::Packing<D> fitted_packing(const SceneOptions& o, pack::Packing<D> p) {
     if constexpr (D == 2) check_charge_inner_fraction_applies(o);
     check_packing_fits(o, p, "given");
-    const auto domain = packing_domain(o);
     p.phi_target = o.geometry().phi0;
-    p.phi_achieved = pack::packing_fraction<D>(domain, p.radius);
-    p.max_overlap_m = std::max(0.0, pack::max_overlap<D>(domain, p.position, p.radius));
-    double sum = 0.0, sum2 = 0.0;
-    for (double r : p.radius) {
-      sum += 2.0 * r;
-      sum2 += 4.0 * r * r;
-    }
-    const double n = double(p.radius.size());
-    p.d_mean_m = sum / n;
-    p.d_std_m = std::sqrt(std::max(0.0, sum2 / n - p.d_mean_m * p.d_mean_m) * n / std::max(1.0, n - 1));
+    pack::measure_packing<D>(packing_domain(o), p);
     return p;
   }
 
