@@ -3,7 +3,10 @@
 // (argument vectors, no shell), gathered by this process into DIR/runs.csv and DIR/table2.csv
 // (study/sweep_table.hpp). Resumable run by run: a complete run is read back, one with a
 // checkpoint resumed, the others started; killed and restarted with the same arguments it gives
-// the same tables (each run on one thread, whose results are the reference).
+// the same tables (each run on one thread, whose results are the reference). A --scene file sets
+// what every run shares (grains, charge, explosive, numerics: a study's variant); DIR/scene.toml
+// keeps its bytes, which every worker reads.
+#include <blastgran/io/checkpoint.hpp>
 #include <blastgran/io/output_folder.hpp>
 #include <blastgran/model/paper_systems.hpp>
 #include <blastgran/scene/run.hpp>
@@ -27,6 +30,7 @@
 
 #include "cli.hpp"
 #include "mpi_session.hpp"
+#include "scene_file.hpp"
 #include "stop_signals.hpp"
 
 namespace {
@@ -64,9 +68,33 @@ std::vector<std::string> parse_systems(const std::string& text) {
   return out;
 }
 
-/// The scene of one job, as `blastgran run` would build it, checked before anything is written.
-scene::RunOptions job_options(const study::SweepArguments& a, const std::string& label, std::uint64_t seed) {
+/// Scene-file keys the sweep sets itself (its own options and the job's system and seed): a
+/// --scene file that gives one is refused rather than silently overridden.
+bool owned_by_sweep(const std::string& key) {
+  static const std::set<std::string> owned = {
+      "run.seed",           "run.t_end_tau", "run.threads",          "run.out",
+      "run.vtk_every_tau",  "run.plot",      "grains.packing_route", "grains.packing_max_overlap_d",
+      "grains.packing_file"};
+  return key.rfind("geometry.", 0) == 0 || owned.count(key) > 0;
+}
+
+/// The settings every job shares: the defaults of `blastgran run`, with the --scene file's.
+scene::RunOptions shared_options(const std::string& scene_path, const std::string& scene_text) {
   scene::RunOptions o;
+  if (scene_path.empty()) return o;
+  const auto keys = driver::apply_scene_text(scene_text, scene_path, o);
+  for (const auto& key : keys.given)
+    require(!owned_by_sweep(key),
+            "sweep: scene file '{}' sets {}, which the sweep sets for each run (--systems, --seeds, "
+            "--t-end, --sector, --domain, --packing-route): remove it from the file",
+            scene_path, key);
+  return o;
+}
+
+/// The scene of one job, as `blastgran run` would build it, checked before anything is written.
+scene::RunOptions job_options(const scene::RunOptions& shared, const study::SweepArguments& a,
+                              const std::string& label, std::uint64_t seed) {
+  scene::RunOptions o = shared;
   auto& s = o.scene;
   s.label = label;
   s.seed = seed;
@@ -99,7 +127,7 @@ fs::path own_executable() {
 
 int sweep(const std::vector<std::string>& args) {
   namespace po = cli::po;
-  std::string systems = "all", out;
+  std::string systems = "all", out, scene_path;
   int seeds = 1, jobs = 1;
   study::SweepArguments a;
   po::options_description described("sweep");
@@ -114,12 +142,15 @@ int sweep(const std::vector<std::string>& args) {
       "overlap-free | overlap (past jamming keep the residual overlaps: the shells at 0.68)")(
       "packing-max-overlap", cli::with_default(&a.packing_max_overlap),
       "route overlap: largest pair overlap accepted [d_mean], (0, 0.2]")(
+      "scene", po::value(&scene_path),
+      "a TOML scene file applied to every run: grains, charge, explosive, numerics (not [geometry], "
+      "seed, t_end, threads, out, frames, plot or the packing route and file, which the sweep sets)")(
       "out", po::value(&out), "sweep folder (runs/, logs/, sweep.json, runs.csv, table2.csv)");
   po::variables_map values;
   if (!cli::parse_options(
           "sweep",
           "[--systems all|LABEL,LABEL...] [--seeds N] [--jobs J] [--t-end TAU] [--sector DEG] "
-          "[--domain D] [--packing-route overlap-free|overlap] --out DIR",
+          "[--domain D] [--packing-route overlap-free|overlap] [--scene FILE.toml] --out DIR",
           described, args, values))
     return 0;
   const auto world = driver::mpi_world();
@@ -143,6 +174,11 @@ int sweep(const std::vector<std::string>& args) {
           "sweep: --packing-max-overlap {} d_mean must lie in (0, 0.2]", a.packing_max_overlap);
   a.systems = parse_systems(systems);
   a.seeds = seeds;
+  const std::string scene_text =
+      scene_path.empty() ? std::string()
+                         : io::read_regular_file(scene_path, driver::max_scene_file_bytes, "scene file");
+  const scene::RunOptions shared = shared_options(scene_path, scene_text);
+  if (!scene_path.empty()) a.scene_fnv1a = fmt::format("{:016x}", io::fnv1a64(scene_text));
   bool any_2d = false, any_3d = false;
   for (const auto& label : a.systems) (model::parse_label(label).dimension == 2 ? any_2d : any_3d) = true;
   require(any_2d || values["sector"].defaulted(),
@@ -152,18 +188,18 @@ int sweep(const std::vector<std::string>& args) {
           "sweep: --domain '{}' applies to spherical (S) systems, and --systems lists none",
           io::printable(a.domain));
   // Every job's scene is checked before the folder is touched.
-  for (const auto& label : a.systems) job_options(a, label, 1);
+  for (const auto& label : a.systems) job_options(shared, a, label, 1);
 
   const fs::path dir(out);
   io::FolderLock lock(dir);
   io::remove_own_temporaries(dir, study::is_sweep_output);
   const fs::path record = dir / "sweep.json";
-  if (fs::exists(record))
-    a.check_same_as(record);
-  else
-    io::write_json_file(record, a.json());
+  if (fs::exists(record)) a.check_same_as(record);
+  io::write_json_file(record, a.json());  // unchanged, or with more seeds
   io::ensure_folder(dir / "runs");
   io::ensure_folder(dir / "logs");
+  const fs::path scene_copy = dir / "scene.toml";
+  if (!scene_path.empty()) io::write_file_atomic(scene_copy, scene_text);  // the bytes sweep.json names
 
   // The job list, and the record of each from its folder (read back, or pending).
   std::vector<study::SweepJob> pending;
@@ -201,9 +237,10 @@ int sweep(const std::vector<std::string>& args) {
   const std::string exe = own_executable().string();
   const study::ProcessPool::Command command = [&](const study::SweepJob& job) -> std::vector<std::string> {
     if (job.resume) return {exe, "resume", job.folder.string(), "--threads", "1", "--no-plot"};
-    const auto o = job_options(a, job.label, job.seed);
+    const auto o = job_options(shared, a, job.label, job.seed);
     std::vector<std::string> argv = {exe,       "run",    "--system",
                                      job.label, "--seed", fmt::format("{}", job.seed)};
+    if (!scene_path.empty()) argv.insert(argv.end(), {"--scene", scene_copy.string()});
     if (o.scene.geometry().dimension == 2)
       argv.insert(argv.end(), {"--sector", fmt::format("{}", a.sector_deg)});
     else

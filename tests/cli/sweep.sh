@@ -107,9 +107,12 @@ if [ "$code" -eq 143 ]; then
   grep -q "interrupted by SIGTERM" "$out/b1.txt" || { cat "$out/b1.txt" >&2; exit 1; }
 fi
 # A restart with other arguments is refused, naming the difference.
-code=0; "$exe" sweep --systems C-12-15-0.7,C-12-24-0.8 --seeds 3 --jobs 2 --sector 22.5 --out "$out/b" > /dev/null 2> "$out/b-bad.err" || code=$?
-[ "$code" -eq 2 ] && grep -q -- "holds a sweep with --seeds 2, not 3" "$out/b-bad.err" ||
+code=0; "$exe" sweep "${args[@]}" --t-end 3 --jobs 2 --out "$out/b" > /dev/null 2> "$out/b-bad.err" || code=$?
+[ "$code" -eq 2 ] && grep -q -- "holds a sweep with --t-end 0, not 3" "$out/b-bad.err" ||
   { echo "sweep: changed arguments not refused (exit $code)" >&2; cat "$out/b-bad.err" >&2; exit 1; }
+code=0; "$exe" sweep --systems C-12-15-0.7,C-12-24-0.8 --seeds 1 --jobs 2 --sector 22.5 --out "$out/b" > /dev/null 2> "$out/b-bad.err" || code=$?
+[ "$code" -eq 2 ] && grep -q -- "holds a sweep with --seeds 2, more than 1" "$out/b-bad.err" ||
+  { echo "sweep: fewer seeds not refused (exit $code)" >&2; cat "$out/b-bad.err" >&2; exit 1; }
 "$exe" sweep "${args[@]}" --jobs 2 --out "$out/b" > "$out/b2.txt" 2>&1 || { cat "$out/b2.txt" >&2; exit 1; }
 same_tables "$out/b" "a kill after the first run"
 [ "$(cat "$out/b/notes.txt")" = "the user's notes" ] || { echo "sweep: the user's file was touched" >&2; exit 1; }
@@ -154,4 +157,44 @@ cp "$out/a/runs.csv" "$out/a/table2.csv" "$out/"
 "$exe" sweep "${args[@]}" --jobs 2 --out "$out/a" > "$out/a2.txt" 2>&1
 grep -q "0 to run" "$out/a2.txt" || { cat "$out/a2.txt" >&2; exit 1; }
 cmp "$out/runs.csv" "$out/a/runs.csv" && cmp "$out/table2.csv" "$out/a/table2.csv"
+
+# 6. More seeds extend a sweep: seed 3 of each system runs, seeds 1-2 are read back unchanged.
+cp -r "$out/a" "$out/e"
+"$exe" sweep --systems C-12-15-0.7,C-12-24-0.8 --seeds 3 --jobs 2 --sector 22.5 --out "$out/e" > "$out/e.txt" 2>&1 ||
+  { cat "$out/e.txt" >&2; exit 1; }
+grep -q "6 runs in .*; 2 to run" "$out/e.txt" || { cat "$out/e.txt" >&2; exit 1; }
+diff <(grep -v ",3,2,22.5-mirror" "$out/e/runs.csv") "$out/a/runs.csv" >&2 ||
+  { echo "sweep: extending the seeds changed the runs already done" >&2; exit 1; }
+/usr/bin/python3 - "$out/e" <<'PY'
+import csv, json, os, sys
+d = sys.argv[1]
+assert [t["n_runs"] for t in csv.DictReader(open(os.path.join(d, "table2.csv")))] == ["3", "3"]
+assert json.load(open(os.path.join(d, "sweep.json")))["seeds"] == 3
+PY
+
+# 7. A scene file sets what every run shares; DIR/scene.toml keeps its bytes, each run reads it
+#    (its summary echoes the setting); a restart with another file, and a file that sets what the
+#    sweep sets (geometry, seed), are refused before anything is written.
+printf '[grains]\ndamping_ratio = 0.1\n[run]\ndt_fraction = 0.025\n' > "$out/scene.toml"
+"$exe" sweep --systems C-12-15-0.7 --seeds 1 --sector 22.5 --scene "$out/scene.toml" --out "$out/f" > "$out/f.txt" 2>&1 ||
+  { cat "$out/f.txt" >&2; exit 1; }
+cmp "$out/scene.toml" "$out/f/scene.toml"
+/usr/bin/python3 - "$out/f" <<'PY'
+import json, os, sys
+d = sys.argv[1]
+s = json.load(open(os.path.join(d, "runs", "C-12-15-0.7-s1", "summary.json")))
+inputs = s["inputs"]
+assert inputs["grains"]["damping_ratio"] == 0.1 and inputs["run"]["dt_fraction"] == 0.025, inputs
+assert len(json.load(open(os.path.join(d, "sweep.json")))["scene_fnv1a"]) == 16
+PY
+printf '[grains]\ndamping_ratio = 0.3\n' > "$out/scene2.toml"
+code=0; "$exe" sweep --systems C-12-15-0.7 --seeds 1 --sector 22.5 --scene "$out/scene2.toml" --out "$out/f" > /dev/null 2> "$out/f-bad.err" || code=$?
+[ "$code" -eq 2 ] && grep -q -- "holds a sweep with --scene a scene file of FNV-1a" "$out/f-bad.err" ||
+  { echo "sweep: another scene file not refused (exit $code)" >&2; cat "$out/f-bad.err" >&2; exit 1; }
+for bad in '[geometry]\nphi0 = 0.7\n' '[run]\nseed = 4\n'; do
+  printf "$bad" > "$out/scene3.toml"
+  code=0; "$exe" sweep --systems C-12-15-0.7 --seeds 1 --sector 22.5 --scene "$out/scene3.toml" --out "$out/g" > /dev/null 2> "$out/g.err" || code=$?
+  [ "$code" -eq 2 ] && grep -q "which the sweep sets for each run" "$out/g.err" && [ ! -e "$out/g" ] ||
+    { echo "sweep: a scene file setting '$bad' not refused (exit $code)" >&2; cat "$out/g.err" >&2; exit 1; }
+done
 echo "sweep: ok"

@@ -19,6 +19,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -96,14 +97,21 @@ constexpr Tag tag_of() {
   if constexpr (std::is_same_v<T, std::vector<double>>) return Tag::f64_list;
 }
 
+/// The file value (in f's unit) of the SI value x: the one of v and its two neighbours that
+/// converts back to x exactly, so that its shortest decimal text reads back to x.
+template <class F>
+double file_value(double x, const F& f) {
+  if (f.scale == 1.0 && f.divisor == 0.0) return x;
+  const double v = f.divisor != 0.0 ? x * f.divisor : x / f.scale;
+  for (double candidate : {v, std::nextafter(v, -INFINITY), std::nextafter(v, INFINITY)})
+    if (f.to_si(candidate) == x) return candidate;
+  return v;
+}
+
 /// The shortest decimal text of a file value that converts back to the SI value x exactly.
 template <class F>
 std::string scaled_text(double x, const F& f) {
-  if (f.scale == 1.0 && f.divisor == 0.0) return fmt::format("{}", x);
-  const double v = f.divisor != 0.0 ? x * f.divisor : x / f.scale;
-  for (double candidate : {v, std::nextafter(v, -INFINITY), std::nextafter(v, INFINITY)})
-    if (f.to_si(candidate) == x) return fmt::format("{}", candidate);
-  return fmt::format("{}", v);
+  return fmt::format("{}", file_value(x, f));
 }
 
 }  // namespace detail
@@ -183,12 +191,32 @@ io::Json option_json(const OptionField<O>& f, const O& o) {
   return std::visit([&](auto member) { return io::Json(o.*member); }, f.member);
 }
 
-/// Every field with a section into `object`[section][key] (SI member values): the inputs echo.
+/// A field's value as JSON in the unit its key names (d_mean_um in um): the scene file's value.
+template <class O>
+io::Json option_file_json(const OptionField<O>& f, const O& o) {
+  return std::visit(
+      [&](auto member) {
+        using T = std::remove_cvref_t<decltype(o.*member)>;
+        if constexpr (std::is_same_v<T, double>) {
+          return io::Json(detail::file_value(o.*member, f));
+        } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+          std::vector<double> values;
+          for (double x : o.*member) values.push_back(detail::file_value(x, f));
+          return io::Json(values);
+        } else {
+          return io::Json(o.*member);
+        }
+      },
+      f.member);
+}
+
+/// Every field with a section into `object`[section][key], in the key's unit (the values a scene
+/// file would give): the inputs echo.
 template <class O>
 void echo_options(io::Json& object, const OptionTable<O>& table, const O& o) {
   for (const auto& f : table)
     if (!f.section.empty() && f.echo)
-      object[f.section][f.name().substr(f.section.size() + 1)] = option_json(f, o);
+      object[f.section][f.name().substr(f.section.size() + 1)] = option_file_json(f, o);
 }
 
 /// The flat echo keys kept from before (OptionField::json) into `summary`.

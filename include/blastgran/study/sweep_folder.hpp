@@ -1,7 +1,8 @@
 #pragma once
 // A sweep's folder: DIR/sweep.json (the arguments that define its jobs), DIR/runs/<label>-s<seed>/
 // (one `blastgran run` folder per job), DIR/logs/<label>-s<seed>.log (a worker's output),
-// DIR/runs.csv and DIR/table2.csv (study/sweep_table.hpp). What state a job's folder is in, and
+// DIR/runs.csv and DIR/table2.csv (study/sweep_table.hpp), and DIR/scene.toml (the copy of a
+// --scene file that every run reads). What state a job's folder is in, and
 // its record for the tables, are read here; nothing in the folder is deleted but the
 // temporaries of our own atomic writes.
 #include <blastgran/core/error.hpp>
@@ -23,7 +24,7 @@ namespace blastgran::study {
 
 /// The files a sweep writes into DIR (their atomic writes' temporaries are ours to remove).
 inline bool is_sweep_output(std::string_view name) {
-  return name == "sweep.json" || name == "runs.csv" || name == "table2.csv";
+  return name == "sweep.json" || name == "runs.csv" || name == "table2.csv" || name == "scene.toml";
 }
 
 /// What defines a sweep's jobs and their results (not --jobs: how many run at a time does not
@@ -36,6 +37,7 @@ struct SweepArguments {
   std::string domain = "1/48";
   std::string packing_route = "overlap-free";  // scene::SceneOptions::packing_route
   double packing_max_overlap = 0.05;           // [d_mean], route overlap only
+  std::string scene_fnv1a;                     // FNV-1a (hex) of the --scene file's bytes; "" = none
 
   std::string systems_joined() const {
     std::string out;
@@ -54,10 +56,12 @@ struct SweepArguments {
     j["domain"] = domain;
     j["packing_route"] = packing_route;
     j["packing_max_overlap_d"] = packing_max_overlap;
+    j["scene_fnv1a"] = scene_fnv1a;
     return j;
   }
 
-  /// Refuses (InputError, one line naming the first difference) a sweep.json of other arguments.
+  /// Refuses (InputError, one line naming the first difference) a sweep.json of other arguments;
+  /// a larger --seeds is accepted (the caller then rewrites sweep.json).
   void check_same_as(const std::filesystem::path& file) const {
     const auto old = io::read_json_scalars_file(file, "sweep file");
     const std::string folder = file.parent_path().string();
@@ -74,8 +78,12 @@ struct SweepArguments {
     };
     const std::string old_systems = old.string("systems").value_or("(none)");
     if (old_systems != systems_joined()) differ("--systems", old_systems, systems_joined());
-    if (old.number("seeds") != double(seeds))
-      differ("--seeds", text(old.number("seeds")), fmt::format("{}", seeds));
+    // More seeds extend the sweep (seeds old+1..N join it); fewer would orphan runs.
+    if (!(old.number("seeds") <= double(seeds)))
+      fail(
+          "sweep: '{}' holds a sweep with --seeds {}, more than {}: give at least {} (more seeds extend a "
+          "sweep), or choose another --out",
+          folder, text(old.number("seeds")), seeds, text(old.number("seeds")));
     if (old.number("t_end_tau") != t_end_tau)
       differ("--t-end", text(old.number("t_end_tau")), fmt::format("{}", t_end_tau));
     if (old.number("sector_deg") != sector_deg)
@@ -88,6 +96,12 @@ struct SweepArguments {
     const double old_bound = old.number("packing_max_overlap_d").value_or(0.05);
     if (packing_route == "overlap" && old_bound != packing_max_overlap)
       differ("--packing-max-overlap", fmt::format("{}", old_bound), fmt::format("{}", packing_max_overlap));
+    // Absent from earlier versions' sweep.json: no scene file.
+    const std::string old_scene = old.string("scene_fnv1a").value_or("");
+    const auto scene_text = [](const std::string& hash) {
+      return hash.empty() ? std::string("no scene file") : "a scene file of FNV-1a " + hash;
+    };
+    if (old_scene != scene_fnv1a) differ("--scene", scene_text(old_scene), scene_text(scene_fnv1a));
   }
 };
 
