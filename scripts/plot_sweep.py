@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Figures of a sweep folder (`blastgran sweep --out DIR`) for `blastgran report DIR`.
 
-Usage: plot_sweep.py DIR. Reads DIR/table2.csv and, for the fig06-like panel, the time series of the
-run folders DIR/runs/<label>-s<seed>/timeseries.csv; writes DIR/figures/*.png (each written to a
+Usage: plot_sweep.py DIR [SWEEP_DIR ...]. Reads DIR/table2.csv and, for the fig06-like panel, the time
+series of the run folders DIR/runs/<label>-s<seed>/timeseries.csv (of each SWEEP_DIR instead, where
+given: DIR is then the merged folder of `blastgran report SWEEP_DIR... --out-dir DIR`); writes DIR/figures/*.png (each written to a
 temporary and renamed, so a killed script leaves no half figure under a figure's name). The captions
 are in the report (include/blastgran/study/paper_comparison.hpp). matplotlib, Agg backend."""
 import csv
@@ -215,19 +216,30 @@ def gurney(rows, folder):
     save(fig, folder, "gurney_ratio.png")
 
 
+RUN_FOLDERS = []  # the sweep folders whose runs/ hold the run folders (DIR, or the report's sources)
+
+
+def run_folders(label):
+    """The run folders <label>-s<seed> of every sweep folder in RUN_FOLDERS, sorted by name."""
+    out = []
+    for sweep in RUN_FOLDERS:
+        runs_dir = os.path.join(sweep, "runs")
+        for name in sorted(os.listdir(runs_dir)) if os.path.isdir(runs_dir) else []:
+            if name.startswith(label + "-s"):
+                out.append((name, os.path.join(runs_dir, name)))
+    return out
+
+
 def fig06(rows, folder):
     targets = (4.7, 13.0, 27.0)  # the paper's Fig. 6a-c
     fig, axes = plt.subplots(1, len(targets), figsize=(13, 4))
-    runs_dir = os.path.join(folder, "runs")
     scale_t, scale_v = math.sqrt(E_G / E_G_MO), math.sqrt(E_G_MO / E_G)
     for ax, target in zip(axes, targets):
         near = [r for r in rows if abs(math.log(r["mc"] / target)) < math.log(1.25)]
         drawn = 0
         for k, r in enumerate(near):
-            for seed_dir in sorted(os.listdir(runs_dir)) if os.path.isdir(runs_dir) else []:
-                if not seed_dir.startswith(r["label"] + "-s"):
-                    continue
-                path = os.path.join(runs_dir, seed_dir, "timeseries.csv")
+            for seed_dir, run in run_folders(r["label"]):
+                path = os.path.join(run, "timeseries.csv")
                 if not os.path.isfile(path):
                     continue
                 t, v = [], []
@@ -247,13 +259,15 @@ def fig06(rows, folder):
     save(fig, folder, "fig06_scaled_vmean.png")
 
 
-def main(folder):
+def main(folder, sources):
+    RUN_FOLDERS[:] = sources or [folder]
     rows = read_table(folder)
     for plot in (fig04, vbw_phi0, vbw_mc, wave_speeds, thresholds, gurney, fig06):
         plot(rows, folder)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        raise SystemExit("usage: plot_sweep.py DIR (a blastgran sweep folder)")
-    main(sys.argv[1])
+    if len(sys.argv) < 2:
+        raise SystemExit("usage: plot_sweep.py DIR [SWEEP_DIR ...] (DIR: a sweep folder, or the merged "
+                         "folder of `blastgran report` whose runs are in the SWEEP_DIRs)")
+    main(sys.argv[1], sys.argv[2:])

@@ -131,4 +131,30 @@ if "$exe" report "$n" --no-plot --note "$out/bad-note.md" --out "$out/bad-noted.
 fi
 grep -q "holds a control character (byte 27)" "$out/bad-note.err" || { cat "$out/bad-note.err" >&2; exit 1; }
 [ ! -e "$out/bad-noted.md" ] || { echo "report: wrote a markdown despite the bad note" >&2; exit 1; }
+
+# Several sweep folders: their tables merged into --out-dir (each system from one sweep), the report
+# names every sweep, the figures find the runs in the source folders; the sources are not written.
+e="$out/sweep2"
+"$exe" sweep --systems C-12-20-0.8 --seeds 1 --sector 22.5 --out "$e" > "$out/sweep2.txt" 2>&1 ||
+  { cat "$out/sweep2.txt"; exit 1; }
+(cd "$e" && find . | sort) > "$out/before2.txt"
+m="$out/merged"
+"$exe" report "$n" "$e" --out-dir "$m" > "$out/merged.txt" 2>&1 || { cat "$out/merged.txt"; exit 1; }
+grep -q "3 systems of 2 sweep folders; 7 of 7 figures" "$out/merged.txt" || { cat "$out/merged.txt"; exit 1; }
+(cd "$e" && find . | sort) | cmp - "$out/before2.txt" || { echo "report: wrote into a source folder" >&2; exit 1; }
+cmp "$m/table2.csv" <(cat "$n/table2.csv"; tail -n +2 "$e/table2.csv")
+cmp "$m/runs.csv" <(cat "$n/runs.csv"; tail -n +2 "$e/runs.csv")
+grep -q "Sweep \`$n\`: systems C-12-15-0.7,C-12-24-0.8; 2 seed" "$m/paper_comparison.md"
+grep -q "Sweep \`$e\`: systems C-12-20-0.8; 1 seed" "$m/paper_comparison.md"
+grep -q "| C-12-20-0.8 |" "$m/paper_comparison.md"
+merge_error() {  # merge_error TEXT ARGS...
+  local text="$1"; shift
+  if "$exe" report "$@" --no-plot > /dev/null 2> "$out/bad.err"; then echo "report: accepted $*" >&2; exit 1; fi
+  [ "$(wc -l < "$out/bad.err")" -eq 1 ] && grep -qF -- "$text" "$out/bad.err" ||
+    { echo "report: expected '$text', got:" >&2; cat "$out/bad.err" >&2; exit 1; }
+}
+merge_error "give the folder for it (--out-dir D)" "$n" "$e"
+merge_error "system C-12-20-0.8 appears twice" "$n" "$e" "$e" --out-dir "$out/m2"
+merge_error "is one of the sweep folders" "$n" "$e" --out-dir "$e"
+[ ! -e "$out/m2" ] || { echo "report: wrote a merged folder for refused input" >&2; exit 1; }
 echo "report: ok"

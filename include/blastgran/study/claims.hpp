@@ -366,12 +366,10 @@ inline std::vector<std::string> labels_of(const std::vector<const Table2Row*>& r
 
 /// The paper's M/C of its series ends (21 -> 436, 7 -> 363) are those of a grain density of
 /// 2500 kg/m^3 (shared/reference/systems.csv MC_rho2500); ours use Eq. 1 with 2700 kg/m^3.
-inline std::string mass_ratio_note(int dimension) {
-  const auto mc = [](const char* label) {
+inline std::string mass_ratio_note(const std::string& from, const std::string& to) {
+  const auto mc = [](const std::string& label) {
     return model::system_numbers(model::parse_label(label)).mass_ratio;
   };
-  const char* from = dimension == 2 ? "C-12-50-0.84" : "S-12-24-0.68";
-  const char* to = dimension == 2 ? "C-12-220-0.84" : "S-12-84-0.68";
   return fmt::format(
       "our M/C {:.3g} -> {:.3g} (Eq. 1, grain density 2700 kg/m^3; the paper's ends match 2500: "
       "shared/reference/README.md, section 2, item 3)",
@@ -384,9 +382,10 @@ inline std::vector<Claim> paper_claims(const Table2& table) {
   const std::vector<double> phi_series = {0.4, 0.52, 0.6, 0.69, 0.76, 0.84};
 
   // --- Sec. 5.1, Table 2: V~_BW falls with the ring thickness (M/C).
-  claims.push_back(drop_claim(
-      table, "vbw-mc-2d", "V~_BW falls as M/C goes from 21 to 436 (2D, R_in,0 = 12 mm, phi0 = 0.84)",
-      "Sec. 5.1, Table 2", 0.222, "C-12-50-0.84", "C-12-220-0.84", mass_ratio_note(2)));
+  claims.push_back(drop_claim(table, "vbw-mc-2d",
+                              "V~_BW falls as M/C goes from 21 to 436 (2D, R_in,0 = 12 mm, phi0 = 0.84)",
+                              "Sec. 5.1, Table 2", 0.222, "C-12-50-0.84", "C-12-220-0.84",
+                              mass_ratio_note("C-12-50-0.84", "C-12-220-0.84")));
   {
     // 3D: the paper's S-12-24-0.68 -> S-12-84-0.68; a sweep that ran the S systems at another phi0
     // is compared at that phi0 (and says so).
@@ -402,7 +401,7 @@ inline std::vector<Claim> paper_claims(const Table2& table) {
                                a->system.phi0);
           }
     }
-    note += (note.empty() ? "" : "; ") + mass_ratio_note(3);
+    note += (note.empty() ? "" : "; ") + mass_ratio_note(from, to);
     claims.push_back(drop_claim(table, "vbw-mc-3d",
                                 "V~_BW falls as M/C goes from 7 to 363 (3D, R_in,0 = 12 mm)",
                                 "Sec. 5.1, Table 2", 0.154, from, to, note));

@@ -20,6 +20,7 @@ struct SweepDescription {
   std::string seeds, t_end_tau, sector_deg, domain, sweep_version;
   std::string report_version;  // this blastgran
   std::string note;            // `report --note FILE`: who made the sweep, on what machine, how long
+  std::string scene_fnv1a;     // sweep.json "scene_fnv1a": the --scene file's hash ("" = none)
 };
 
 /// A figure of the report: its file (relative to the markdown), caption, and whether it exists.
@@ -85,20 +86,60 @@ inline std::string markdown_rule(std::size_t columns) {
 }
 
 /// The whole of paper_comparison.md.
+/// The report of one sweep folder (`blastgran report DIR`).
+inline std::string comparison_markdown(const SweepDescription& sweep, const Table2& table,
+                                       const RunStatusCounts& statuses,
+                                       const std::vector<ReportFigure>& figures);
+
+/// The report of several sweep folders merged into one table (`blastgran report DIR DIR...
+/// --out-dir D`): one sentence per sweep; `note` as --note.
+inline std::string comparison_markdown(const std::vector<SweepDescription>& sweeps, const std::string& note,
+                                       const Table2& table, const RunStatusCounts& statuses,
+                                       const std::vector<ReportFigure>& figures);
+
+namespace detail {
+
+inline std::string sweep_sentence(const SweepDescription& sweep) {
+  return fmt::format(
+      "Sweep `{}`: systems {}; {} seed(s) each; t_end {} tau (0: automatic per system); 2D sector "
+      "{} deg; 3D domain {}{}. Sweep made by blastgran {} (sweep.json records the version, no commit)",
+      sweep.folder, sweep.systems, sweep.seeds, sweep.t_end_tau, sweep.sector_deg, sweep.domain,
+      sweep.scene_fnv1a.empty()
+          ? std::string()
+          : fmt::format("; every run with the scene file scene.toml (FNV-1a {})", sweep.scene_fnv1a),
+      sweep.sweep_version);
+}
+
+inline std::string comparison_body(const Table2& table, const RunStatusCounts& statuses,
+                                   const std::vector<ReportFigure>& figures);
+
+}  // namespace detail
+
+inline std::string comparison_markdown(const std::vector<SweepDescription>& sweeps, const std::string& note,
+                                       const Table2& table, const RunStatusCounts& statuses,
+                                       const std::vector<ReportFigure>& figures) {
+  std::string md;
+  md += sweeps.size() == 1 ? "# The paper's statements beside this sweep\n\n"
+                           : "# The paper's statements beside these sweeps\n\n";
+  for (const auto& sweep : sweeps) md += detail::sweep_sentence(sweep) + ". ";
+  md += fmt::format(
+      "Report by blastgran {} (`blastgran report`). "
+      "Numbers from `table2.csv` (mean +- sample sd over the runs that found the quantity, n of "
+      "them); paper numbers cite the paper's section, figure or table.\n\n",
+      sweeps.empty() ? std::string("?") : sweeps.front().report_version);
+  if (!note.empty()) md += note + (note.ends_with('\n') ? "\n" : "\n\n");
+  return md + detail::comparison_body(table, statuses, figures);
+}
+
 inline std::string comparison_markdown(const SweepDescription& sweep, const Table2& table,
                                        const RunStatusCounts& statuses,
                                        const std::vector<ReportFigure>& figures) {
+  return comparison_markdown(std::vector<SweepDescription>{sweep}, sweep.note, table, statuses, figures);
+}
+
+inline std::string detail::comparison_body(const Table2& table, const RunStatusCounts& statuses,
+                                           const std::vector<ReportFigure>& figures) {
   std::string md;
-  md += "# The paper's statements beside this sweep\n\n";
-  md += fmt::format(
-      "Sweep `{}`: systems {}; {} seed(s) each; t_end {} tau (0: automatic per system); 2D sector "
-      "{} deg; 3D domain {}. Sweep made by blastgran {} (sweep.json records the version, no commit); report "
-      "by blastgran {} (`blastgran report`). "
-      "Numbers from `table2.csv` (mean +- sample sd over the runs that found the quantity, n of "
-      "them); paper numbers cite the paper's section, figure or table.\n\n",
-      sweep.folder, sweep.systems, sweep.seeds, sweep.t_end_tau, sweep.sector_deg, sweep.domain,
-      sweep.sweep_version, sweep.report_version);
-  if (!sweep.note.empty()) md += sweep.note + (sweep.note.ends_with('\n') ? "\n" : "\n\n");
 
   md += "## Claims\n\n";
   md += markdown_row({"id", "the paper says", "where", "paper", "ours", "verdict", "note"});
