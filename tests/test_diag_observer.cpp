@@ -3,6 +3,7 @@
 // sector / wedge / octant domains, ghosts carried back), the charge's penalty contacts against
 // the scene's own energy tally, and the RunObserver on a real coupled run of C-12-50-0.84.
 #include <blastgran/core/rng.hpp>
+#include <blastgran/diag/compaction_check.hpp>
 #include <blastgran/diag/contact_adapter.hpp>
 #include <blastgran/diag/particle_stress.hpp>
 #include <blastgran/model/blast_compaction.hpp>
@@ -359,45 +360,32 @@ TEST_CASE("observer: the BW speed agrees with the blast compaction model on the 
   const auto& run = coupled_run();
   const auto& w = run.analysis().waves;
   const auto& f = run.observer().field();
-  REQUIRE(w.V_BW);
-  REQUIRE(w.t_DW_in);
-  const double t0 = *w.t_DW_in;
-  // phi_comp: the mean <phi_p> of the bands between the inner surface and the BW when the BW is
-  // at mid-ring.
-  const double t_mid = w.BW.fit.solve(0.5);
-  const std::size_t it = f.nearest_sample(t_mid);
-  double phi_comp = 0.0;
-  int count = 0;
-  for (std::size_t ir = 0; ir < f.bands(); ++ir)
-    if (f.r[ir] > f.r_inner[it] + 0.05 && f.r[ir] < 0.45) {
-      phi_comp += f.volume_fraction[f.index(it, ir)];
-      ++count;
-    }
-  REQUIRE(count > 3);
-  phi_comp /= count;
   const double phi0 = run.blast().packing().phi_achieved;
-  INFO("phi_comp = " << phi_comp << ", phi0 = " << phi0);
-  REQUIRE(phi_comp > phi0);
-  const auto& xy = f.coordinates;
-  model::BlastCompactionInput in;
-  in.dimension = 2;
-  in.R_in0_m = xy.R_in0_m;
-  in.R_out0_m = xy.R_out0_m;
-  in.phi0 = phi0;
-  in.phi_comp = phi_comp;
-  in.grain_density_kg_m3 = run.blast().options().grain_density;
-  in.time_step_s = xy.tau_s / 2000;
-  in.max_time_s = 20 * xy.tau_s;
-  in.inner_overpressure_Pa = [&](double t_s, double) {
-    const double ts = t0 + t_s / xy.tau_s;
-    const std::size_t k =
-        std::min(f.samples() - 1, std::size_t(std::max(0.0, ts - f.t.front()) / (f.t[1] - f.t[0])));
-    return std::max(f.gas_pressure_Pa[k], 0.0);
-  };
-  const auto model = model::solve_blast_compaction(in);
-  const double V_model = 1.0 / (model.back().t_s / xy.tau_s);
-  INFO("V~_BW measured " << *w.V_BW << ", model " << V_model);
-  CHECK(*w.V_BW == Approx(V_model).epsilon(0.2));
+  const auto check = diag::compaction_check(f, w, phi0, run.blast().options().grain_density, 2);
+  INFO(check.skipped);
+  REQUIRE(check.skipped.empty());
+  INFO("phi_comp = " << check.phi_comp << ", phi0 = " << phi0);
+  CHECK(check.phi_comp > phi0);
+  CHECK(check.model_reached_outer);
+  // The model starts at the DW's arrival, at the sample before the gas pressure on the inner
+  // surface reaches 1 % of its peak, with the planar shock Hugoniot speed of the pressure that
+  // follows (Eqs. 38-41); the DW reaches R_in = 12 mm at 12 mm / 6930 m/s = 0.53 tau.
+  const double peak = *std::max_element(f.gas_pressure_Pa.begin(), f.gas_pressure_Pa.end());
+  std::size_t k0 = 0;
+  while (!(f.gas_pressure_Pa[k0] >= 0.01 * peak)) ++k0;
+  CHECK(check.t0_scaled == f.t[k0 - 1]);
+  CHECK(check.t0_scaled == Approx(0.53).margin(0.05));
+  CHECK(check.model.front().V_BW_m_s ==
+        Approx(model::initial_blast_wave_velocity(f.gas_pressure_Pa[k0], phi0, check.phi_comp,
+                                                  run.blast().options().grain_density))
+            .epsilon(1e-12));
+  INFO("V~_BW measured " << *w.V_BW << ", model " << check.V_BW_model);
+  CHECK(*w.V_BW == Approx(check.V_BW_model).epsilon(0.2));
+  // Eq. 29 on the same run: the front's mean dynamic pressure is positive while the BW crosses.
+  const auto front = diag::front_dynamic_pressure_history(f, run.analysis().fronts, &w.BW);
+  REQUIRE(front.size() > 5);
+  CHECK(
+      std::all_of(front.begin(), front.end(), [](const auto& p) { return p.P_d_Pa >= 0.0 && p.bands > 0; }));
 }
 
 TEST_CASE("observer: finish writes the field and the summary keys, and they read back",

@@ -49,6 +49,7 @@
 #include <blastgran/pack/size_distribution.hpp>
 #include <blastgran/pack/symmetry_images.hpp>
 
+#include <blastgran/diag/compaction_check.hpp>
 #include <blastgran/diag/contact.hpp>
 #include <blastgran/diag/contact_adapter.hpp>
 #include <blastgran/diag/convergence.hpp>
