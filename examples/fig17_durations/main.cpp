@@ -1,0 +1,105 @@
+// Paper Fig. 17 (a-c): the durations of the pressure histories, Dt~_I (initial peak), Dt~_II
+// (plateau) and Dt~_III (single peak), against r~: measured on each band of each run (the arrival
+// times of the BW, TEW_t and RW in the band's <P>(t~), diag/profiles.hpp) and predicted by the
+// constant-velocity wave model, Eqs. 15-17 (model/wave_timing.hpp, with the printed equations'
+// fixes), from the run's own tracked V~_BW, V~_TEW_t, V~_RW, t~_DW,in, t~_REW_h,in and r~_in,REW_h.
+//   fig17_durations OUT RUN_DIR [RUN_DIR ...]
+// Writes OUT/durations.csv (one row per run and band; the model columns empty where the run lacks
+// a wave the model needs, which is then named in OUT/runs.csv, with the RW speed used) and renders
+// scripts/plot_fig17_durations.py (argument vector, no shell) into OUT/fig17_durations.png.
+#include <blastgran/core/process.hpp>
+#include <blastgran/diag/run_analysis.hpp>
+#include <blastgran/io/atomic_file.hpp>
+#include <blastgran/io/json_read.hpp>
+#include <blastgran/io/output_folder.hpp>
+#include <blastgran/model/wave_timing.hpp>
+#include <blastgran/scene/run_observer.hpp>
+
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace blastgran;
+namespace fs = std::filesystem;
+
+std::string cell(const std::optional<double>& x) {
+  return x && std::isfinite(*x) ? fmt::format("{:.9g}", *x) : std::string();
+}
+
+/// The waves the model needs, or the name of the first one the run lacks. V~_RW is the RW's mean
+/// speed from the outer to the inner surface; where the RW dies on the way (V~_RW absent) the
+/// slope of its trajectory as far as it was followed, V~_RW_fit, stands in (`rw` says which).
+std::optional<model::ConstantVelocityWaves> wave_model(const diag::WaveTracking& w, std::string& missing,
+                                                       std::string& rw) {
+  const std::optional<double> V_RW = w.V_RW ? w.V_RW : w.V_RW_fit;
+  rw = w.V_RW ? "V_RW" : (w.V_RW_fit ? "V_RW_fit" : "");
+  const std::pair<const char*, const std::optional<double>*> needed[] = {
+      {"V_BW", &w.V_BW},       {"V_TEW_t", &w.V_TEW_t},       {"V_RW or V_RW_fit", &V_RW},
+      {"t_DW_in", &w.t_DW_in}, {"t_REW_h_in", &w.t_REW_h_in}, {"r_in_REW_h", &w.r_in_REW_h}};
+  for (const auto& [name, value] : needed)
+    if (!*value) {
+      missing = name;
+      return std::nullopt;
+    }
+  model::ConstantVelocityWaves m{*w.t_DW_in, *w.t_REW_h_in, *w.r_in_REW_h, *w.V_BW, *w.V_TEW_t, *V_RW};
+  if (m.t_REWh_in < m.t_DW_in) {
+    missing = "t_REW_h_in after t_DW_in";
+    return std::nullopt;
+  }
+  return m;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    require(argc >= 3, "usage: fig17_durations OUT RUN_DIR [RUN_DIR ...]");
+    const fs::path out(argv[1]);
+    io::ensure_folder(out);
+    io::FolderLock lock(out);
+    std::string table =
+        "label,seed,r_scaled,dt_I_run,dt_II_run,dt_III_run,dt_I_model,dt_II_model,dt_III_model\n";
+    std::string runs = "label,seed,model,rw_speed,missing\n";
+    for (int i = 2; i < argc; ++i) {
+      const fs::path run(argv[i]);
+      const auto summary = io::read_json_scalars_file(run / "summary.json", "run summary");
+      const std::string label = summary.string("label").value_or("?");
+      const double seed = summary.number("seed").value_or(0.0);
+      const auto field = diag::read_field_csv((run / "field.csv").string());
+      const auto analysis =
+          diag::analyze_field(field, scene::ObserverOptions().tracking);  // as the run tracked
+      std::string missing, rw;
+      const auto waves = wave_model(analysis.waves, missing, rw);
+      runs += fmt::format("{},{},{},{},{}\n", label, seed, waves ? 1 : 0, rw, missing);
+      for (std::size_t k = 0; k < analysis.waves.bands.size(); ++k) {
+        const auto& measured = analysis.histories[k].durations;
+        const double r = analysis.waves.bands[k].r;
+        const model::PressureHistoryDurations predicted =
+            waves ? waves->durations(r) : model::PressureHistoryDurations{};
+        table += fmt::format("{},{},{},{},{},{},{},{},{}\n", label, seed, fmt::format("{:.9g}", r),
+                             cell(measured.dt_I), cell(measured.dt_II), cell(measured.dt_III),
+                             cell(predicted.dt_I), cell(predicted.dt_II), cell(predicted.dt_III));
+      }
+      fmt::print("  {}-s{}: {} bands{}\n", label, seed, analysis.waves.bands.size(),
+                 waves ? std::string() : fmt::format(" (no model: the run has no {})", missing));
+    }
+    io::write_file_atomic(out / "durations.csv", table);
+    io::write_file_atomic(out / "runs.csv", runs);
+    const fs::path script =
+        fs::weakly_canonical(fs::path(__FILE__)).parent_path().parent_path().parent_path() / "scripts" /
+        "plot_fig17_durations.py";
+    if (!fs::exists(script) || !run_program({"/usr/bin/python3", script.string(), out.string()}).ok())
+      fmt::print(stderr, "fig17_durations: warning: no plot ({} failed or matplotlib missing)\n",
+                 script.string());
+    fmt::print("fig17_durations: {}\n", (out / "durations.csv").string());
+    return 0;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "fig17_durations: {}\n", e.what());
+    return 2;
+  }
+}
