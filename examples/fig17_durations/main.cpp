@@ -67,6 +67,10 @@ int main(int argc, char** argv) {
     std::string runs = "label,seed,model,rw_speed,missing\n";
     for (int i = 2; i < argc; ++i) {
       const fs::path run(argv[i]);
+      if (!fs::exists(run / "summary.json")) {  // a failed or unfinished run of a sweep
+        fmt::print("  {}: skipped: no summary.json (the run did not complete)\n", run.string());
+        continue;
+      }
       const auto summary = io::read_json_scalars_file(run / "summary.json", "run summary");
       const std::string label = summary.string("label").value_or("?");
       const double seed = summary.number("seed").value_or(0.0);

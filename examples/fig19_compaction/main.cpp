@@ -33,6 +33,10 @@ std::string cell(double x) {
 
 /// One run: its tables in OUT/<name>/ and its row of compaction.csv.
 std::string study_run(const fs::path& run, const fs::path& out) {
+  if (!fs::exists(run / "summary.json")) {  // a failed or unfinished run of a sweep
+    fmt::print("  {}: skipped: no summary.json (the run did not complete)\n", run.string());
+    return std::string();
+  }
   const auto summary = io::read_json_scalars_file(run / "summary.json", "run summary");
   const std::string label = summary.string("label").value_or("?");
   const auto seed = summary.number("seed").value_or(0.0);
