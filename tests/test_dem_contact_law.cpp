@@ -73,6 +73,20 @@ TEST_CASE("normal sub-model (Hooke): stiffness conventions, force k delta, energ
   CHECK(HookeNormal::stiffness<3>(moduli, 1e-3, 1e-3) == Approx(Y * 2e-3).epsilon(tol));  // Y d
   CHECK(HookeNormal::stiffness<2>(moduli, 1e-3, 2e-3) == Y);
   CHECK(HookeNormal::stiffness<3>(given(2e7, 8e6, 0.2, 0.7), 1e-3, 2e-3) == 2e7);
+  // YR (Yade's FrictPhys, k_n = 2 E1 R1 E2 R2 / (E1 R1 + E2 R2) for one material): half, for k_n
+  // and k_t alike, in 3D (Y R for equal spheres) and in 2D (Y / 2 per metre of depth).
+  LinearContactParams yade = moduli;
+  yade.shear_modulus = G;
+  yade.modulus_convention = LinearContactParams::ModulusConvention::YR;
+  CHECK(HookeNormal::stiffness<3>(yade, 1e-3, 2e-3) == Approx(2 * Y * 2e-6 / 3e-3).epsilon(tol));
+  CHECK(HookeNormal::stiffness<3>(yade, 1e-3, 1e-3) == Approx(Y * 1e-3).epsilon(tol));  // Y R
+  CHECK(HookeNormal::stiffness<2>(yade, 1e-3, 2e-3) == 0.5 * Y);
+  CHECK(contact::CoulombHistoryTangential::stiffness<3>(yade, 1e-3, 2e-3) ==
+        Approx(2 * G * 2e-6 / 3e-3).epsilon(tol));
+  CHECK(contact::CoulombHistoryTangential::stiffness<2>(yade, 1e-3, 2e-3) == 0.5 * G);
+  // The default is Yd, and Yd's 3D stiffness is the expression it always was (bit for bit).
+  CHECK(LinearContactParams().modulus_convention == LinearContactParams::ModulusConvention::Yd);
+  CHECK(HookeNormal::stiffness<3>(moduli, 4.1e-4, 2.9e-4) == 4.0 * Y * 4.1e-4 * 2.9e-4 / (4.1e-4 + 2.9e-4));
   CHECK(HookeNormal::force(2e7, 3e-6) == Approx(60.0).epsilon(tol));
   CHECK(HookeNormal::energy(2e7, 3e-6) == Approx(0.5 * 2e7 * 9e-12).epsilon(tol));
   // The composed law at rest: the spring alone, along the normal, no tangential force.

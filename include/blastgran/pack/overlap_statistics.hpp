@@ -82,8 +82,11 @@ OverlapStatistics overlap_statistics(const Domain<D>& domain, std::span<const Ve
     domain.for_each_wall(xi, [&](double distance, const Vec<D>& inward) {
       const double delta = radius[i] - distance;
       if (delta <= 0.0) return;
-      const double k_n = 4.0 * law.youngs_modulus * radius[i];  // 2 Y d_i (3D); 2D: 2 Y per depth
-      const double k = D == 3 ? k_n : 2.0 * law.youngs_modulus;
+      // A rigid wall: the grain's own spring, 2 Y d_i (3D) or 2 Y per depth (2D), for Yd; half for YR.
+      const double k_n = 4.0 * law.youngs_modulus * radius[i];
+      const double k =
+          (D == 3 ? k_n : 2.0 * law.youngs_modulus) *
+          (law.modulus_convention == dem::LinearContactParams::ModulusConvention::YR ? 0.5 : 1.0);
       out.max_overlap_d = std::max(out.max_overlap_d, delta / (2.0 * radius[i]));
       contacts.push_back(diag::Contact<D>::boundary(
           std::int64_t(i), xi, xi - (distance + 0.5 * delta) * inward, k * delta * inward));

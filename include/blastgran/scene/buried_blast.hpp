@@ -677,14 +677,7 @@ class BuriedBlast {
     }
   }
 
-  static dem::LinearContactParams contact_params(const SceneOptions& o) {
-    dem::LinearContactParams p;
-    p.youngs_modulus = o.youngs_modulus;
-    p.shear_modulus = o.shear_modulus;
-    p.damping_ratio = o.damping_ratio;
-    p.friction = o.friction;
-    return p;
-  }
+  static dem::LinearContactParams contact_params(const SceneOptions& o) { return o.contact_params(); }
 
   static dem::Engine<D> make_dem(const SceneOptions& o, const pack::Packing<D>& packing) {
     dem::EngineSettings s;

@@ -657,8 +657,7 @@ class Run {
     summary["t_con_over_tau"] = con.t_over_tau;
     summary["phi0_achieved"] = b.packing().phi_achieved;
     {  // what the packing leaves in contact (route overlap: the stored stress), at the scene's Y
-      dem::LinearContactParams law;
-      law.youngs_modulus = o.youngs_modulus;
+      const dem::LinearContactParams law = o.contact_params();
       const auto c = pack::overlap_statistics<D>(BuriedBlast<D>::packing_domain(o), b.packing().position,
                                                  b.packing().radius, law);
       summary["packing_contacts_per_grain"] = c.contacts_per_grain;

@@ -166,11 +166,7 @@ inline double estimated_steps(const SceneOptions& o, double from_tau = 0.0) {
   const auto label = o.geometry();
   const auto numbers = model::system_numbers(label, o.grain_density, o.charge_parameters());
   const double r_m = 0.5 * o.size_distribution().d_min();
-  dem::LinearContactParams params;
-  params.youngs_modulus = o.youngs_modulus;
-  params.shear_modulus = o.shear_modulus;
-  params.damping_ratio = o.damping_ratio;
-  params.friction = o.friction;
+  const dem::LinearContactParams params = o.contact_params();
   const double k_n = label.dimension == 2 ? dem::LinearSpringDashpot<2>(params).normal_stiffness(r_m, r_m)
                                           : dem::LinearSpringDashpot<3>(params).normal_stiffness(r_m, r_m);
   const double m_kg = label.dimension == 2 ? dem::grain_mass<2>(r_m, o.grain_density)

@@ -11,6 +11,7 @@
 // rho_exp, M_exp; V_G,phi: E_G; t_DW: D); TNT by default (fem/jwl.hpp, model/charge.hpp).
 #include <blastgran/core/error.hpp>
 #include <blastgran/core/units.hpp>
+#include <blastgran/dem/contact/params.hpp>
 #include <blastgran/fem/jwl.hpp>
 #include <blastgran/model/charge.hpp>
 #include <blastgran/model/label.hpp>
@@ -41,6 +42,9 @@ struct SceneOptions {
   double shear_modulus = 32.5e9;  // Pa
   double damping_ratio = 0.2;     // xi (paper, section 4)
   double friction = 0.7;          // mu
+  // k_n and k_t from Y and G (dem/contact/params.hpp): "Yd" (k_n = Y d for equal spheres, Y per
+  // unit depth for discs) or "YR" (half: Yade's Y R). The paper does not say which (section 2).
+  std::string stiffness_convention = "Yd";
   // Grain sizes: the paper's truncated Gaussian by default (pack/size_distribution.hpp).
   std::string psd_kind = "gaussian";      // gaussian | uniform | table
   double psd_mean_m = 550.0 * units::um;  // truncated mean (gaussian)
@@ -133,6 +137,19 @@ struct SceneOptions {
     if (psd_kind == "table") return pack::SizeDistribution::table(psd_table_d_m, psd_table_fraction);
     return pack::SizeDistribution::truncated_gaussian_with_mean(psd_mean_m, psd_sigma_m, psd_min_m,
                                                                 psd_max_m);
+  }
+
+  /// The grains' contact law (linear spring-dashpot with Coulomb friction) from Y, G, xi, mu and
+  /// the stiffness convention.
+  dem::LinearContactParams contact_params() const {
+    dem::LinearContactParams p;
+    p.youngs_modulus = youngs_modulus;
+    p.shear_modulus = shear_modulus;
+    p.damping_ratio = damping_ratio;
+    p.friction = friction;
+    p.modulus_convention = stiffness_convention == "YR" ? dem::LinearContactParams::ModulusConvention::YR
+                                                        : dem::LinearContactParams::ModulusConvention::Yd;
+    return p;
   }
 
   /// The explosive's numbers for the closed-form models (tau, M/C, V_G,phi, t_DW).
@@ -229,6 +246,8 @@ struct SceneOptions {
             shear_modulus);
     require(damping_ratio >= 0.0 && damping_ratio < 1.0, "damping ratio xi = {} must lie in [0, 1)",
             damping_ratio);
+    require(stiffness_convention == "Yd" || stiffness_convention == "YR",
+            "stiffness convention '{}' must be Yd or YR", io::printable(stiffness_convention));
     require(friction >= 0.0 && friction <= 100.0, "friction mu = {} must be >= 0 and finite (range [0, 100])",
             friction);
   }
@@ -410,6 +429,13 @@ inline const OptionTable<SceneOptions>& scene_option_table() {
        .help = "damping ratio of the grain contacts",
        .cli = "xi",
        .json = "damping_ratio"},
+      {.section = "grains",
+       .key = "stiffness_convention",
+       .member = &O::stiffness_convention,
+       .choices = {"Yd", "YR"},
+       .help = "k_n, k_t from Y, G: Yd (4 Y r_i r_j / (r_i + r_j) = Y d for spheres, Y per unit depth for "
+               "discs) or YR (half of that: Yade's Y R)",
+       .cli = "stiffness-convention"},
       {.section = "grains",
        .key = "size_distribution",
        .member = &O::psd_kind,

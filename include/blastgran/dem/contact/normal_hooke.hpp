@@ -8,6 +8,7 @@
 //    PFC2D's "A E / L" with A = 2 r t and L = 2 r), the pair is the two in series:
 //      3D: k_n = 4 Y r_i r_j / (r_i + r_j)   (= Y d for equal grains)
 //      2D: k_n = Y                            (per metre of depth, independent of size)
+//    or half of each (LinearContactParams::ModulusConvention::YR, Yade's k_n = Y R).
 //    See ../shared/reference/dem_timestep.md for the contact times this implies.
 #include <blastgran/dem/contact/params.hpp>
 
@@ -18,10 +19,7 @@ struct HookeNormal {
   template <int D>
   static double stiffness(const LinearContactParams& p, double r_i, double r_j) {
     if (p.stiffness == LinearContactParams::Stiffness::given) return p.k_n;
-    if constexpr (D == 3)
-      return 4.0 * p.youngs_modulus * r_i * r_j / (r_i + r_j);
-    else
-      return p.youngs_modulus;
+    return p.from_modulus<D>(p.youngs_modulus, r_i, r_j);
   }
   /// Elastic normal force k_n delta [N], signed along n (positive: repulsive).
   static double force(double k_n, double overlap_m) { return k_n * overlap_m; }

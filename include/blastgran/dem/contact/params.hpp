@@ -10,8 +10,17 @@ namespace blastgran::dem {
 struct LinearContactParams {
   enum class Stiffness { given, from_moduli };
   enum class Damping { ratio_to_critical, per_unit_mass };
+  /// How a pair's spring follows from a modulus M (Y for k_n, G for k_t) and the radii:
+  ///  * Yd: each grain a spring of 2 M d_i (3D) or 2 M per unit depth (2D), the two in series:
+  ///    k = 4 M r_i r_j / (r_i + r_j) (= M d for equal spheres), k = M in 2D (PFC2D's A E / L
+  ///    for equal discs). The default.
+  ///  * YR: half of that, k = 2 M r_i r_j / (r_i + r_j) (= M R for equal spheres: Yade's FrictPhys,
+  ///    kn = 2 E1 R1 E2 R2 / (E1 R1 + E2 R2) for one material), k = M / 2 in 2D by the same factor.
+  /// The paper says only that k_n and k_t "are calculated from" Y and G (section 2).
+  enum class ModulusConvention { Yd, YR };
 
   Stiffness stiffness = Stiffness::from_moduli;
+  ModulusConvention modulus_convention = ModulusConvention::Yd;
   double k_n = 0.0;               // N/m (3D) or N/m/m (2D), when stiffness == given
   double k_t = 0.0;               // N/m, when stiffness == given
   double youngs_modulus = 78e9;   // Pa (paper: glass beads)
@@ -33,6 +42,17 @@ struct LinearContactParams {
     p.gamma_n = 5.216e6;
     p.friction = 0.7;
     return p;
+  }
+
+  /// The pair spring [N/m; N/m per m of depth in 2D] from modulus M [Pa] by modulus_convention.
+  template <int D>
+  double from_modulus(double modulus_Pa, double r_i, double r_j) const {
+    if constexpr (D == 3) {
+      const double k = 4.0 * modulus_Pa * r_i * r_j / (r_i + r_j);
+      return modulus_convention == ModulusConvention::Yd ? k : 0.5 * k;
+    } else {
+      return modulus_convention == ModulusConvention::Yd ? modulus_Pa : 0.5 * modulus_Pa;
+    }
   }
 
   void validate() const {

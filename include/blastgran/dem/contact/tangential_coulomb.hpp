@@ -21,10 +21,7 @@ struct CoulombHistoryTangential {
   template <int D>
   static double stiffness(const LinearContactParams& p, double r_i, double r_j) {
     if (p.stiffness == LinearContactParams::Stiffness::given) return p.k_t;
-    if constexpr (D == 3)
-      return 4.0 * p.shear_modulus * r_i * r_j / (r_i + r_j);
-    else
-      return p.shear_modulus;
+    return p.from_modulus<D>(p.shear_modulus, r_i, r_j);
   }
 
   /// Moves the spring by the step's slip (v_rel - v_n n) dt, keeps it in the current tangent plane,
