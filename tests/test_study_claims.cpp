@@ -205,7 +205,7 @@ TEST_CASE("wave events, the Gurney ratio and absent systems", "[study][claims]")
 TEST_CASE("the markdown shows table2.csv's numbers", "[study][claims]") {
   const auto table = example_table();
   study::SweepDescription sweep{
-      "dir", "C-12-50-0.84", "3", "0", "22.5", "1/48", "0.1.0", "0.1.0", "Made on the test machine."};
+      "dir", "C-12-50-0.84", "3", "0", "22.5", "1/48", "0.1.0", "0.1.0", "Made on the test machine.", ""};
   const auto md = study::comparison_markdown(
       sweep, table, {{"C-12-50-0.84", {{"complete", 3}, {"failed", 1}}}}, study::report_figures());
   CHECK(md.find("| vbw-phi0-12 |") != std::string::npos);
@@ -254,4 +254,21 @@ TEST_CASE("a table2.csv that is not the writer's is refused naming file, line an
   CHECK(study::parse_run_statuses("label,status\nC-12-50-0.84,failed\n", "r.csv")
             .at("C-12-50-0.84")
             .at("failed") == 1);
+}
+
+TEST_CASE("equal threshold medians (neither reached: inf and inf) are inconclusive, not opposite",
+          "[study][claims]") {
+  // V_TEW_t below V_BW: the TEW_t never catches the BW, R_out,th^II = inf in both geometries.
+  std::vector<RunRecord> runs;
+  const std::vector<std::string> labels = {"C-12-50-0.84", "S-12-24-0.6"};
+  for (const auto& label : labels)
+    runs.push_back(
+        run(label, 1,
+            {{"V_BW", 0.5}, {"V_TEW_t", 0.4}, {"t_DW_in", 0.5}, {"t_REW_h_in", 0.7}, {"r_in_REW_h", 0.01}}));
+  const auto table = study::parse_table2(table_text(runs, labels), "t.csv");
+  const auto claims = study::paper_claims(table);
+  const auto& c = claim(claims, "thII-sphere");
+  INFO(c.ours);
+  CHECK(c.ours.find("inf (S-12) vs inf") != std::string::npos);
+  CHECK(c.verdict == Verdict::inconclusive);
 }

@@ -7,7 +7,6 @@
 // Writes OUT/durations.csv (one row per run and band; the model columns empty where the run lacks
 // a wave the model needs, which is then named in OUT/runs.csv, with the RW speed used) and renders
 // scripts/plot_fig17_durations.py (argument vector, no shell) into OUT/fig17_durations.png.
-#include <blastgran/core/process.hpp>
 #include <blastgran/diag/run_analysis.hpp>
 #include <blastgran/io/atomic_file.hpp>
 #include <blastgran/io/json_read.hpp>
@@ -21,6 +20,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "../common/plot_script.hpp"
 
 namespace {
 
@@ -94,12 +95,7 @@ int main(int argc, char** argv) {
     }
     io::write_file_atomic(out / "durations.csv", table);
     io::write_file_atomic(out / "runs.csv", runs);
-    const fs::path script =
-        fs::weakly_canonical(fs::path(__FILE__)).parent_path().parent_path().parent_path() / "scripts" /
-        "plot_fig17_durations.py";
-    if (!fs::exists(script) || !run_program({"/usr/bin/python3", script.string(), out.string()}).ok())
-      fmt::print(stderr, "fig17_durations: warning: no plot ({} failed or matplotlib missing)\n",
-                 script.string());
+    examples::render_plot("plot_fig17_durations.py", out, "fig17_durations");
     fmt::print("fig17_durations: {}\n", (out / "durations.csv").string());
     return 0;
   } catch (const std::exception& e) {

@@ -8,7 +8,6 @@
 // Writes OUT/compaction.csv (one row per run: phi0, phi_comp, V~_BW measured and by the model,
 // their relative difference), OUT/<label>-s<seed>/{model.csv, surfaces.csv, bw.csv, front_pd.csv}
 // and renders scripts/plot_fig19_compaction.py (argument vector, no shell) into OUT.
-#include <blastgran/core/process.hpp>
 #include <blastgran/diag/compaction_check.hpp>
 #include <blastgran/diag/run_analysis.hpp>
 #include <blastgran/io/atomic_file.hpp>
@@ -21,6 +20,8 @@
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "../common/plot_script.hpp"
 
 namespace {
 
@@ -105,12 +106,7 @@ int main(int argc, char** argv) {
     for (int i = 2; i < argc; ++i) table += study_run(fs::path(argv[i]), out);
     io::write_file_atomic(out / "compaction.csv", table);
     // The plot script next to the sources (as the other examples find theirs).
-    const fs::path script =
-        fs::weakly_canonical(fs::path(__FILE__)).parent_path().parent_path().parent_path() / "scripts" /
-        "plot_fig19_compaction.py";
-    if (!fs::exists(script) || !run_program({"/usr/bin/python3", script.string(), out.string()}).ok())
-      fmt::print(stderr, "fig19_compaction: warning: no plot ({} failed or matplotlib missing)\n",
-                 script.string());
+    examples::render_plot("plot_fig19_compaction.py", out, "fig19_compaction");
     fmt::print("fig19_compaction: {}\n", (out / "compaction.csv").string());
     return 0;
   } catch (const std::exception& e) {

@@ -760,7 +760,8 @@ inline std::vector<Claim> paper_claims(const Table2& table) {
       const auto s = median(select(table, 3, 12.0)), cyl = median(select(table, 2, 12.0, 0.0, 0.84));
       if (s && cyl) {
         c.ours = fmt::format("{} (S-12) vs {} (C-12-X-0.84)", format_value(s), format_value(cyl));
-        c.verdict = *s > *cyl ? Verdict::agrees : Verdict::opposite;
+        // Equal medians (both inf: neither threshold is reached in the sweep) cannot order them.
+        c.verdict = *s > *cyl ? Verdict::agrees : (*s < *cyl ? Verdict::opposite : Verdict::inconclusive);
       } else {
         c.ours = s ? "no C-12-X-0.84 threshold" : "no S-12-X threshold in the sweep";
       }
