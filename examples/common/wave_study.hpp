@@ -14,14 +14,13 @@
 // grains (x, y, radius, quasistatic pressure P_p) and of the force chains (contacts above
 // chain_force_factor x the mean contact force) at given t~ (fig15), into
 // OUT/<label>/seed<k>/snapshot_<t~>.csv and chains_<t~>.csv.
-#include <blastgran/core/process.hpp>
 #include <blastgran/core/timer.hpp>
 #include <blastgran/diag/force_chains.hpp>
-#include <blastgran/scene/run.hpp>
 #include <blastgran/io/atomic_file.hpp>
 #include <blastgran/io/csv.hpp>
 #include <blastgran/io/json.hpp>
 #include <blastgran/scene/buried_blast.hpp>
+#include <blastgran/scene/run.hpp>
 
 #include <fmt/core.h>
 
@@ -31,6 +30,8 @@
 #include <map>
 #include <string>
 #include <vector>
+
+#include "plot_script.hpp"
 
 namespace blastgran::examples {
 
@@ -267,12 +268,8 @@ inline int run_study(StudyOptions o, int argc, char** argv) {
   io::write_file_atomic(out / "table_stats.md", md);
   io::write_file_atomic(out / "table_stats.csv", stats);
   fmt::print("{}: {} runs in {:.1f} s -> {}\n", o.name, system_index.size(), total.seconds(), out.string());
-  const fs::path script = fs::weakly_canonical(fs::path(__FILE__)).parent_path().parent_path().parent_path() /
-                          "scripts" / ("plot_" + o.name + ".py");
-  if (fs::exists(script) && run_program({"/usr/bin/python3", script.string(), out.string()}).ok())
+  if (render_plot("plot_" + o.name + ".py", out, o.name))
     fmt::print("  plot: {}\n", (out / (o.name + ".png")).string());
-  else
-    fmt::print("  (no plot: {} failed or matplotlib missing)\n", script.string());
   return 0;
 }
 

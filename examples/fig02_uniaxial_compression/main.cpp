@@ -42,7 +42,6 @@
 // inertial number, the wall-Love mismatch, the energy budget's error, the cost; per material:
 // the two rates' difference) and the plot.
 #include <blastgran/core/error.hpp>
-#include <blastgran/core/process.hpp>
 #include <blastgran/core/timer.hpp>
 #include <blastgran/dem/engine.hpp>
 #include <blastgran/diag/contact_adapter.hpp>
@@ -60,6 +59,8 @@
 #include <limits>
 #include <string>
 #include <vector>
+
+#include "../common/plot_script.hpp"
 
 namespace {
 
@@ -458,16 +459,8 @@ int main(int argc, char** argv) try {
   io::write_json_file(o.out / "summary.json", summary);
   fmt::print("fig02_uniaxial_compression: {} runs in {:.1f} s -> {}\n", runs.size(), total.seconds(),
              o.out.string());
-  // The plot script: next to the sources, or two levels above the executable (build/examples/).
-  fs::path script = fs::weakly_canonical(fs::path(__FILE__)).parent_path().parent_path().parent_path() /
-                    "scripts" / "plot_fig02.py";
-  if (!fs::exists(script))
-    script = fs::weakly_canonical(fs::absolute(argv[0])).parent_path().parent_path().parent_path() /
-             "scripts" / "plot_fig02.py";
-  if (fs::exists(script) && run_program({"/usr/bin/python3", script.string(), o.out.string()}).ok())
+  if (examples::render_plot("plot_fig02.py", o.out, "fig02_uniaxial_compression"))
     fmt::print("  plot: {}\n", (o.out / "fig02_uniaxial_compression.png").string());
-  else
-    fmt::print("  (no plot: {} failed or matplotlib missing)\n", script.string());
   return 0;
 } catch (const std::exception& e) {
   fmt::print(stderr, "fig02_uniaxial_compression: {}\n", e.what());
