@@ -24,6 +24,17 @@ def load_field(path):
     return t, r, {k: data[:, c].reshape(shape) for k, c in (("P", 2), ("u", 4), ("phi", 5))}
 
 
+def on_grid(r, r_seed, values):
+    """values (at the band centres r_seed) at r by linear interpolation of the finite ones; NaN
+    outside them or where none is finite (an empty band inside the pocket)."""
+    ok = np.isfinite(values)
+    if ok.sum() < 2:
+        return np.full(len(r), np.nan)
+    out = np.interp(r, r_seed[ok], values[ok])
+    out[(r < r_seed[ok][0]) | (r > r_seed[ok][-1])] = np.nan
+    return out
+
+
 def main(out):
     labels = [row["label"] for row in csv.DictReader(open(os.path.join(out, "systems.csv")))]
     fig, axes = plt.subplots(len(labels), 3, figsize=(12, 3.4 * len(labels)), squeeze=False)
@@ -33,10 +44,11 @@ def main(out):
                                                 ("phi", "<phi_p>", 1.0))):
             for time in TIMES:
                 profiles = []
-                for t, r, f in fields:
+                r = fields[0][1]  # each seed's profile on the first seed's bands (their number varies)
+                for t, r_seed, f in fields:
                     if t[-1] < time - 0.05:
                         continue
-                    profiles.append(f[key][np.argmin(abs(t - time))] * scale)
+                    profiles.append(on_grid(r, r_seed, f[key][np.argmin(abs(t - time))] * scale))
                 if profiles:
                     with warnings.catch_warnings():  # bands empty in every run (inside the pocket) stay NaN
                         warnings.simplefilter("ignore", RuntimeWarning)

@@ -10,6 +10,10 @@
 //     --paper   add the C-48-150 systems (7x more grains, 2.7x longer tau: about a minute each)
 //     --sector  2D wedge angle (180/n deg: 45, 60 or 90; the scene's default is 90)
 //     --systems comma-separated labels to run instead of the study's own lists
+//     --from-runs DIR  draw the figure from a sweep's finished runs (DIR/runs/<label>-s<seed>/,
+//               repeatable) instead of running: every panel of the paper's figure whose system
+//               the sweeps hold, every seed they hold (a sweep's runs record bands to r~ = 1 and
+//               no grain snapshots)
 // 3D labels (S-...) run in the scene's octant domain. A study may also ask for snapshots of the
 // grains (x, y, radius, quasistatic pressure P_p) and of the force chains (contacts above
 // chain_force_factor x the mean contact force) at given t~ (fig15), into
@@ -19,15 +23,18 @@
 #include <blastgran/io/atomic_file.hpp>
 #include <blastgran/io/csv.hpp>
 #include <blastgran/io/json.hpp>
+#include <blastgran/io/json_read.hpp>
 #include <blastgran/scene/buried_blast.hpp>
 #include <blastgran/scene/run.hpp>
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,12 +57,16 @@ struct StudyOptions {
   std::vector<double> snapshot_t_tau;  // t~ of grain/force-chain snapshots (2D only)
   double chain_force_factor = 2.0;     // force-chain threshold in mean contact forces
   std::vector<double> small_snapshot_t_tau;  // used by --small (empty: snapshot_t_tau)
+  std::vector<std::string> sweep_systems;    // panels drawn by --from-runs (empty: systems + paper_systems)
 };
 
 /// One run's row of the study table.
 struct StudyRun {
   std::vector<double> values;  // in the order of study_keys()
   double wall_s = 0.0, phi_achieved = 0.0, particles = 0.0;
+  int packing_seed = 0;
+  double sector_deg = 90.0, t_end_tau = 0.0;  // as the run had them (systems.csv)
+  std::string domain;
 };
 
 inline const std::vector<std::string>& study_keys() {
@@ -136,10 +147,65 @@ StudyRun run_one(const StudyOptions& o, const std::string& label, int seed, doub
   return run;
 }
 
+/// The files of a run folder the plot scripts read (field.csv and waves.json are required).
+inline const std::vector<std::string>& study_run_files() {
+  static const std::vector<std::string> files = {"field.csv", "waves.json", "summary.json", "bands.csv",
+                                                 "peaks.csv", "fronts.csv", "surfaces.csv", "timeseries.csv"};
+  return files;
+}
+
+/// One finished run folder of a sweep (`blastgran run` output) as a study row; its plotted files
+/// are copied into `folder`. nullopt (with the reason) for a run that has not finished.
+inline std::optional<StudyRun> collect_run(const fs::path& run_folder, const fs::path& folder,
+                                           std::string& why_not) {
+  const auto status = io::read_json_scalars_file(run_folder / "status.json", "run status");
+  if (status.boolean("complete") != true) {
+    why_not = fmt::format("{}: not complete (status {})", run_folder.string(),
+                          status.string("status").value_or("unknown"));
+    return std::nullopt;
+  }
+  const auto summary = io::read_json_scalars_file(run_folder / "summary.json", "run summary");
+  StudyRun run;
+  for (const auto& key : study_keys()) run.values.push_back(summary.number(key).value_or(std::nan("")));
+  run.wall_s = summary.number("wall_s").value_or(std::nan(""));
+  run.phi_achieved = summary.number("phi0_achieved").value_or(std::nan(""));
+  run.particles = summary.number("particles").value_or(std::nan(""));
+  run.packing_seed = int(summary.number("seed").value_or(0.0));
+  run.sector_deg = summary.number("sector_deg").value_or(90.0);
+  run.t_end_tau = summary.number("t_end_over_tau").value_or(std::nan(""));
+  run.domain = summary.string("domain").value_or("");
+  io::ensure_folder(folder);
+  for (const auto& name : study_run_files()) {
+    const fs::path from = run_folder / name;
+    require(fs::is_regular_file(from) || (name != "field.csv" && name != "waves.json"),
+            "{}: a finished run without {}", run_folder.string(), name);
+    if (fs::is_regular_file(from)) fs::copy_file(from, folder / name, fs::copy_options::overwrite_existing);
+  }
+  return run;
+}
+
+/// The seeds of `label` a sweep folder holds (DIR/runs/<label>-s<seed>), in increasing order.
+inline std::vector<int> sweep_seeds(const fs::path& sweep, const std::string& label) {
+  std::vector<int> seeds;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(sweep / "runs", error)) {
+    const std::string name = entry.path().filename().string();
+    const std::string prefix = label + "-s";
+    if (!entry.is_directory() || name.rfind(prefix, 0) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.empty() || digits.size() > 4 || digits.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    seeds.push_back(std::stoi(digits));
+  }
+  std::sort(seeds.begin(), seeds.end());
+  return seeds;
+}
+
 inline int run_study(StudyOptions o, int argc, char** argv) {
   fs::path out = o.name + "_out";
   bool small = false, paper = false;
   std::vector<std::string> only;  // --systems A,B,...: run these instead of the study's lists
+  std::vector<fs::path> sweeps;   // --from-runs DIR: collect these sweeps' runs instead of running
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--small")
@@ -152,6 +218,8 @@ inline int run_study(StudyOptions o, int argc, char** argv) {
       o.t_end_tau = std::atof(argv[++k]);
     else if (a == "--sector" && k + 1 < argc)
       o.sector_deg = std::atof(argv[++k]);
+    else if (a == "--from-runs" && k + 1 < argc)
+      sweeps.emplace_back(argv[++k]);
     else if (a == "--systems" && k + 1 < argc) {
       only.clear();
       for (std::string list = argv[++k]; !list.empty();) {
@@ -164,7 +232,8 @@ inline int run_study(StudyOptions o, int argc, char** argv) {
     else {
       fmt::print(
           stderr,
-          "usage: {} [OUTDIR] [--small] [--paper] [--seeds N] [--t-end TAU] [--sector DEG] [--systems A,B]\n",
+          "usage: {} [OUTDIR] [--small] [--paper] [--seeds N] [--t-end TAU] [--sector DEG] [--systems A,B] "
+          "[--from-runs SWEEP_DIR ...]\n",
           o.name);
       return 2;
     }
@@ -173,6 +242,24 @@ inline int run_study(StudyOptions o, int argc, char** argv) {
   require(o.seeds >= 1 && o.seeds <= 50, "{}: --seeds {} must lie in [1, 50]", o.name, o.seeds);
   std::vector<std::string> systems = small ? o.small_systems : o.systems;
   if (paper && !small) systems.insert(systems.end(), o.paper_systems.begin(), o.paper_systems.end());
+  if (!sweeps.empty()) {
+    require(
+        o.snapshot_t_tau.empty(),
+        "{}: --from-runs: the study needs grain snapshots at given t~, which a sweep's runs do not write; "
+        "run the study itself",
+        o.name);
+    for (const auto& sweep : sweeps)
+      require(fs::is_directory(sweep / "runs"), "{}: --from-runs '{}' is not a sweep folder (no runs/ in it)",
+              o.name, sweep.string());
+    systems = o.sweep_systems;
+    if (systems.empty()) {
+      systems = o.systems;
+      systems.insert(systems.end(), o.paper_systems.begin(), o.paper_systems.end());
+    }
+    if (o.r_max > 1.0)
+      fmt::print("{}: a sweep's runs record bands to r~ = 1 (the study's own runs to r~ = {})\n", o.name,
+                 o.r_max);
+  }
   if (!only.empty()) systems = only;
   const int seeds = small ? 1 : o.seeds;
   const double t_end = small ? std::min(o.t_end_tau, o.small_t_end_tau) : o.t_end_tau;
@@ -182,49 +269,91 @@ inline int run_study(StudyOptions o, int argc, char** argv) {
   std::vector<double> system_index, seed_column, wall_column, phi_column, particle_column,
       packing_seed_column;
   std::map<std::string, std::vector<std::vector<double>>> per_system;
-  std::string index_text = "system_index,label,dimension,sector_deg,t_end_over_tau\n";
+  std::string index_text = "system_index,label,dimension,sector_deg,domain,t_end_over_tau\n";
   const auto& snapshots =
       small && !o.small_snapshot_t_tau.empty() ? o.small_snapshot_t_tau : o.snapshot_t_tau;
   WallTimer total;
-  for (std::size_t s = 0; s < systems.size(); ++s) {
-    const auto label = model::parse_label(systems[s]);
-    index_text += fmt::format("{},{},{},{},{}\n", s, systems[s], label.dimension,
-                              label.dimension == 2 ? o.sector_deg : 90.0, t_end);
-    for (int seed = 1; seed <= seeds; ++seed) {
-      const fs::path folder = out / systems[s] / fmt::format("seed{}", seed);
-      // A dense packing the radius-expansion packer cannot reach for this seed (it jams a few
-      // thousandths short in the narrower wedges) is retried with another seed, recorded in the
-      // table's packing_seed column.
-      StudyRun run;
-      int packing_seed = seed;
-      for (int attempt = 0;; ++attempt) {
-        try {
-          run = label.dimension == 2 ? run_one<2>(o, systems[s], packing_seed, t_end, snapshots, folder)
-                                     : run_one<3>(o, systems[s], packing_seed, t_end, {}, folder);
-          break;
-        } catch (const std::exception& e) {
-          const bool packing = std::string(e.what()).find("packing") != std::string::npos;
-          if (!packing || attempt >= 3) throw;
-          fmt::print("  {} seed {}: {}; retrying with seed {}\n", systems[s], packing_seed, e.what(),
-                     packing_seed + 100);
-          packing_seed += 100;
+  const auto add_row = [&](std::size_t s, int seed, const StudyRun& run) {
+    packing_seed_column.push_back(double(run.packing_seed));
+    for (std::size_t k = 0; k < keys.size(); ++k) table[k].push_back(run.values[k]);
+    per_system[systems[s]].push_back(run.values);
+    system_index.push_back(double(s));
+    seed_column.push_back(double(seed));
+    wall_column.push_back(run.wall_s);
+    phi_column.push_back(run.phi_achieved);
+    particle_column.push_back(run.particles);
+    const auto& row = run.values;
+    fmt::print(
+        "  {} seed {}: {} grains, V~_BW {:.4g}, V~_TEW_t {:.4g}, V~_RW {:.4g}, r~_cr {:.4g} ({:.1f} s)\n",
+        systems[s], seed, run.particles, row[0], row[2], row[3], row[10], run.wall_s);
+    std::fflush(stdout);
+  };
+  if (!sweeps.empty()) {
+    // Each system's seeds from the first sweep that holds the system; a system no sweep holds is
+    // left out of the figure (and said so), so that one folder need not hold every panel.
+    const std::vector<std::string> wanted = std::move(systems);
+    systems.clear();  // the systems found, in the study's order (add_row names systems[s])
+    for (const auto& name : wanted) {
+      const std::string label = model::format_label(model::parse_label(name));
+      bool any = false;
+      for (const auto& sweep : sweeps) {
+        const auto held = sweep_seeds(sweep, label);
+        if (held.empty()) continue;
+        const std::size_t s = systems.size();
+        for (const int seed : held) {
+          std::string why_not;
+          const auto run = collect_run(sweep / "runs" / fmt::format("{}-s{}", label, seed),
+                                       out / label / fmt::format("seed{}", seed), why_not);
+          if (!run) {
+            fmt::print("  {} seed {}: skipped, {}\n", label, seed, why_not);
+            continue;
+          }
+          if (!any) {
+            systems.push_back(label);
+            const int dimension = model::parse_label(label).dimension;
+            index_text +=
+                fmt::format("{},{},{},{},{},{}\n", s, label, dimension,
+                            dimension == 2 ? run->sector_deg : std::nan(""), run->domain, run->t_end_tau);
+            any = true;
+          }
+          add_row(s, seed, *run);
         }
+        if (any) break;
       }
-      packing_seed_column.push_back(double(packing_seed));
-      for (std::size_t k = 0; k < keys.size(); ++k) table[k].push_back(run.values[k]);
-      per_system[systems[s]].push_back(run.values);
-      system_index.push_back(double(s));
-      seed_column.push_back(double(seed));
-      wall_column.push_back(run.wall_s);
-      phi_column.push_back(run.phi_achieved);
-      particle_column.push_back(run.particles);
-      const auto& row = run.values;
-      fmt::print(
-          "  {} seed {}: {} grains, V~_BW {:.4g}, V~_TEW_t {:.4g}, V~_RW {:.4g}, r~_cr {:.4g} ({:.1f} s)\n",
-          systems[s], seed, run.particles, row[0], row[2], row[3], row[10], run.wall_s);
-      std::fflush(stdout);
+      if (!any) fmt::print("  {}: no finished run in the sweeps given; its panel is left out\n", label);
     }
-  }
+    require(!systems.empty(),
+            "{}: --from-runs: none of the study's systems has a finished run in the sweeps given", o.name);
+  } else
+    for (std::size_t s = 0; s < systems.size(); ++s) {
+      const auto label = model::parse_label(systems[s]);
+      index_text += fmt::format("{},{},{},{},{},{}\n", s, systems[s], label.dimension,
+                                label.dimension == 2 ? o.sector_deg : 90.0,
+                                label.dimension == 2 ? "sector" : "octant", t_end);
+      for (int seed = 1; seed <= seeds; ++seed) {
+        const fs::path folder = out / systems[s] / fmt::format("seed{}", seed);
+        // A dense packing the radius-expansion packer cannot reach for this seed (it jams a few
+        // thousandths short in the narrower wedges) is retried with another seed, recorded in the
+        // table's packing_seed column.
+        StudyRun run;
+        int packing_seed = seed;
+        for (int attempt = 0;; ++attempt) {
+          try {
+            run = label.dimension == 2 ? run_one<2>(o, systems[s], packing_seed, t_end, snapshots, folder)
+                                       : run_one<3>(o, systems[s], packing_seed, t_end, {}, folder);
+            break;
+          } catch (const std::exception& e) {
+            const bool packing = std::string(e.what()).find("packing") != std::string::npos;
+            if (!packing || attempt >= 3) throw;
+            fmt::print("  {} seed {}: {}; retrying with seed {}\n", systems[s], packing_seed, e.what(),
+                       packing_seed + 100);
+            packing_seed += 100;
+          }
+        }
+        run.packing_seed = packing_seed;
+        add_row(s, seed, run);
+      }
+    }
   io::CsvTable runs;
   runs.add_column("system_index", system_index);
   runs.add_column("seed", seed_column);

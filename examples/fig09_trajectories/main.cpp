@@ -14,6 +14,11 @@ int main(int argc, char** argv) {
   o.systems = {"C-12-50-0.84", "C-12-84-0.84", "C-12-118-0.84", "C-12-152-0.84"};
   o.paper_systems = {"C-12-186-0.84", "C-12-220-0.84", "S-12-24-0.62", "S-12-36-0.62"};
   o.small_systems = {"C-12-50-0.84", "C-12-84-0.84"};
+  // From a sweep (--from-runs): both panels whole, panel (b) with the shells at 0.61, the highest
+  // overlap-free fraction on the 1/48 domain (docs/results/spherical_068).
+  o.sweep_systems = {"C-12-50-0.84",  "C-12-84-0.84",  "C-12-118-0.84", "C-12-152-0.84",
+                     "C-12-186-0.84", "C-12-220-0.84", "S-12-24-0.61",  "S-12-36-0.61",
+                     "S-12-48-0.61",  "S-12-60-0.61",  "S-12-72-0.61",  "S-12-84-0.61"};
   o.seeds = 3;
   o.sector_deg = 45.0;
   // The BW reaches the outer surface by t~ ~ 2.7 in the rings but only at t~ ~ 3.4 in S-12-24

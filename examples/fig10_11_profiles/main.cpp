@@ -6,9 +6,11 @@
 int main(int argc, char** argv) {
   blastgran::examples::StudyOptions o;
   o.name = "fig10_11_profiles";
-  o.systems = {"C-12-50-0.84", "C-12-50-0.52"};
-  o.paper_systems = {"C-48-150-0.84", "C-48-150-0.52"};
+  o.systems = {"C-12-50-0.84", "C-12-50-0.69", "C-12-50-0.52"};
+  o.paper_systems = {"C-48-150-0.84", "C-48-150-0.69", "C-48-150-0.52"};
   o.small_systems = {"C-12-50-0.84"};
+  o.sweep_systems = {"C-12-50-0.84",  "C-12-50-0.69",  "C-12-50-0.52",
+                     "C-48-150-0.84", "C-48-150-0.69", "C-48-150-0.52"};
   o.t_end_tau = 4.2;
   o.small_t_end_tau = 4.0;
   o.r_max = 1.4;

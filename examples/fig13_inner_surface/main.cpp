@@ -13,6 +13,10 @@ int main(int argc, char** argv) {
   o.systems = {"C-12-50-0.84", "C-12-50-0.69", "C-12-50-0.52"};
   o.paper_systems = {"C-12-50-0.76", "C-12-50-0.6", "C-12-50-0.4"};
   o.small_systems = {"C-12-50-0.84", "C-12-50-0.52"};
+  // From a sweep (--from-runs): panels (a, b) with every phi0 and (c, d) with the thicker ring and
+  // a spherical shell (too large to run here: 1/8 of S-12-60 is about 0.8 million spheres).
+  o.sweep_systems = {"C-12-50-0.84", "C-12-50-0.76", "C-12-50-0.69",  "C-12-50-0.6",
+                     "C-12-50-0.52", "C-12-50-0.4",  "C-48-150-0.84", "S-12-60-0.61"};
   o.seeds = 3;
   o.t_end_tau = 5.0;
   o.small_t_end_tau = 3.0;

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   o.systems = {"C-12-50-0.84", "C-12-118-0.84"};
   o.paper_systems = {"C-12-220-0.84"};
   o.small_systems = {"C-12-50-0.84"};
+  o.sweep_systems = {"C-12-50-0.84", "C-12-118-0.84", "C-12-220-0.84",
+                     "C-120-240-0.84"};  // (d): the thick ring
   o.seeds = 3;
   o.sector_deg = 45.0;
   o.t_end_tau = 5.5;

@@ -1,5 +1,6 @@
-// blastgran report DIR: the claims report of a sweep folder (issue 15); with several folders
-// (DIR DIR... --out-dir D) their tables merged into D, each system from one sweep. Reads DIR/sweep.json,
+// blastgran report DIR: the claims report of a sweep folder (issue 15), in place or (--out-dir D)
+// into a folder of its own, which several folders (DIR DIR... --out-dir D) need: their tables
+// merged into D, each system from one sweep. Reads DIR/sweep.json,
 // DIR/table2.csv and DIR/runs.csv (study/sweep_table_read.hpp), renders the figures into
 // DIR/figures/ by scripts/plot_sweep.py (argument vector, no shell) and writes
 // DIR/paper_comparison.md (study/paper_comparison.hpp) atomically. The folder is the user's: it is
@@ -101,8 +102,9 @@ int report(const std::vector<std::string>& args) {
                           "sweep folder(s) (sweep.json, table2.csv, runs.csv, runs/)")(
       "out", po::value(&out), "the markdown file (default: DIR/paper_comparison.md)")(
       "out-dir", po::value(&out_dir),
-      "with several sweep folders: the folder of the merged table2.csv, runs.csv, paper_comparison.md "
-      "and figures/")("no-plot", po::bool_switch(), "write the markdown only, no figures")(
+      "the folder of the (merged) table2.csv, runs.csv, paper_comparison.md and figures/ (needed with "
+      "several sweep folders; default: the one sweep folder)")("no-plot", po::bool_switch(),
+                                                               "write the markdown only, no figures")(
       "note", po::value(&note_file),
       "a Markdown paragraph put under the title (the sweep's commit, machine, wall time), at most 64 kB");
   po::positional_options_description positional;
@@ -117,14 +119,13 @@ int report(const std::vector<std::string>& args) {
   require(!merging || !out_dir.empty(),
           "report: {} sweep folders are merged into one table: give the folder for it (--out-dir D)",
           folders.size());
-  require(merging || out_dir.empty(),
-          "report: --out-dir is for several sweep folders; one is reported in place");
+  const bool separate = !out_dir.empty();  // the report goes into a folder of its own
 
   // Everything is read and checked before a folder is locked or written.
   std::vector<SweepInput> inputs;
   for (const auto& folder : folders) inputs.push_back(read_sweep(fs::path(folder)));
-  const fs::path dir = merging ? fs::path(out_dir) : fs::path(folders.front());
-  if (merging)
+  const fs::path dir = separate ? fs::path(out_dir) : fs::path(folders.front());
+  if (separate)
     for (const auto& folder : folders)
       require(!fs::exists(dir) || !fs::equivalent(dir, fs::path(folder)),
               "report: --out-dir '{}' is one of the sweep folders: give a folder of its own", out_dir);
@@ -132,8 +133,8 @@ int report(const std::vector<std::string>& args) {
       merging ? merged_csv(inputs, &SweepInput::table_text, "table2.csv") : inputs.front().table_text;
   const std::string runs_text =
       merging ? merged_csv(inputs, &SweepInput::runs_text, "runs.csv") : inputs.front().runs_text;
-  const auto table =
-      study::parse_table2(table_text, merging ? "the merged table2.csv" : (dir / "table2.csv").string());
+  const auto table = study::parse_table2(
+      table_text, merging ? "the merged table2.csv" : (fs::path(folders.front()) / "table2.csv").string());
   {
     std::set<std::string> seen;
     for (const auto& row : table.rows)
@@ -141,8 +142,8 @@ int report(const std::vector<std::string>& args) {
               "report: {} is in more than one of the sweep folders: a system is reported from one sweep",
               row.label);
   }
-  const auto statuses =
-      study::parse_run_statuses(runs_text, merging ? "the merged runs.csv" : (dir / "runs.csv").string());
+  const auto statuses = study::parse_run_statuses(
+      runs_text, merging ? "the merged runs.csv" : (fs::path(folders.front()) / "runs.csv").string());
   const fs::path markdown = out.empty() ? dir / "paper_comparison.md" : fs::path(out);
   require(!fs::is_directory(markdown), "report: --out '{}' is a folder (give the markdown file)",
           markdown.string());
@@ -155,13 +156,13 @@ int report(const std::vector<std::string>& args) {
               "report: --note '{}' holds a control character (byte {}): give a text file", note_file, int(c));
   }
 
-  if (merging) io::ensure_folder(dir);
+  if (separate) io::ensure_folder(dir);
   io::FolderLock lock(dir);
-  const auto ours = [merging](std::string_view name) {
-    return name == "paper_comparison.md" || (merging && (name == "table2.csv" || name == "runs.csv"));
+  const auto ours = [separate](std::string_view name) {
+    return name == "paper_comparison.md" || (separate && (name == "table2.csv" || name == "runs.csv"));
   };
-  if (out.empty() || merging) io::remove_own_temporaries(dir, ours);
-  if (merging) {
+  if (out.empty() || separate) io::remove_own_temporaries(dir, ours);
+  if (separate) {
     io::write_file_atomic(dir / "table2.csv", table_text);
     io::write_file_atomic(dir / "runs.csv", runs_text);
   }
@@ -170,7 +171,7 @@ int report(const std::vector<std::string>& args) {
     io::ensure_folder(dir / "figures");
     const fs::path script = driver::plot_script("plot_sweep.py");
     std::vector<std::string> argv = {BLASTGRAN_PYTHON, script.string(), dir.string()};
-    if (merging) argv.insert(argv.end(), folders.begin(), folders.end());  // where the runs are
+    if (separate) argv.insert(argv.end(), folders.begin(), folders.end());  // where the runs are
     const auto result = run_program(argv);
     if (!result.ok())
       fmt::print(stderr,
@@ -193,7 +194,8 @@ int report(const std::vector<std::string>& args) {
   int present = 0;
   for (const auto& f : figures) present += f.present ? 1 : 0;
   fmt::print("blastgran report: {} systems of {}; {} of {} figures; {}\n", table.rows.size(),
-             merging ? fmt::format("{} sweep folders", folders.size()) : (dir / "table2.csv").string(),
+             merging ? fmt::format("{} sweep folders", folders.size())
+                     : (fs::path(folders.front()) / "table2.csv").string(),
              present, figures.size(), markdown.string());
   return 0;
 }

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# Every figure from a sweep in one command (scripts/render_figures.py, the wave studies' --from-runs):
+# a small sweep (C-12-50-0.84 and C-12-50-0.52 on a 22.5-degree wedge, 2 seeds, t~ = 4) with one
+# run marked unfinished, then
+#  - every wave study, fig17 and fig19 draw their PNG, and the report its markdown;
+#  - a study's table.csv holds each finished run's own summary.json values bit for bit (the
+#    shortest round-trip text on both sides), the unfinished run is left out and said so;
+#  - a study's panel whose system the sweep lacks is left out and said so (fig09's thicker rings);
+#  - the scratch copies of the runs are removed, the sweep folder is only read;
+#  - refusals, each one line and exit 1: a study needing snapshots (fig15), a folder that is not a
+#    sweep, no system of the study in the sweep.
+set -euo pipefail
+exe="$1"; out="$2"
+bin="$(cd "$(dirname "$exe")" && pwd)"
+examples="$bin/../examples"
+scripts="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../scripts" && pwd)"
+[ -x "$examples/fig13_inner_surface" ] || { echo "figures_from_runs: examples not built" >&2; exit 1; }
+rm -rf "$out"; mkdir -p "$out"
+"$exe" sweep --systems C-12-50-0.84,C-12-50-0.52 --seeds 2 --sector 22.5 --t-end 4 --jobs 2 --out "$out/sweep" \
+  > "$out/sweep.txt" 2>&1 || { cat "$out/sweep.txt"; exit 1; }
+# Mark one run unfinished, as a sweep killed in that run leaves it.
+status="$out/sweep/runs/C-12-50-0.52-s2/status.json"
+sed -i 's/"complete": true/"complete": false/; s/"status": "complete"/"status": "running"/' "$status"
+find "$out/sweep" -type f -exec sha256sum {} + | sort > "$out/before.sha"
+
+/usr/bin/python3 "$scripts/render_figures.py" --bin "$bin" --out "$out/figs" "$out/sweep" > "$out/render.txt" 2>&1 ||
+  { cat "$out/render.txt"; exit 1; }
+find "$out/sweep" -type f -exec sha256sum {} + | sort > "$out/after.sha"
+cmp -s "$out/before.sha" "$out/after.sha" || { echo "figures_from_runs: the sweep folder changed" >&2; exit 1; }
+[ ! -e "$out/figs/wave_studies/.runs" ] || { echo "figures_from_runs: scratch copies left" >&2; exit 1; }
+[ -s "$out/figs/paper_comparison.md" ] || { echo "figures_from_runs: no report" >&2; exit 1; }
+for study in fig07_rt_diagram fig08_wave_system fig09_trajectories fig10_11_profiles fig12_peak_decay \
+             fig13_inner_surface fig14_front_width fig16_pressure_histories table2_waves; do
+  [ -s "$out/figs/wave_studies/$study/$study.png" ] || { echo "figures_from_runs: no $study.png" >&2; cat "$out/render.txt"; exit 1; }
+done
+[ -s "$out/figs/fig17_durations/fig17_durations.png" ] && [ -s "$out/figs/fig19_compaction/fig19_compaction.png" ] ||
+  { echo "figures_from_runs: no fig17/fig19" >&2; cat "$out/render.txt"; exit 1; }
+grep -q "C-12-50-0.52 seed 2: skipped, .*not complete (status running)" "$out/figs/wave_studies/fig13_inner_surface/study.log" ||
+  { echo "figures_from_runs: the unfinished run was not reported" >&2; exit 1; }
+grep -q "C-12-84-0.84: no finished run in the sweeps given; its panel is left out" \
+  "$out/figs/wave_studies/fig09_trajectories/study.log" || { echo "figures_from_runs: missing panel not reported" >&2; exit 1; }
+
+/usr/bin/python3 - "$out" <<'PY'
+import csv, json, math, os, sys
+out = sys.argv[1]
+study = os.path.join(out, "figs", "wave_studies", "fig13_inner_surface")
+labels = {r["system_index"]: r["label"] for r in csv.DictReader(open(os.path.join(study, "systems.csv")))}
+assert sorted(labels.values()) == ["C-12-50-0.52", "C-12-50-0.84"], labels
+rows = list(csv.DictReader(open(os.path.join(study, "table.csv"))))
+keys = ["V_BW", "V_TEW_t", "V_RW", "t_DW_in", "t_REW_h_in", "t_BW_out", "t_SSW_in", "r_cr"]
+seen = []
+for r in rows:
+    label, seed = labels[str(int(float(r["system_index"])))], int(float(r["seed"]))
+    seen.append((label, seed))
+    s = json.load(open(os.path.join(out, "sweep", "runs", "%s-s%d" % (label, seed), "summary.json")))
+    for k in keys:
+        a, b = float(r[k]), s[k]
+        assert (b is None and math.isnan(a)) or a == b, (label, seed, k, a, b)
+    assert float(r["particles"]) == s["particles"] and float(r["packing_seed"]) == s["seed"], (r, s)
+assert sorted(seen) == [("C-12-50-0.52", 1), ("C-12-50-0.84", 1), ("C-12-50-0.84", 2)], seen
+fig09 = [r["label"] for r in csv.DictReader(open(os.path.join(out, "figs", "wave_studies", "fig09_trajectories", "systems.csv")))]
+assert fig09 == ["C-12-50-0.84"], fig09
+print("figures_from_runs: %d rows equal their summaries; panels as found" % len(rows))
+PY
+
+# Refusals: one line on stderr, exit 1.
+refuse() {  # expected-text program args...
+  local want="$1"; shift
+  local code=0; "$@" > /dev/null 2> "$out/err.txt" || code=$?
+  [ "$code" -eq 1 ] && [ "$(wc -l < "$out/err.txt")" -eq 1 ] && grep -q "$want" "$out/err.txt" ||
+    { echo "figures_from_runs: expected a refusal ($want), exit $code:"; cat "$out/err.txt"; exit 1; }
+}
+refuse "needs grain snapshots" "$examples/fig15_force_chains" "$out/x15" --from-runs "$out/sweep"
+refuse "is not a sweep folder" "$examples/fig13_inner_surface" "$out/x13" --from-runs "$out/figs"
+refuse "none of the study's systems" "$examples/fig08_wave_system" "$out/x08" --from-runs "$out/sweep" --systems S-12-24-0.61
+echo "figures_from_runs: ok"
