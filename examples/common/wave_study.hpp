@@ -296,6 +296,7 @@ inline int run_study(StudyOptions o, int argc, char** argv) {
     for (const auto& name : wanted) {
       const std::string label = model::format_label(model::parse_label(name));
       bool any = false;
+      std::vector<std::string> collected;  // OUT/<label>/seed<k> written here
       for (const auto& sweep : sweeps) {
         const auto held = sweep_seeds(sweep, label);
         if (held.empty()) continue;
@@ -317,10 +318,22 @@ inline int run_study(StudyOptions o, int argc, char** argv) {
             any = true;
           }
           add_row(s, seed, *run);
+          collected.push_back(fmt::format("seed{}", seed));
         }
         if (any) break;
       }
       if (!any) fmt::print("  {}: no finished run in the sweeps given; its panel is left out\n", label);
+      // The plot scripts read every OUT/<label>/seed*: one left from an earlier study would join in.
+      std::error_code error;
+      for (const auto& entry : fs::directory_iterator(out / label, error)) {
+        if (!any) break;  // not in systems.csv: no plot reads it
+        const std::string name = entry.path().filename().string();
+        require(
+            name.rfind("seed", 0) != 0 ||
+                std::find(collected.begin(), collected.end(), name) != collected.end(),
+            "{}: '{}' is not a run of the sweeps given (left from an earlier study?): give another OUTDIR",
+            o.name, entry.path().string());
+      }
     }
     require(!systems.empty(),
             "{}: --from-runs: none of the study's systems has a finished run in the sweeps given", o.name);

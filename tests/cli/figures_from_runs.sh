@@ -8,7 +8,8 @@
 #  - a study's panel whose system the sweep lacks is left out and said so (fig09's thicker rings);
 #  - the scratch copies of the runs are removed, the sweep folder is only read;
 #  - refusals, each one line and exit 1: a study needing snapshots (fig15), a folder that is not a
-#    sweep, no system of the study in the sweep.
+#    sweep, no system of the study in the sweep, a seed folder in OUTDIR that the sweep did not give
+#    (it is left in place).
 set -euo pipefail
 exe="$1"; out="$2"
 bin="$(cd "$(dirname "$exe")" && pwd)"
@@ -73,4 +74,9 @@ refuse() {  # expected-text program args...
 refuse "needs grain snapshots" "$examples/fig15_force_chains" "$out/x15" --from-runs "$out/sweep"
 refuse "is not a sweep folder" "$examples/fig13_inner_surface" "$out/x13" --from-runs "$out/figs"
 refuse "none of the study's systems" "$examples/fig08_wave_system" "$out/x08" --from-runs "$out/sweep" --systems S-12-24-0.61
+# A seed folder the sweeps did not give (left from an earlier study) would join the figure: refused.
+"$examples/fig13_inner_surface" "$out/x13b" --from-runs "$out/sweep" > /dev/null 2>&1
+mkdir -p "$out/x13b/C-12-50-0.84/seed9"
+refuse "seed9' is not a run of the sweeps given" "$examples/fig13_inner_surface" "$out/x13b" --from-runs "$out/sweep"
+[ -d "$out/x13b/C-12-50-0.84/seed9" ] || { echo "figures_from_runs: the user's folder was removed" >&2; exit 1; }
 echo "figures_from_runs: ok"
