@@ -6,7 +6,8 @@ packages=(build-essential cmake libeigen3-dev libboost-dev libboost-program-opti
           catch2 libfmt-dev libbenchmark-dev python3-matplotlib zlib1g-dev ccache libtomlplusplus-dev
           libhdf5-dev python3-vtk9 python3-h5py xvfb xauth  # HDF5 frames (optional at build time); frame tests
           clang libclang-rt-14-dev  # clang + its libFuzzer/sanitizer runtimes: scripts/fuzz.sh
-          libopenmpi-dev openmpi-bin)  # sweep over MPI ranks (-DBLASTGRAN_MPI=ON, optional at build time)
+          libopenmpi-dev openmpi-bin  # sweep over MPI ranks (-DBLASTGRAN_MPI=ON, optional at build time)
+          valgrind)  # benchmarks/roofline: instruction and cache counts (this VM has no hardware counters)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
