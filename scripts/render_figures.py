@@ -18,7 +18,6 @@ fig15 (force chains) needs grain snapshots that a sweep's runs do not write: run
 """
 import argparse
 import glob
-import json
 import os
 import shutil
 import subprocess
@@ -43,12 +42,9 @@ def run(argv, log_path):
 
 
 def complete(folder):
-    """Whether a run folder's status.json says the run finished (a small file of ours)."""
-    try:
-        with open(os.path.join(folder, "status.json")) as f:
-            return json.loads(f.read(1 << 20)).get("complete") is True
-    except (OSError, ValueError):
-        return False
+    """Whether a run finished: its summary.json exists (written last; the sweep's own test,
+    study::job_state)."""
+    return os.path.isfile(os.path.join(folder, "summary.json"))
 
 
 def finished_runs(sweeps, systems):

@@ -26,6 +26,7 @@
 #include <blastgran/io/json_read.hpp>
 #include <blastgran/scene/buried_blast.hpp>
 #include <blastgran/scene/run.hpp>
+#include <blastgran/study/sweep_folder.hpp>
 
 #include <fmt/core.h>
 
@@ -155,13 +156,17 @@ inline const std::vector<std::string>& study_run_files() {
 }
 
 /// One finished run folder of a sweep (`blastgran run` output) as a study row; its plotted files
-/// are copied into `folder`. nullopt (with the reason) for a run that has not finished.
+/// are copied into `folder`. nullopt (with the reason) for a run that has not finished, by the
+/// sweep's own test (study::job_state: summary.json is written last).
 inline std::optional<StudyRun> collect_run(const fs::path& run_folder, const fs::path& folder,
                                            std::string& why_not) {
-  const auto status = io::read_json_scalars_file(run_folder / "status.json", "run status");
-  if (status.boolean("complete") != true) {
-    why_not = fmt::format("{}: not complete (status {})", run_folder.string(),
-                          status.string("status").value_or("unknown"));
+  if (study::job_state(run_folder) != study::JobState::complete) {
+    const fs::path status = run_folder / "status.json";
+    why_not = fmt::format(
+        "{}: not complete (status {})", run_folder.string(),
+        fs::exists(status)
+            ? io::read_json_scalars_file(status, "run status").string("status").value_or("unknown")
+            : std::string("unknown"));
     return std::nullopt;
   }
   const auto summary = io::read_json_scalars_file(run_folder / "summary.json", "run summary");
@@ -190,7 +195,7 @@ inline std::vector<int> sweep_seeds(const fs::path& sweep, const std::string& la
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(sweep / "runs", error)) {
     const std::string name = entry.path().filename().string();
-    const std::string prefix = label + "-s";
+    const std::string prefix = label + "-s";  // study::job_name(label, seed) without its seed
     if (!entry.is_directory() || name.rfind(prefix, 0) != 0) continue;
     const std::string digits = name.substr(prefix.size());
     if (digits.empty() || digits.size() > 4 || digits.find_first_not_of("0123456789") != std::string::npos)
@@ -303,7 +308,7 @@ inline int run_study(StudyOptions o, int argc, char** argv) {
         const std::size_t s = systems.size();
         for (const int seed : held) {
           std::string why_not;
-          const auto run = collect_run(sweep / "runs" / fmt::format("{}-s{}", label, seed),
+          const auto run = collect_run(sweep / "runs" / study::job_name(label, std::uint64_t(seed)),
                                        out / label / fmt::format("seed{}", seed), why_not);
           if (!run) {
             fmt::print("  {} seed {}: skipped, {}\n", label, seed, why_not);

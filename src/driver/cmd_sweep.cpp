@@ -113,10 +113,6 @@ scene::RunOptions job_options(const scene::RunOptions& shared, const study::Swee
   return o;
 }
 
-std::string job_name(const std::string& label, std::uint64_t seed) {
-  return fmt::format("{}-s{}", label, seed);
-}
-
 /// This executable: the workers are copies of it.
 fs::path own_executable() {
   std::error_code error;
@@ -208,8 +204,8 @@ int sweep(const std::vector<std::string>& args) {
   for (const auto& label : a.systems) {
     const auto g = model::parse_label(label);
     for (int seed = 1; seed <= a.seeds; ++seed) {
-      study::SweepJob job{job_name(label, std::uint64_t(seed)), label, std::uint64_t(seed),
-                          dir / "runs" / job_name(label, std::uint64_t(seed)), false};
+      study::SweepJob job{study::job_name(label, std::uint64_t(seed)), label, std::uint64_t(seed),
+                          dir / "runs" / study::job_name(label, std::uint64_t(seed)), false};
       const auto state = study::job_state(job.folder);
       records.push_back(study::read_run_record(job.folder, label, job.seed, g.dimension,
                                                study::domain_name(g.dimension, a.sector_deg, a.domain),

@@ -19,9 +19,10 @@ scripts="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../scripts" && pwd)"
 rm -rf "$out"; mkdir -p "$out"
 "$exe" sweep --systems C-12-50-0.84,C-12-50-0.52 --seeds 2 --sector 22.5 --t-end 4 --jobs 2 --out "$out/sweep" \
   > "$out/sweep.txt" 2>&1 || { cat "$out/sweep.txt"; exit 1; }
-# Mark one run unfinished, as a sweep killed in that run leaves it.
+# Mark one run unfinished, as a sweep killed in that run leaves it (no summary.json yet).
 status="$out/sweep/runs/C-12-50-0.52-s2/status.json"
 sed -i 's/"complete": true/"complete": false/; s/"status": "complete"/"status": "running"/' "$status"
+mv "$out/sweep/runs/C-12-50-0.52-s2/summary.json" "$out/sweep/unfinished-summary.json"
 find "$out/sweep" -type f -exec sha256sum {} + | sort > "$out/before.sha"
 
 /usr/bin/python3 "$scripts/render_figures.py" --bin "$bin" --out "$out/figs" "$out/sweep" > "$out/render.txt" 2>&1 ||

@@ -112,6 +112,11 @@ inline std::string domain_name(int dimension, double sector_deg, const std::stri
   return sector_deg == 360.0 ? std::string("full") : fmt::format("{}-mirror", sector_deg);
 }
 
+/// A job's folder (and log) name under DIR/runs/ (DIR/logs/): "<label>-s<seed>".
+inline std::string job_name(const std::string& label, std::uint64_t seed) {
+  return fmt::format("{}-s{}", label, seed);
+}
+
 /// Where a job's folder stands.
 enum class JobState { fresh, resume, complete, failed };
 
