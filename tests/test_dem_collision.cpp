@@ -35,7 +35,7 @@ CollisionResult<D> head_on(double r_a, double r_b, double xi, double steps_per_c
   x[0] = r_b + 1e-6;
   v[0] = -speed_m_s;
   grains.add(x, v, r_b, grain_mass<D>(r_b, rho));
-  const double m_eff = grains.mass[0] * grains.mass[1] / (grains.mass[0] + grains.mass[1]);
+  const double m_eff = grains.mass(0) * grains.mass(1) / (grains.mass(0) + grains.mass(1));
   const double k = law.normal_stiffness(r_a, r_b);
   const double omega0 = std::sqrt(k / m_eff);
   const double t_c = std::numbers::pi / (omega0 * std::sqrt(1.0 - xi * xi));
@@ -113,7 +113,7 @@ TEMPLATE_TEST_CASE_SIG("a grain falling onto a fixed grain bounces with the law'
   v[1] = -speed_m_s;
   grains.add(x, v, r, grain_mass<D>(r, 2700.0));  // id 1: falling
   REQUIRE(grains.inv_mass[0] == 0.0);
-  const double m = grains.mass[1];
+  const double m = grains.mass(1);
   const double t_c =
       std::numbers::pi / (std::sqrt(law.normal_stiffness(r, r) / m) * std::sqrt(1.0 - xi * xi));
   EngineSettings settings;

@@ -25,13 +25,13 @@ ContactList<2> three_rows() {
   ContactList<2> list;
   list.reset(3);
   list.partner.push_back(2);  // row 0: partners 2 and 1
-  list.history.push_back(Vec<2>(1e-6, 0.0));
+  list.history.push_back(StoredHistory<2>(1e-6f, 0.0f));
   list.partner.push_back(1);
-  list.history.push_back(Vec<2>::Zero());
+  list.history.push_back(StoredHistory<2>::Zero());
   list.close_row(0);
   list.close_row(1);          // row 1: empty
   list.partner.push_back(0);  // row 2: partner 0
-  list.history.push_back(Vec<2>(0.0, 2e-6));
+  list.history.push_back(StoredHistory<2>(0.0f, 2e-6f));
   list.close_row(2);
   return list;
 }
@@ -47,7 +47,7 @@ TEST_CASE("contact list: rows in CSR form", "[dem][contact_list]") {
   CHECK(list.end(0) == 2);
   CHECK(list.begin(1) == list.end(1));
   CHECK(list.partner[list.begin(2)] == 0);
-  CHECK(list.history[list.begin(2)] == Vec<2>(0.0, 2e-6));
+  CHECK(list.history[list.begin(2)] == StoredHistory<2>(0.0f, 2e-6f));
   // A rebuild starts from empty rows.
   auto rebuilt = list;
   rebuilt.reset(2);
@@ -73,22 +73,22 @@ TEST_CASE("contact list: range checks reject a damaged list", "[dem][contact_lis
   CHECK_FALSE(short_rows.valid(3, 3));
 }
 
-TEST_CASE("contact list: trim gives back slack above 10 %", "[dem][contact_list]") {
+TEST_CASE("contact list: trim gives back slack above 3 %", "[dem][contact_list]") {
   ContactList<3> list;
   list.reset(1);
   list.partner.reserve(10000);
   list.history.reserve(10000);
   for (std::uint32_t k = 0; k < 1000; ++k) {
     list.partner.push_back(k);
-    list.history.push_back(Vec<3>::Zero());
+    list.history.push_back(StoredHistory<3>::Zero());
   }
   list.close_row(0);
   list.trim();
-  CHECK(list.partner.capacity() <= 1000 + 100 + 64);
-  CHECK(list.history.capacity() <= 1000 + 100 + 64);
+  CHECK(list.partner.capacity() <= 1000 + 31 + 64);
+  CHECK(list.history.capacity() <= 1000 + 31 + 64);
   CHECK(list.size() == 1000);
   // Slack within the allowance is kept (no reallocation on every rebuild).
-  list.partner.reserve(1100);
+  list.partner.reserve(1090);
   const auto kept = list.partner.capacity();
   list.trim();
   CHECK(list.partner.capacity() == kept);
@@ -97,5 +97,8 @@ TEST_CASE("contact list: trim gives back slack above 10 %", "[dem][contact_list]
 TEST_CASE("contact list: a checkpoint holds start, partner, history in that order", "[dem][contact_list]") {
   Recorder out;
   three_rows().save(out);
-  CHECK(out.written == std::vector<std::string>{"4x4", "3x4", "3x" + std::to_string(sizeof(Vec<2>))});
+  // The history is kept in single precision: 8 bytes an entry in 2D.
+  CHECK(out.written ==
+        std::vector<std::string>{"4x4", "3x4", "3x" + std::to_string(sizeof(StoredHistory<2>))});
+  CHECK(sizeof(StoredHistory<2>) == 8);
 }

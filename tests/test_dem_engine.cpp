@@ -76,7 +76,7 @@ TEMPLATE_TEST_CASE_SIG("momentum is conserved to round-off in a periodic box wit
   const Vec<D> p0 = engine.particles().momentum();
   double scale = 0.0;
   for (std::size_t i = 0; i < engine.particles().size(); ++i)
-    scale += engine.particles().mass[i] * engine.particles().velocity[i].norm();
+    scale += engine.particles().mass(i) * engine.particles().velocity[i].norm();
   engine.run(3000);
   const Vec<D> p1 = engine.particles().momentum();
   INFO("momentum change " << (p1 - p0).norm() << " of sum |m v| " << scale);

@@ -29,22 +29,20 @@ struct Build {
   /// Appends to row `row` (rows in increasing order; each call closes the row).
   void grain(std::uint32_t row, std::uint32_t partner_row, const Vec<D>& xi_m) {
     grains.partner.push_back(partner_row);
-    grains.history.push_back(xi_m);
+    grains.history.push_back(to_stored<D>(xi_m));
     close(row);
   }
   /// Contact of row `row` with the image under `transform` of the grain in row `owner_row`.
   void image(std::uint32_t row, std::uint32_t owner_row, int transform, const Vec<D>& xi_m) {
     ghosts.owner.push_back(owner_row);
     ghosts.transform.push_back(transform);
-    ghosts.position.push_back(Vec<D>::Zero());  // the carry uses owner and transform only
-    ghosts.velocity.push_back(Vec<D>::Zero());
     images.partner.push_back(std::uint32_t(ghosts.size() - 1));
-    images.history.push_back(xi_m);
+    images.history.push_back(to_stored<D>(xi_m));
     close(row);
   }
   void wall(std::uint32_t row, std::uint32_t wall_index, const Vec<D>& xi_m) {
     walls.partner.push_back(wall_index);
-    walls.history.push_back(xi_m);
+    walls.history.push_back(to_stored<D>(xi_m));
     close(row);
   }
   HistoryCarry<D> carry() const { return HistoryCarry<D>(id, grains, images, ghosts, walls); }
@@ -59,6 +57,17 @@ struct Build {
     }
   }
 };
+
+/// A length of about a micrometre that float represents exactly, so that a history stored in
+/// single precision (dem/contact/stored_history.hpp) compares equal to the value put in.
+constexpr double um = 0x1p-20;  // m
+
+/// What the carry holds for a contact, in double.
+template <int D>
+Vec<D> found(const HistoryCarry<D>& carry, std::int64_t id_i, std::int64_t partner, int transform,
+             const Symmetry<D>& symmetry) {
+  return to_double(carry.find(id_i, partner, transform, symmetry));
+}
 
 template <int D>
 Vec<D> vec(double x, double y, double z = 0.0) {
@@ -75,15 +84,15 @@ TEMPLATE_TEST_CASE_SIG("carry: a grain pair's history seen from the partner is i
                        ((int D), D), 2, 3) {
   const auto none = Symmetry<D>::none();
   Build<D> b({0, 1, 2});
-  const Vec<D> xi = vec<D>(1e-6, -2e-6, 3e-6);
+  const Vec<D> xi = vec<D>(um, -2 * um, 3 * um);
   b.grain(0, 1, xi);
   const auto carry = b.carry();
   REQUIRE(carry.size() == 1);
-  CHECK(carry.find(0, 1, 0, none) == xi);     // stored side
-  CHECK(carry.find(1, 0, 0, none) == -xi);    // partner side: -A_0 xi = -xi
-  CHECK(carry.find(0, 2, 0, none).isZero());  // unknown pairs start from zero
-  CHECK(carry.find(2, 0, 0, none).isZero());
-  CHECK(carry.find(2, 1, 0, none).isZero());
+  CHECK(found(carry, 0, 1, 0, none) == xi);     // stored side
+  CHECK(found(carry, 1, 0, 0, none) == -xi);    // partner side: -A_0 xi = -xi
+  CHECK(found(carry, 0, 2, 0, none).isZero());  // unknown pairs start from zero
+  CHECK(found(carry, 2, 0, 0, none).isZero());
+  CHECK(found(carry, 2, 1, 0, none).isZero());
 }
 
 TEST_CASE("carry: a mirror image's history from the other side is reflected and negated", "[dem][carry]") {
@@ -92,14 +101,14 @@ TEST_CASE("carry: a mirror image's history from the other side is reflected and 
   REQUIRE(mirror.size() == 2);
   REQUIRE(mirror.is_involution(1));
   Build<2> b({0, 1});
-  b.image(0, 1, 1, Vec<2>(1e-6, 2e-6));  // grain 0 touches the mirror image of grain 1
+  b.image(0, 1, 1, Vec<2>(um, 2 * um));  // grain 0 touches the mirror image of grain 1
   const auto carry = b.carry();
-  CHECK(carry.find(0, 1, 1, mirror) == Vec<2>(1e-6, 2e-6));
+  CHECK(found(carry, 0, 1, 1, mirror) == Vec<2>(um, 2 * um));
   // Seen from 1: the pair (1, mirror(0)), history -diag(1, -1) xi.
-  CHECK(carry.find(1, 0, 1, mirror) == Vec<2>(-1e-6, 2e-6));
+  CHECK(found(carry, 1, 0, 1, mirror) == Vec<2>(-um, 2 * um));
   // The direct pair (0, 1) is another contact.
-  CHECK(carry.find(0, 1, 0, mirror).isZero());
-  CHECK(carry.find(1, 0, 0, mirror).isZero());
+  CHECK(found(carry, 0, 1, 0, mirror).isZero());
+  CHECK(found(carry, 1, 0, 0, mirror).isZero());
 }
 
 TEMPLATE_TEST_CASE_SIG("carry: a rotational image's history from the other side turns by the inverse",
@@ -108,45 +117,45 @@ TEMPLATE_TEST_CASE_SIG("carry: a rotational image's history from the other side 
   const auto sector = Symmetry<D>::rotational_sector(0.5 * std::numbers::pi);
   REQUIRE(sector.transforms()[1].inverse == 2);
   Build<D> b({0, 1});
-  const Vec<D> xi = vec<D>(1e-6, 0.0, 5e-7);
+  const Vec<D> xi = vec<D>(um, 0.0, 0.5 * um);
   b.image(0, 1, 1, xi);  // grain 0 touches R(+90)(grain 1)
   const auto carry = b.carry();
-  CHECK(carry.find(0, 1, 1, sector) == xi);
-  // Seen from 1: the pair (1, R(-90)(0)), mapped by R(-90): history -R(-90) xi = (0, 1e-6, -5e-7).
-  const Vec<D> seen = carry.find(1, 0, 2, sector);
+  CHECK(found(carry, 0, 1, 1, sector) == xi);
+  // Seen from 1: the pair (1, R(-90)(0)), mapped by R(-90): history -R(-90) xi = (0, um, -0.5 * um).
+  const Vec<D> seen = found(carry, 1, 0, 2, sector);
   CHECK(seen[0] == Approx(0.0).margin(1e-18));
-  CHECK(seen[1] == Approx(1e-6).epsilon(1e-12));
-  if constexpr (D == 3) CHECK(seen[2] == -5e-7);
+  CHECK(seen[1] == Approx(um).epsilon(1e-12));
+  if constexpr (D == 3) CHECK(seen[2] == -0.5 * um);
   // The wrong image relation from 1's side is not this contact.
-  CHECK(carry.find(1, 0, 1, sector).isZero());
-  CHECK(carry.find(0, 1, 2, sector).isZero());
+  CHECK(found(carry, 1, 0, 1, sector).isZero());
+  CHECK(found(carry, 0, 1, 2, sector).isZero());
 }
 
 TEST_CASE("carry: a wall keeps no history of its own; zero histories are not carried", "[dem][carry]") {
   const auto none = Symmetry<2>::none();
   Build<2> b({0, 1});
-  b.wall(0, 0, Vec<2>(4e-6, 0.0));
+  b.wall(0, 0, Vec<2>(4 * um, 0.0));
   b.wall(0, 1, Vec<2>::Zero());  // a candidate not touching: nothing to carry
   b.grain(0, 1, Vec<2>::Zero());
   const auto carry = b.carry();
   CHECK(carry.size() == 1);
-  CHECK(carry.find(0, -1, 0, none) == Vec<2>(4e-6, 0.0));  // wall 0 = partner -1
-  CHECK(carry.find(0, -2, 0, none).isZero());              // wall 1
-  CHECK(carry.find(1, -1, 0, none).isZero());              // the other grain at wall 0
-  CHECK(carry.find(1, 0, 0, none).isZero());
+  CHECK(found(carry, 0, -1, 0, none) == Vec<2>(4 * um, 0.0));  // wall 0 = partner -1
+  CHECK(found(carry, 0, -2, 0, none).isZero());                // wall 1
+  CHECK(found(carry, 1, -1, 0, none).isZero());                // the other grain at wall 0
+  CHECK(found(carry, 1, 0, 0, none).isZero());
   // Before the first build there is nothing: lists of another row count carry nothing.
   Build<2> other({0, 1, 2});
-  other.wall(0, 0, Vec<2>(1e-6, 0.0));
+  other.wall(0, 0, Vec<2>(um, 0.0));
   const HistoryCarry<2> stale(std::vector<std::int64_t>{0, 1}, other.grains, other.images, other.ghosts,
                               other.walls);
   CHECK(stale.empty());
-  CHECK(stale.find(0, -1, 0, none).isZero());
-  CHECK(HistoryCarry<2>().find(0, 1, 0, none).isZero());
+  CHECK(found(stale, 0, -1, 0, none).isZero());
+  CHECK(found(HistoryCarry<2>(), 0, 1, 0, none).isZero());
 }
 
 TEST_CASE("carry: contacts are keyed by grain id, not by array position", "[dem][carry]") {
   const auto mirror = Symmetry<2>::mirrors({Vec<2>(0.0, 1.0)});
-  const Vec<2> xi_pair(1e-6, 3e-6), xi_wall(-2e-6, 0.0), xi_image(5e-7, 7e-7);
+  const Vec<2> xi_pair(um, 3 * um), xi_wall(-2 * um, 0.0), xi_image(0.5 * um, 0.75 * um);
   // The same three contacts listed in id order and after a reorder of the rows to ids 2, 0, 1.
   Build<2> ordered({0, 1, 2});
   ordered.image(0, 0, 1, xi_image);  // grain 0 against its own mirror image
@@ -157,16 +166,16 @@ TEST_CASE("carry: contacts are keyed by grain id, not by array position", "[dem]
   permuted.wall(1, 0, xi_wall);       // row 1 is grain 0
   permuted.image(1, 1, 1, xi_image);  // ... against its own image
   const auto a = ordered.carry(), c = permuted.carry();
-  CHECK(c.find(1, 2, 0, mirror) == xi_pair);
-  CHECK(c.find(2, 1, 0, mirror) == -xi_pair);
-  CHECK(c.find(0, -1, 0, mirror) == xi_wall);
-  CHECK(c.find(0, 0, 1, mirror) == xi_image);
+  CHECK(found(c, 1, 2, 0, mirror) == xi_pair);
+  CHECK(found(c, 2, 1, 0, mirror) == -xi_pair);
+  CHECK(found(c, 0, -1, 0, mirror) == xi_wall);
+  CHECK(found(c, 0, 0, 1, mirror) == xi_image);
   for (std::int64_t i = 0; i < 3; ++i) {
     for (std::int64_t j = -1; j < 3; ++j)
       for (int t = 0; t < 2; ++t) {
         if (j < 0 && t != 0) continue;
         INFO("id " << i << ", partner " << j << ", transform " << t);
-        CHECK(a.find(i, j, t, mirror) == c.find(i, j, t, mirror));
+        CHECK(found(a, i, j, t, mirror) == found(c, i, j, t, mirror));
       }
   }
 }
@@ -175,7 +184,7 @@ TEMPLATE_TEST_CASE_SIG("carry: a wrap into a rotational sector turns the history
                        "[dem][carry]", ((int D), D), 2, 3) {
   const auto sector = Symmetry<D>::rotational_sector(0.5 * std::numbers::pi);
   Build<D> b({0, 1});
-  const Vec<D> xi = vec<D>(1e-6, 0.0, 2e-7), xi_wall = vec<D>(0.0, 3e-6, 0.0);
+  const Vec<D> xi = vec<D>(um, 0.0, 0.25 * um), xi_wall = vec<D>(0.0, 3 * um, 0.0);
   b.grain(0, 1, xi);
   b.wall(0, 0, xi_wall);
   auto carry = b.carry();
@@ -183,24 +192,24 @@ TEMPLATE_TEST_CASE_SIG("carry: a wrap into a rotational sector turns the history
   // grain 1 stayed. The pair becomes (0, R(+90)(1)), the history turns with grain 0.
   const std::vector<int> wrap_of_id{1, 0};
   carry.rewrap(wrap_of_id, sector);
-  CHECK(carry.find(0, 1, 0, sector).isZero());  // no longer a direct pair
-  const Vec<D> turned = carry.find(0, 1, 1, sector);
+  CHECK(found(carry, 0, 1, 0, sector).isZero());  // no longer a direct pair
+  const Vec<D> turned = found(carry, 0, 1, 1, sector);
   CHECK(turned[0] == Approx(0.0).margin(1e-18));
-  CHECK(turned[1] == Approx(1e-6).epsilon(1e-12));
-  if constexpr (D == 3) CHECK(turned[2] == 2e-7);
+  CHECK(turned[1] == Approx(um).epsilon(1e-12));
+  if constexpr (D == 3) CHECK(turned[2] == 0.25 * um);
   // Grain 1 did not move: it sees the same contact as before, -xi.
-  const Vec<D> from_1 = carry.find(1, 0, 2, sector);
+  const Vec<D> from_1 = found(carry, 1, 0, 2, sector);
   for (int d = 0; d < D; ++d) CHECK(from_1[d] == Approx(-xi[d]).margin(1e-18));
   // The wall history turns with the grain; the wall index stays.
-  const Vec<D> wall = carry.find(0, -1, 0, sector);
-  CHECK(wall[0] == Approx(-3e-6).epsilon(1e-12));
+  const Vec<D> wall = found(carry, 0, -1, 0, sector);
+  CHECK(wall[0] == Approx(-3 * um).epsilon(1e-12));
   CHECK(wall[1] == Approx(0.0).margin(1e-18));
 }
 
 TEST_CASE("carry: a periodic wrap changes the image relation, not the history", "[dem][carry]") {
   const auto box = Symmetry<2>::periodic_box(Vec<2>::Zero(), Vec<2>(1e-2, 1e-2), {true, false});
   Build<2> b({0, 1});
-  const Vec<2> xi(1e-6, 2e-6);
+  const Vec<2> xi(um, 2 * um);
   b.grain(0, 1, xi);
   auto carry = b.carry();
   // Grain 1 crossed x = L and was shifted by -L: grain 0 now meets its image shifted by +L.
@@ -208,7 +217,7 @@ TEST_CASE("carry: a periodic wrap changes the image relation, not the history", 
   REQUIRE(wrap_of_id[1] > 0);
   carry.rewrap(wrap_of_id, box);
   const int plus_l = box.find(Mat<2>::Identity(), Vec<2>(1e-2, 0.0));
-  CHECK(carry.find(0, 1, plus_l, box) == xi);
-  CHECK(carry.find(1, 0, box.transforms()[std::size_t(plus_l)].inverse, box) == -xi);
-  CHECK(carry.find(0, 1, 0, box).isZero());
+  CHECK(found(carry, 0, 1, plus_l, box) == xi);
+  CHECK(found(carry, 1, 0, box.transforms()[std::size_t(plus_l)].inverse, box) == -xi);
+  CHECK(found(carry, 0, 1, 0, box).isZero());
 }

@@ -73,7 +73,7 @@ ParticleSet<D> full_body(const ParticleSet<D>& reduced, const std::vector<Transf
   for (std::size_t a = 0; a < reduced.size(); ++a)
     for (std::size_t t = 0; t < copies.size(); ++t)
       full.add(copies[t].apply(reduced.position[a]), copies[t].linear * reduced.velocity[a],
-               reduced.radius[a], reduced.mass[a], std::int64_t(a * copies.size() + t));
+               reduced.radius[a], reduced.mass(a), std::int64_t(a * copies.size() + t));
   return full;
 }
 
@@ -101,9 +101,14 @@ std::pair<double, double> mismatch(const Engine<D>& reduced, const Engine<D>& fu
   return {dx, dv};
 }
 
+// `tolerance`: the mismatch allowed, relative to the length and speed scales. Round-off (1e-10)
+// where the symmetry maps a contact's history exactly (mirrors across axes or diagonals,
+// translations); a rotation by another angle turns the history between copies, and each copy
+// rounds its single-precision history (dem/contact/stored_history.hpp, 6e-8 relative) in its own
+// frame, so the copies part at that level.
 template <int D>
 void compare_with_full_body(const Symmetry<D>& symmetry, const ParticleSet<D>& grains, int steps,
-                            bool check_energy = true) {
+                            bool check_energy = true, double tolerance = 1e-10) {
   EngineSettings settings;
   settings.skin_m = 50e-6;
   settings.max_overlap_fraction = 1.0;
@@ -127,12 +132,12 @@ void compare_with_full_body(const Symmetry<D>& symmetry, const ParticleSet<D>& g
   INFO("position mismatch " << dx << " m, velocity mismatch " << dv << " m/s, ghosts " << reduced.ghosts());
   CHECK(reduced.ghosts() > 0);
   CHECK(image_contacts > 20);  // grains did touch images across the symmetry boundaries
-  CHECK(dx < 1e-10 * length);
-  CHECK(dv < 1e-10 * speed);
+  CHECK(dx < tolerance * length);
+  CHECK(dv < tolerance * speed);
   if (check_energy) {
     const auto er = reduced.energy(), ef = full.energy();
     INFO("energy reduced x copies " << er.total() * copies << " vs full " << ef.total());
-    CHECK(er.kinetic * copies == Approx(ef.kinetic).epsilon(1e-9));
+    CHECK(er.kinetic * copies == Approx(ef.kinetic).epsilon(std::max(1e-9, tolerance)));
     CHECK(er.elastic() * copies == Approx(ef.elastic()).epsilon(1e-6));
     CHECK(er.dissipated() * copies == Approx(ef.dissipated()).epsilon(1e-6));
   }
@@ -150,7 +155,9 @@ TEST_CASE("a rotationally periodic sector equals the full ring", "[dem][symmetry
     if (grains.position[i][1] < grains.position[seam][1]) seam = i;
   grains.velocity[seam] = Vec<2>(0.0, -30.0);
   const auto seam_id = grains.id[seam];
-  compare_with_full_body(sector, grains, 3000);
+  // A wrong rotation of a history across the seam errs by a part of the tangential force, which
+  // is up to mu of the normal one: orders of magnitude above this tolerance.
+  compare_with_full_body(sector, grains, 3000, true, 1e-6);
   // The seam grain was rotated back into the sector.
   Engine<2> reduced(grains, paper_law<2>(), {}, sector);
   reduced.run(3000);
@@ -208,5 +215,5 @@ TEST_CASE("a periodic box with a seam-crossing grain equals a 3x3 tiling", "[dem
   for (const auto& x : engine.particles().position)
     inside = inside && x[0] > -1e-4 && x[0] < length + 1e-4 && x[1] > -1e-4 && x[1] < length + 1e-4;
   CHECK(inside);
-  CHECK((engine.particles().momentum() - p0).norm() < 1e-12 * grains.mass[0] * 4.0 * 20.0);
+  CHECK((engine.particles().momentum() - p0).norm() < 1e-12 * grains.mass(0) * 4.0 * 20.0);
 }

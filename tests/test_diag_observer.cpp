@@ -131,7 +131,7 @@ dem::ParticleSet<D> full_body(const dem::ParticleSet<D>& reduced, const std::vec
   dem::ParticleSet<D> full;
   for (const auto& A : copies)  // the identity first: grain k of the reduced set is grain k here
     for (std::size_t i = 0; i < reduced.size(); ++i)
-      full.add(A * reduced.position[i], A * reduced.velocity[i], reduced.radius[i], reduced.mass[i]);
+      full.add(A * reduced.position[i], A * reduced.velocity[i], reduced.radius[i], reduced.mass(i));
   return full;
 }
 

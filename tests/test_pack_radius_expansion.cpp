@@ -217,7 +217,7 @@ TEST_CASE("packing CSV round trip into a ParticleSet") {
   for (std::size_t i = 0; i < p.size(); ++i) {
     CHECK(set.position[i] == p.position[i]);
     CHECK(set.radius[i] == p.radius[i]);
-    CHECK(set.mass[i] == Approx(2700.0 * std::numbers::pi * p.radius[i] * p.radius[i]).epsilon(1e-14));
+    CHECK(set.mass(i) == Approx(2700.0 * std::numbers::pi * p.radius[i] * p.radius[i]).epsilon(1e-14));
   }
   std::filesystem::remove_all(dir);
 }

@@ -118,7 +118,7 @@ RunResult run_one(const std::string& label, const Run& run, double t_end_tau, do
   const auto& system = blast.label();
   const double n_term = model::gurney_geometry_term(D);
   double grain_mass = 0.0;
-  for (double m : blast.dem().particles().mass) grain_mass += m;
+  for (double m : blast.dem().particles().masses()) grain_mass += m;
   double charge_mass = 0.0;
   for (double m : blast.charge().node_masses()) charge_mass += m;
   const double chemical = blast.charge().initial_energy();
@@ -287,9 +287,11 @@ int main(int argc, char** argv) try {
         const Run run{int(s), label.dimension, seed, xi};
         try {  // a scene that cannot be built (e.g. phi0 out of the packer's reach) is skipped
           if (label.dimension == 2)
-            results.push_back(run_one<2>(systems[s], run, t_end, sector, charge_cells, friction, history, out));
+            results.push_back(
+                run_one<2>(systems[s], run, t_end, sector, charge_cells, friction, history, out));
           else
-            results.push_back(run_one<3>(systems[s], run, t_end, sector, charge_cells, friction, history, out));
+            results.push_back(
+                run_one<3>(systems[s], run, t_end, sector, charge_cells, friction, history, out));
         } catch (const InputError& e) {
           fmt::print("  {} xi {:.2f} seed {}: skipped: {}\n", systems[s], xi, seed, e.what());
         }

@@ -43,12 +43,12 @@ int main(int argc, char** argv) {
       double m = 0, mv = 0, mv2 = 0, v_max = 0, m_in = 0, mv_in = 0, m_out = 0, mv_out = 0;
       for (std::size_t i = 0; i < p.size(); ++i) {
         const double rho = p.position[i].norm(), v_r = p.velocity[i].dot(p.position[i]) / rho;
-        m += p.mass[i];
-        mv += p.mass[i] * v_r;
-        mv2 += p.mass[i] * p.velocity[i].squaredNorm();
+        m += p.mass(i);
+        mv += p.mass(i) * v_r;
+        mv2 += p.mass(i) * p.velocity[i].squaredNorm();
         v_max = std::max(v_max, p.velocity[i].norm());
-        if (rho < r_in + 2.0 * d_mean) m_in += p.mass[i], mv_in += p.mass[i] * v_r;
-        if (rho > r_out - 2.0 * d_mean) m_out += p.mass[i], mv_out += p.mass[i] * v_r;
+        if (rho < r_in + 2.0 * d_mean) m_in += p.mass(i), mv_in += p.mass(i) * v_r;
+        if (rho > r_out - 2.0 * d_mean) m_out += p.mass(i), mv_out += p.mass(i) * v_r;
       }
       fmt::print("{},{:.4e},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f}\n", k, double(k * steps) * engine.dt(), mv / m,
                  std::sqrt(mv2 / m), v_max, m_in > 0 ? mv_in / m_in : 0.0, m_out > 0 ? mv_out / m_out : 0.0);

@@ -14,6 +14,7 @@
 #include <blastgran/dem/contact/damping_viscous.hpp>
 #include <blastgran/dem/contact/normal_hooke.hpp>
 #include <blastgran/dem/contact/params.hpp>
+#include <blastgran/dem/contact/stored_history.hpp>
 #include <blastgran/dem/contact/tangential_coulomb.hpp>
 #include <blastgran/dem/contact_law.hpp>
 #include <blastgran/dem/contact_list.hpp>

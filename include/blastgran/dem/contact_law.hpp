@@ -62,8 +62,10 @@ class ComposedContactLaw {
   /// at 50 steps per contact). For the pair alone, v_n(t + dt) = v_n + (dt/2)(k_n delta - c_n
   /// v_n(t + dt)) / m_eff, solved here in closed form; the binary collision then reproduces
   /// e = exp(-pi xi / sqrt(1 - xi^2)) to second order in dt.
+  /// `history` is a Vec<D> or the lists' StoredHistory<D> (single precision).
+  template <class History>
   ContactForce<D> evaluate(const Vec<D>& normal, double overlap, const Vec<D>& v_rel, double r_i, double r_j,
-                           double inv_mass_sum, Vec<D>& history, double dt) const {
+                           double inv_mass_sum, History& history, double dt) const {
     // inv_mass_sum = 1/m_i + 1/m_j = 1/m_eff; written so that a contact costs one division.
     // Two fixed grains (both masses infinite, inv_mass_sum 0): no force, neither can move.
     if (inv_mass_sum <= 0.0) return {Vec<D>::Zero(), 0.0, 0.0};

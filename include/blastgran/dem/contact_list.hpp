@@ -5,6 +5,7 @@
 // three of them (grain pairs, grain-image pairs, walls); one type keeps their build, trim,
 // checkpoint and range checks in one place.
 #include <blastgran/core/vec.hpp>
+#include <blastgran/dem/contact/stored_history.hpp>
 
 #include <algorithm>
 #include <cstddef>
@@ -17,7 +18,7 @@ template <int D, class Partner = std::uint32_t>
 struct ContactList {
   std::vector<std::uint32_t> start;  // row i spans entries [start[i], start[i + 1])
   std::vector<Partner> partner;
-  std::vector<Vec<D>> history;  // tangential displacement [m], zero while the contact is open
+  std::vector<StoredHistory<D>> history;  // tangential displacement [m] (float), zero while open
 
   std::size_t rows() const { return start.empty() ? 0 : start.size() - 1; }
   std::size_t size() const { return partner.size(); }
@@ -34,8 +35,8 @@ struct ContactList {
   /// Ends row `row` after its entries were appended (rows are filled in order).
   void close_row(std::uint32_t row) { start[row + 1] = std::uint32_t(partner.size()); }
 
-  /// Lists grow by doubling while they are built; give back slack above 10 % (memory per grain
-  /// is a budget: 300 bytes in 3D).
+  /// Lists grow by doubling while they are built; give back slack above 3 % (memory per grain
+  /// is a budget: 200 bytes in 3D; the next build of a list of similar length reuses the rest).
   void trim() {
     trim(partner);
     trim(history);
@@ -66,7 +67,7 @@ struct ContactList {
  private:
   template <class V>
   static void trim(V& v) {
-    if (v.capacity() > v.size() + v.size() / 10 + 64) v.shrink_to_fit();
+    if (v.capacity() > v.size() + v.size() / 32 + 64) v.shrink_to_fit();
   }
 };
 

@@ -145,21 +145,24 @@ class Engine {
     const std::size_t n = p.size();
     // The kicks use the engine's thread count (never the runtime's default: with --threads 1 on a
     // busy machine, idle OpenMP workers spinning at these barriers cost more than the loops).
-    [[maybe_unused]] const int kick_threads = n > 20000 ? thread_count() : 1;
-#pragma omp parallel for schedule(static) num_threads(kick_threads) if (kick_threads > 1)
+    [[maybe_unused]] const int threads = step_threads();
+    // The drift also measures how far each grain moved since the list build (one pass, not two).
+    const double limit2 = rebuild_distance2();
+    bool moved_far = false;
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(|| : moved_far)
     for (std::size_t i = 0; i < n; ++i) {
       p.velocity[i] += half * p.inv_mass[i] * p.force[i];
       p.position[i] += dt_ * p.velocity[i];
+      const double moved2 = (p.position[i] - build_position_[i].template cast<double>()).squaredNorm();
+      moved_far = moved_far || !(moved2 <= limit2);
     }
     for (auto& wall : walls_) wall.advance(dt_);
     time_ += dt_;
     ++steps_;
-    if (force_rebuild_ || needs_rebuild())
-      rebuild();
-    else
-      ghosts_.update(symmetry_, particles_.position, particles_.velocity);
+    if (moved_far) check_finite_positions();
+    if (force_rebuild_ || moved_far) rebuild();
     compute_forces(dt_);
-#pragma omp parallel for schedule(static) num_threads(kick_threads) if (kick_threads > 1)
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
     for (std::size_t i = 0; i < n; ++i) p.velocity[i] += half * p.inv_mass[i] * p.force[i];
   }
 
@@ -179,7 +182,6 @@ class Engine {
     out.vector(p.velocity);
     out.vector(p.force);
     out.vector(p.radius);
-    out.vector(p.mass);
     out.vector(p.inv_mass);
     out.vector(p.id);
     out.value(time_);
@@ -209,12 +211,11 @@ class Engine {
     in.vector(p.velocity);
     in.vector(p.force);
     in.vector(p.radius);
-    in.vector(p.mass);
     in.vector(p.inv_mass);
     in.vector(p.id);
     const std::size_t n = p.position.size();
-    require(p.velocity.size() == n && p.force.size() == n && p.radius.size() == n && p.mass.size() == n &&
-                p.inv_mass.size() == n && p.id.size() == n,
+    require(p.velocity.size() == n && p.force.size() == n && p.radius.size() == n && p.inv_mass.size() == n &&
+                p.id.size() == n,
             "checkpoint '{}' is corrupt: grain arrays of different lengths", in.source());
     {  // grains: ids a permutation of 0..n-1 (they index the history carry), sane sizes and state
       std::vector<char> seen(n, 0);
@@ -222,9 +223,8 @@ class Engine {
       for (std::size_t i = 0; i < n && grains_ok; ++i) {
         const auto id = p.id[i];
         grains_ok = id >= 0 && std::size_t(id) < n && !seen[std::size_t(id)] && p.radius[i] > 0.0 &&
-                    std::isfinite(p.radius[i]) && p.mass[i] > 0.0 && std::isfinite(p.inv_mass[i]) &&
-                    p.inv_mass[i] >= 0.0 && p.position[i].allFinite() && p.velocity[i].allFinite() &&
-                    p.force[i].allFinite();
+                    std::isfinite(p.radius[i]) && std::isfinite(p.inv_mass[i]) && p.inv_mass[i] >= 0.0 &&
+                    p.position[i].allFinite() && p.velocity[i].allFinite() && p.force[i].allFinite();
         if (grains_ok && (symmetry_.kind() == Symmetry<D>::Kind::periodic_box ||
                           symmetry_.kind() == Symmetry<D>::Kind::rotational_sector)) {
           VecD x = p.position[i], v = p.velocity[i];  // within one period of the domain
@@ -245,6 +245,7 @@ class Engine {
     gravity_ = in.template value<VecD>();
     budget_ = in.template value<EnergyBudget>();
     force_rebuild_ = in.template value<bool>();
+    overflow_build_ = -1;  // the loaded lists are not those the buffers were sized for
     require(dt_ > 0.0 && std::isfinite(dt_) && std::isfinite(time_) && steps_ >= 0 && gravity_.allFinite(),
             "checkpoint '{}' is corrupt: time step {} s, time {} s, step {} or gravity not valid",
             in.source(), dt_, time_, steps_);
@@ -274,14 +275,16 @@ class Engine {
     e.potential = 0.0;
     for (std::size_t i = 0; i < particles_.size(); ++i)
       if (particles_.inv_mass[i] > 0.0)
-        e.potential -= particles_.mass[i] * gravity_.dot(particles_.position[i]);
+        e.potential -= gravity_.dot(particles_.position[i]) / particles_.inv_mass[i];
     // The springs' energy needs only overlaps and histories: the contacts of for_each_contact, in
     // its order and with its tests (so the sums round alike), without its force evaluation.
     const auto& p = particles_;
-    const auto spring = [&](std::uint32_t i, double r_j, double overlap, double weight, const VecD& history) {
+    const auto spring = [&](std::uint32_t i, double r_j, double overlap, double weight,
+                            const StoredHistory<D>& history) {
       const double r_i = p.radius[i];
       e.elastic_normal += weight * 0.5 * law_.normal_stiffness(r_i, r_j) * overlap * overlap;
-      e.elastic_tangential += weight * 0.5 * law_.tangential_stiffness(r_i, r_j) * history.squaredNorm();
+      e.elastic_tangential +=
+          weight * 0.5 * law_.tangential_stiffness(r_i, r_j) * to_double(history).squaredNorm();
     };
     for (std::uint32_t i = 0; i < p.size(); ++i) {
       for (std::uint32_t k = grain_list_.begin(i); k < grain_list_.end(i); ++k) {
@@ -294,7 +297,7 @@ class Engine {
       for (std::uint32_t k = image_list_.begin(i); k < image_list_.end(i); ++k) {
         const std::uint32_t g = image_list_.partner[k];
         const double r_j = p.radius[ghosts_.owner[g]];
-        const double dist = VecD(p.position[i] - ghosts_.position[g]).norm();
+        const double dist = VecD(p.position[i] - ghosts_.position_of(g, symmetry_, p.position)).norm();
         const double overlap = p.radius[i] + r_j - dist;
         if (overlap <= 0.0 || dist <= 0.0) continue;
         spring(i, r_j, overlap, ghosts_.weight(g, i, symmetry_), image_list_.history[k]);
@@ -320,22 +323,23 @@ class Engine {
       }
       for (std::uint32_t e = image_list_.begin(i); e < image_list_.end(i); ++e) {
         const std::uint32_t g = image_list_.partner[e];
-        emit(i, ghosts_.position[g], ghosts_.velocity[g], p.radius[ghosts_.owner[g]],
-             p.inv_mass[ghosts_.owner[g]], std::int64_t(ghosts_.owner[g]), ghosts_.transform[g],
-             ghosts_.weight(g, i, symmetry_), image_list_.history[e], visit);
+        emit(i, ghosts_.position_of(g, symmetry_, p.position), ghosts_.velocity_of(g, symmetry_, p.velocity),
+             p.radius[ghosts_.owner[g]], p.inv_mass[ghosts_.owner[g]], std::int64_t(ghosts_.owner[g]),
+             ghosts_.transform[g], ghosts_.weight(g, i, symmetry_), image_list_.history[e], visit);
       }
       for (std::uint32_t e = wall_list_.begin(i); e < wall_list_.end(i); ++e) {
         const auto& wall = walls_[wall_list_.partner[e]];
         const double overlap = p.radius[i] - wall.distance(p.position[i]);
         if (overlap <= 0.0) continue;
-        VecD history = wall_list_.history[e];
+        const VecD history = to_double(wall_list_.history[e]);
+        VecD scratch = history;
         const VecD v_rel = p.velocity[i] - wall.velocity;
         const VecD force = law_.evaluate(wall.normal, overlap, v_rel, p.radius[i], Wall<D>::radius_m,
-                                         p.inv_mass[i], history, 0.0)
+                                         p.inv_mass[i], scratch, 0.0)
                                .force;
         visit(ContactView<D>{i, -1 - std::int64_t(wall_list_.partner[e]), 0, wall.normal, overlap, force,
                              VecD(p.position[i] - (p.radius[i] - overlap) * wall.normal), 1.0},
-              wall_list_.history[e]);
+              history);
       }
     }
   }
@@ -354,18 +358,22 @@ class Engine {
   std::size_t ghosts() const {
     return ghosts_.size();
   }
-  /// Bytes held per grain by the engine's arrays (particles, lists, history, ghosts).
+  /// Bytes held per grain by the engine's arrays between list builds: grains, the three lists
+  /// with their histories, build positions, images and the threads' overflow buffers (a build
+  /// holds its cell grid, the carried histories and a copy of the positions for its duration).
   double bytes_per_particle() const {
     const double n = std::max<double>(1.0, double(particles_.size()));
-    double bytes = double(particles_.size()) * (3 * sizeof(VecD) + 3 * sizeof(double) + sizeof(std::int64_t));
-    bytes += double(grain_list_.partner.capacity()) * (sizeof(std::uint32_t) + sizeof(VecD));
-    bytes += double(image_list_.partner.capacity()) * (sizeof(std::uint32_t) + sizeof(VecD));
+    double bytes = double(particles_.size()) * (3 * sizeof(VecD) + 2 * sizeof(double) + sizeof(std::int64_t));
+    for (const auto* list : {&grain_list_, &image_list_, &wall_list_})
+      bytes += double(list->partner.capacity() * sizeof(std::uint32_t) +
+                      list->history.capacity() * sizeof(StoredHistory<D>));
     bytes += double(build_position_.capacity()) * sizeof(build_position_[0]);
     bytes +=
         double(grain_list_.start.capacity() + image_list_.start.capacity() + wall_list_.start.capacity()) *
         sizeof(std::uint32_t);
     bytes += double(ghosts_.bytes());
-    bytes += double(grid_.bytes());
+    for (const auto& o : overflow_)
+      bytes += double(o.force.capacity() * sizeof(VecD) + o.spill.capacity() * sizeof(o.spill[0]));
     return bytes / n;
   }
 
@@ -401,8 +409,8 @@ class Engine {
     // every stiffness convention, but check the combinations rather than assume it).
     std::vector<std::size_t> pick(4, 0);
     for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.mass[i] < p.mass[pick[0]]) pick[0] = i;
-      if (p.mass[i] > p.mass[pick[1]]) pick[1] = i;
+      if (p.mass(i) < p.mass(pick[0])) pick[0] = i;
+      if (p.mass(i) > p.mass(pick[1])) pick[1] = i;
       if (p.radius[i] < p.radius[pick[2]]) pick[2] = i;
       if (p.radius[i] > p.radius[pick[3]]) pick[3] = i;
     }
@@ -419,9 +427,9 @@ class Engine {
       worst.t_contact = std::min(worst.t_contact, t_contact);
     };
     for (auto a : pick) {
-      for (auto b : pick) consider(p.radius[a], p.mass[a], p.radius[b], p.mass[b]);
+      for (auto b : pick) consider(p.radius[a], p.mass(a), p.radius[b], p.mass(b));
       if (!walls_.empty())
-        consider(p.radius[a], p.mass[a], Wall<D>::radius_m, std::numeric_limits<double>::infinity());
+        consider(p.radius[a], p.mass(a), Wall<D>::radius_m, std::numeric_limits<double>::infinity());
     }
     return worst;
   }
@@ -437,20 +445,22 @@ class Engine {
   }
 
   // ---- neighbour list -----------------------------------------------------------------
-  bool needs_rebuild() const {
-    const auto& p = particles_;
-    // Half the skin, less a margin for the single-precision copy of the build positions.
+  /// Square of the distance [m^2] a grain may move from its position at the list build before
+  /// the lists must be rebuilt: half the skin, less a margin for the single-precision copy of the
+  /// build positions.
+  double rebuild_distance2() const {
     const double half_skin = 0.5 * settings_.skin_m * (1.0 - 1e-3);
-    const double limit2 = half_skin * half_skin;
-    bool rebuild = false;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const double moved2 = (p.position[i] - build_position_[i].template cast<double>()).squaredNorm();
-      if (!(moved2 <= limit2)) {
-        if (!std::isfinite(moved2)) report_non_finite(i);
-        rebuild = true;
-      }
-    }
-    return rebuild;
+    return half_skin * half_skin;
+  }
+  /// Stops at the first grain (in storage order) whose position is not finite.
+  void check_finite_positions() const {
+    const auto& p = particles_;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!p.position[i].allFinite()) report_non_finite(i);
+  }
+  /// Threads of a step's loops: the engine's count, or one for a scene too small to share.
+  int step_threads() const {
+    return particles_.size() >= std::size_t(settings_.min_grains_per_thread) * 2 ? thread_count() : 1;
   }
 
   [[noreturn]] void report_non_finite(std::size_t i) const {
@@ -477,20 +487,23 @@ class Engine {
       }
       carry.rewrap(wrap_of_id, symmetry_);
     }
-    // 3. Reorder grains along the cell grid for memory locality.
+    // 3. Reorder grains along the cell grid for memory locality. The grid lives for the build
+    //    only (its arrays are not needed between builds).
     const double reach = 2.0 * p.max_radius() + settings_.skin_m;
+    CellGrid<D> grid;
     if (settings_.reorder_every > 0 && builds_ % settings_.reorder_every == 0) {
-      grid_.build(std::span<const VecD>(p.position), reach);
-      const auto order = grid_.order();
+      grid.build(std::span<const VecD>(p.position), reach);
+      const auto order = grid.order();
       p.permute(order);
     }
     // 4. Ghost images near the symmetry boundaries.
-    ghosts_.make(symmetry_, p.position, p.velocity, reach);
+    ghosts_.make(symmetry_, p.position, reach);
     // 5. Bin grains and ghosts together; build the half list (grain pairs), the ghost list and
     //    the wall list, carrying the history over.
     std::vector<VecD> all(p.position);
-    all.insert(all.end(), ghosts_.position.begin(), ghosts_.position.end());
-    grid_.build(std::span<const VecD>(all), reach);
+    for (std::size_t g = 0; g < ghosts_.size(); ++g)
+      all.push_back(ghosts_.position_of(g, symmetry_, p.position));
+    grid.build(std::span<const VecD>(all), reach);
     const double skin = settings_.skin_m;
     grain_list_.reset(n);
     image_list_.reset(n);
@@ -500,7 +513,7 @@ class Engine {
       const double ri = p.radius[i];
       const auto id_i = p.id[i];
       const std::size_t rr_begin = grain_list_.partner.size();
-      grid_.for_each_near(xi, [&](std::uint32_t k) {
+      grid.for_each_near(xi, [&](std::uint32_t k) {
         if (k < n) {
           if (k <= i) return;
           const double cut = ri + p.radius[k] + skin;
@@ -513,7 +526,7 @@ class Engine {
           if (o == i && !symmetry_.is_involution(t) && t > symmetry_.transforms()[std::size_t(t)].inverse)
             return;
           const double cut = ri + p.radius[o] + skin;
-          if ((xi - ghosts_.position[g]).squaredNorm() >= cut * cut) return;
+          if ((xi - all[k]).squaredNorm() >= cut * cut) return;
           image_list_.partner.push_back(g);
           image_list_.history.push_back(carry.find(id_i, p.id[o], t, symmetry_));
         }
@@ -549,7 +562,8 @@ class Engine {
   // velocities) without advancing the history, so no per-contact force array is kept.
   template <class Visit>
   void emit(std::uint32_t i, const VecD& x_j, const VecD& v_j, double r_j, double inv_m_j,
-            std::int64_t partner, int transform, double weight, const VecD& history, Visit& visit) const {
+            std::int64_t partner, int transform, double weight, const StoredHistory<D>& stored,
+            Visit& visit) const {
     const auto& p = particles_;
     const VecD d = p.position[i] - x_j;
     const double dist = d.norm();
@@ -557,6 +571,7 @@ class Engine {
     if (overlap <= 0.0 || dist <= 0.0) return;
     const VecD normal = d / dist;
     const VecD point = p.position[i] - (p.radius[i] - 0.5 * overlap) * normal;
+    const VecD history = to_double(stored);
     VecD scratch = history;
     const VecD v_rel = p.velocity[i] - v_j;
     const VecD force =
@@ -580,32 +595,44 @@ class Engine {
     auto& p = particles_;
     const std::size_t n = p.size();
     require(std::isfinite(gravity_.squaredNorm()), "gravity must be finite");
-    // Gravity on the free grains only: a fixed grain (infinite mass, inv_mass 0) would get
-    // inf * 0 = NaN; it takes contact forces (never applied: its kicks are inv_mass * F = 0).
-    for (std::size_t i = 0; i < n; ++i)
-      p.force[i] = p.inv_mass[i] > 0.0 ? VecD(p.mass[i] * gravity_) : VecD::Zero();
-    // Rows are split into contiguous blocks, one per thread; a thread's reactions on grains of
-    // other blocks go to its own buffer, summed in thread order afterwards (deterministic for a
-    // given thread count).
-    const int threads = n >= std::size_t(settings_.min_grains_per_thread) * 2 ? thread_count() : 1;
+    // Rows are split into contiguous blocks, one per thread, and only thread t writes the forces
+    // of its own block. The half lists name partners after the row (j > i, image owners o >= i),
+    // so a thread's reactions on later grains go to its overflow (dem::Engine::Overflow), which
+    // the later blocks' threads add after a barrier, in thread order: deterministic for a given
+    // thread count.
+    const int threads = step_threads();
     std::vector<Tally> tallies(static_cast<std::size_t>(threads));
     if (threads == 1) {
-      force_rows(0, std::uint32_t(n), p.force.data(), tallies[0], history_dt);
+      overflow_.clear();
+      start_forces(0, std::uint32_t(n));
+      Overflow none;
+      force_rows(0, std::uint32_t(n), p.force.data(), none, tallies[0], history_dt);
     } else {
-      buffers_.resize(std::size_t(threads - 1));
-      for (auto& b : buffers_) b.assign(n, VecD::Zero());
+      size_overflow(threads);
 #ifdef BLASTGRAN_HAVE_OPENMP
 #pragma omp parallel num_threads(threads)
       {
         const int t = omp_get_thread_num();
-        const auto begin = std::uint32_t(n * std::size_t(t) / std::size_t(threads));
-        const auto end = std::uint32_t(n * std::size_t(t + 1) / std::size_t(threads));
-        VecD* target = t == 0 ? p.force.data() : buffers_[std::size_t(t - 1)].data();
-        force_rows(begin, end, target, tallies[std::size_t(t)], history_dt);
+        const std::uint32_t begin = block_begin(t, threads), end = block_begin(t + 1, threads);
+        start_forces(begin, end);
+        Overflow none;
+        Overflow& mine = t + 1 < threads ? overflow_[std::size_t(t)] : none;
+        force_rows(begin, end, p.force.data(), mine, tallies[std::size_t(t)], history_dt);
+#pragma omp barrier
+        for (int s = 0; s < t; ++s) {  // the earlier threads' reactions on this block
+          auto& from = overflow_[std::size_t(s)];
+          const std::uint32_t lo = std::max(begin, from.first), hi = std::min(end, from.last());
+          for (std::uint32_t i = lo; i < hi; ++i) {
+            p.force[i] += from.force[i - from.first];
+            from.force[i - from.first].setZero();
+          }
+        }
       }
 #endif
-      for (const auto& b : buffers_)
-        for (std::size_t i = 0; i < n; ++i) p.force[i] += b[i];
+      for (auto& o : overflow_) {  // image reactions beyond a buffer, in thread and row order
+        for (const auto& [j, f] : o.spill) p.force[j] += f;
+        o.spill.clear();
+      }
     }
     Tally total;
     for (const auto& t : tallies) {
@@ -631,12 +658,61 @@ class Engine {
 #endif
   }
 
+  /// Where the reactions of one thread's rows on grains after its block go: a buffer over
+  /// [first, last()), the grains its rows' grain pairs reach (sized at each list build), and a
+  /// spill list for the rare image contact whose owner lies further on. The default (first =
+  /// UINT32_MAX) sends everything to the force array: the single-thread case and the last block.
+  struct Overflow {
+    std::uint32_t first = std::numeric_limits<std::uint32_t>::max();
+    std::vector<VecD> force;                            // N, indexed from `first`
+    std::vector<std::pair<std::uint32_t, VecD>> spill;  // (grain, force on it [N])
+    std::uint32_t last() const { return first + std::uint32_t(force.size()); }
+  };
+
+  static std::uint32_t block_begin(int t, int threads, std::size_t n) {
+    return std::uint32_t(n * std::size_t(t) / std::size_t(threads));
+  }
+  std::uint32_t block_begin(int t, int threads) const {
+    return block_begin(t, threads, particles_.size());
+  }
+
+  /// Sizes each thread's overflow buffer to the grains its rows' grain pairs reach; done once per
+  /// list build (the grains are in cell order, so that is a few layers of cells past the block).
+  void size_overflow(int threads) {
+    if (overflow_build_ == builds_ && overflow_.size() == std::size_t(threads - 1)) return;
+    overflow_.resize(std::size_t(threads - 1));
+    for (int t = 0; t + 1 < threads; ++t) {
+      const std::uint32_t begin = block_begin(t, threads), end = block_begin(t + 1, threads);
+      std::uint32_t reach = end;
+      for (std::uint32_t e = grain_list_.begin(begin); e < grain_list_.begin(end); ++e)
+        reach = std::max(reach, grain_list_.partner[e] + 1);
+      auto& o = overflow_[std::size_t(t)];
+      o.first = end;
+      o.force.assign(reach - end, VecD::Zero());
+      o.force.shrink_to_fit();
+      o.spill.clear();
+    }
+    overflow_build_ = builds_;
+  }
+
+  /// Starts the forces of grains [begin, end) at their weight (free grains only: a fixed grain,
+  /// of inverse mass 0, takes contact forces that are never applied).
+  void start_forces(std::uint32_t begin, std::uint32_t end) {
+    auto& p = particles_;
+    const bool weightless = (gravity_.array() == 0.0).all();
+    for (std::uint32_t i = begin; i < end; ++i)
+      p.force[i] = weightless || p.inv_mass[i] <= 0.0 ? VecD::Zero() : VecD(gravity_ / p.inv_mass[i]);
+  }
+
   /// Contact forces of rows [begin, end): grain pairs, grain-image pairs and walls. Forces on
-  /// grains of these rows and reactions on partners go to `force` (the particle force array or
-  /// a thread buffer).
-  void force_rows(std::uint32_t begin, std::uint32_t end, VecD* force, Tally& tally, double history_dt) {
+  /// the rows' grains and reactions on partners before `overflow.first` go to `force`, the
+  /// reactions on later partners to the overflow buffer.
+  void force_rows(std::uint32_t begin, std::uint32_t end, VecD* force, Overflow& overflow, Tally& tally,
+                  double history_dt) {
     auto& p = particles_;
     const double limit = settings_.max_overlap_fraction;
+    VecD* const buffer = overflow.force.data();
+    const std::uint32_t first = overflow.first, last = overflow.last();
     // Grain pairs (half list): the hot loop.
     for (std::uint32_t i = begin; i < end; ++i) {
       const VecD xi = p.position[i], vi = p.velocity[i];
@@ -663,7 +739,7 @@ class Engine {
         const auto c = law_.evaluate(normal, overlap, vi - p.velocity[j], ri, p.radius[j],
                                      inv_mi + p.inv_mass[j], grain_list_.history[e], history_dt);
         fi += c.force;
-        force[j] -= c.force;
+        (j < first ? force[j] : buffer[j - first]) -= c.force;  // j < last by the buffer's sizing
         tally.damping_power += c.damping_power;
         tally.friction_loss += c.friction_loss;
       }
@@ -675,7 +751,8 @@ class Engine {
       for (std::uint32_t e = image_list_.begin(i); e < image_list_.end(i); ++e) {
         const std::uint32_t g = image_list_.partner[e];
         const std::uint32_t o = ghosts_.owner[g];
-        const VecD d = p.position[i] - ghosts_.position[g];
+        const auto& image = table[std::size_t(ghosts_.transform[g])];
+        const VecD d = p.position[i] - image.apply(p.position[o]);
         const double r2 = d.squaredNorm();
         const double rsum = p.radius[i] + p.radius[o];
         if (r2 >= rsum * rsum) {
@@ -688,12 +765,19 @@ class Engine {
         if (overlap > limit * std::min(p.radius[i], p.radius[o]))
           tally.track(overlap, std::min(p.radius[i], p.radius[o]), i, o);
         const bool self_mirror = ghosts_.self_mirror(g, i, symmetry_);
-        const auto& linear = table[std::size_t(ghosts_.transform[g])].linear;
         const auto c =
-            law_.evaluate(normal, overlap, p.velocity[i] - ghosts_.velocity[g], p.radius[i], p.radius[o],
-                          p.inv_mass[i] + p.inv_mass[o], image_list_.history[e], history_dt);
+            law_.evaluate(normal, overlap, VecD(p.velocity[i] - image.linear * p.velocity[o]), p.radius[i],
+                          p.radius[o], p.inv_mass[i] + p.inv_mass[o], image_list_.history[e], history_dt);
         force[i] += c.force;
-        if (!self_mirror) force[o] -= linear.transpose() * c.force;
+        if (!self_mirror) {
+          const VecD reaction = -(image.linear.transpose() * c.force);
+          if (o < first)
+            force[o] += reaction;
+          else if (o < last)
+            buffer[o - first] += reaction;
+          else
+            overflow.spill.emplace_back(o, reaction);
+        }
         const double weight = self_mirror ? 0.5 : 1.0;
         tally.damping_power += weight * c.damping_power;
         tally.friction_loss += weight * c.friction_loss;
@@ -738,14 +822,14 @@ class Engine {
   std::vector<Wall<D>> walls_;
   VecD gravity_ = VecD::Zero();
   std::function<double(ParticleSet<D>&, double)> external_;
-  std::vector<std::vector<VecD>> buffers_;  // per-thread force buffers (threads 1..T-1)
+  std::vector<Overflow> overflow_;    // threads 0..T-2: reactions on later blocks (compute_forces)
+  std::int64_t overflow_build_ = -1;  // the list build the overflow buffers were sized for
 
   double dt_ = 0.0, time_ = 0.0;
   std::int64_t steps_ = 0, builds_ = 0;
   bool force_rebuild_ = false;
   EnergyBudget budget_;
 
-  CellGrid<D> grid_;
   // Positions at the last list build, in single precision (only compared with skin/2 = 50 um;
   // float resolves 1e-8 m at 0.1 m): 12 bytes a grain saved.
   std::vector<Eigen::Matrix<float, D, 1>> build_position_;

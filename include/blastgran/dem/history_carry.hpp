@@ -24,9 +24,9 @@ template <int D>
 class HistoryCarry {
  public:
   struct Entry {
-    std::int64_t partner_id;  // grain id, or -1 - wall index
-    int transform;            // of the partner image (0 = the grain itself, or a wall)
-    Vec<D> history;           // tangential displacement [m] as seen from the row's grain
+    std::int64_t partner_id;   // grain id, or -1 - wall index
+    int transform;             // of the partner image (0 = the grain itself, or a wall)
+    StoredHistory<D> history;  // tangential displacement [m] as seen from the row's grain
   };
 
   /// Nothing carried (the first build): every contact starts with zero history.
@@ -42,9 +42,9 @@ class HistoryCarry {
     std::vector<std::uint32_t> per_id(n, 0);
     for (std::uint32_t i = 0; i < n; ++i) {
       auto& c = per_id[std::size_t(id[i])];
-      for (auto e = grains.begin(i); e < grains.end(i); ++e) c += !grains.history[e].isZero();
-      for (auto e = images.begin(i); e < images.end(i); ++e) c += !images.history[e].isZero();
-      for (auto e = walls.begin(i); e < walls.end(i); ++e) c += !walls.history[e].isZero();
+      for (auto e = grains.begin(i); e < grains.end(i); ++e) c += nonzero<D>(grains.history[e]);
+      for (auto e = images.begin(i); e < images.end(i); ++e) c += nonzero<D>(images.history[e]);
+      for (auto e = walls.begin(i); e < walls.end(i); ++e) c += nonzero<D>(walls.history[e]);
     }
     start_.assign(n + 1, 0);
     for (std::size_t k = 0; k < n; ++k) start_[k + 1] = start_[k] + per_id[k];
@@ -53,14 +53,14 @@ class HistoryCarry {
     for (std::uint32_t i = 0; i < n; ++i) {
       auto& f = fill[std::size_t(id[i])];
       for (auto e = grains.begin(i); e < grains.end(i); ++e)
-        if (!grains.history[e].isZero()) entries_[f++] = {id[grains.partner[e]], 0, grains.history[e]};
+        if (nonzero<D>(grains.history[e])) entries_[f++] = {id[grains.partner[e]], 0, grains.history[e]};
       for (auto e = images.begin(i); e < images.end(i); ++e)
-        if (!images.history[e].isZero()) {
+        if (nonzero<D>(images.history[e])) {
           const auto g = images.partner[e];
           entries_[f++] = {id[ghosts.owner[g]], ghosts.transform[g], images.history[e]};
         }
       for (auto e = walls.begin(i); e < walls.end(i); ++e)
-        if (!walls.history[e].isZero())
+        if (nonzero<D>(walls.history[e]))
           entries_[f++] = {-1 - std::int64_t(walls.partner[e]), 0, walls.history[e]};
     }
   }
@@ -72,17 +72,18 @@ class HistoryCarry {
   /// History of the contact of grain id_i with partner T(id_o) (partner = id_o, or -1 - wall
   /// index with transform 0), as seen from id_i: stored on id_i's side, or on the partner's
   /// side as (id_o, T^-1(id_i)) and then seen from id_i as -A_T xi_o. Zero when not carried.
-  Vec<D> find(std::int64_t id_i, std::int64_t partner, int transform, const Symmetry<D>& symmetry) const {
-    if (entries_.empty()) return Vec<D>::Zero();
+  StoredHistory<D> find(std::int64_t id_i, std::int64_t partner, int transform,
+                        const Symmetry<D>& symmetry) const {
+    if (entries_.empty()) return StoredHistory<D>::Zero();
     for (auto k = start_[std::size_t(id_i)]; k < start_[std::size_t(id_i) + 1]; ++k)
       if (entries_[k].partner_id == partner && entries_[k].transform == transform) return entries_[k].history;
-    if (partner < 0) return Vec<D>::Zero();  // a wall keeps no history of its own
+    if (partner < 0) return StoredHistory<D>::Zero();  // a wall keeps no history of its own
     const auto& table = symmetry.transforms();
     const int t_inv = table[std::size_t(transform)].inverse;
     for (auto k = start_[std::size_t(partner)]; k < start_[std::size_t(partner) + 1]; ++k)
       if (entries_[k].partner_id == id_i && entries_[k].transform == t_inv)
-        return -(table[std::size_t(transform)].linear * entries_[k].history);
-    return Vec<D>::Zero();
+        return to_stored<D>(-(table[std::size_t(transform)].linear * to_double(entries_[k].history)));
+    return StoredHistory<D>::Zero();
   }
 
   /// Follows the wrap of grains back into a periodic domain: wrap_of_id[id] is the transform
@@ -96,7 +97,8 @@ class HistoryCarry {
         const int wrap_i = wrap_of_id[id];
         const int wrap_o = c.partner_id >= 0 ? wrap_of_id[std::size_t(c.partner_id)] : 0;
         if (c.partner_id >= 0) c.transform = symmetry.rewrap(c.transform, wrap_i, wrap_o);
-        if (wrap_i != 0) c.history = symmetry.transforms()[std::size_t(wrap_i)].linear * c.history;
+        if (wrap_i != 0)
+          c.history = to_stored<D>(symmetry.transforms()[std::size_t(wrap_i)].linear * to_double(c.history));
       }
   }
 

@@ -44,19 +44,27 @@ struct ParticleSet {
   std::vector<VecD> velocity;    // m/s
   std::vector<VecD> force;       // N (2D: N per metre of depth unless sphere masses are used)
   std::vector<double> radius;    // m
-  std::vector<double> mass;      // kg (2D: kg per metre of depth, see grain_mass)
-  std::vector<double> inv_mass;  // 1/kg; 0 for a fixed grain
+  std::vector<double> inv_mass;  // 1/kg (2D: per kg per metre of depth, see grain_mass); 0 = fixed
   std::vector<std::int64_t> id;  // permanent identity, unique
 
   std::size_t size() const { return position.size(); }
   bool empty() const { return position.empty(); }
+
+  /// Mass of grain i [kg]: kept as its inverse only (what the kicks and contacts use; 8 bytes a
+  /// grain saved), so it is 1 / inv_mass to within one rounding, +inf for a fixed grain.
+  double mass(std::size_t i) const { return 1.0 / inv_mass[i]; }
+  /// Every grain's mass [kg], for diagnostics that take a span of masses.
+  std::vector<double> masses() const {
+    std::vector<double> m(size());
+    for (std::size_t i = 0; i < size(); ++i) m[i] = mass(i);
+    return m;
+  }
 
   void reserve(std::size_t n) {
     position.reserve(n);
     velocity.reserve(n);
     force.reserve(n);
     radius.reserve(n);
-    mass.reserve(n);
     inv_mass.reserve(n);
     id.reserve(n);
   }
@@ -72,7 +80,6 @@ struct ParticleSet {
     velocity.push_back(v);
     force.push_back(VecD::Zero());
     radius.push_back(radius_m);
-    mass.push_back(mass_kg);
     inv_mass.push_back(std::isinf(mass_kg) ? 0.0 : 1.0 / mass_kg);
     id.push_back(identity >= 0 ? identity : static_cast<std::int64_t>(id.size()));
     return size() - 1;
@@ -84,7 +91,6 @@ struct ParticleSet {
     apply(velocity, order);
     apply(force, order);
     apply(radius, order);
-    apply(mass, order);
     apply(inv_mass, order);
     apply(id, order);
   }
@@ -92,14 +98,14 @@ struct ParticleSet {
   double kinetic_energy() const {
     double sum = 0.0;
     for (std::size_t i = 0; i < size(); ++i)
-      if (inv_mass[i] > 0.0) sum += 0.5 * mass[i] * velocity[i].squaredNorm();
+      if (inv_mass[i] > 0.0) sum += 0.5 * velocity[i].squaredNorm() / inv_mass[i];
     return sum;
   }
 
   VecD momentum() const {
     VecD sum = VecD::Zero();
     for (std::size_t i = 0; i < size(); ++i)
-      if (inv_mass[i] > 0.0) sum += mass[i] * velocity[i];
+      if (inv_mass[i] > 0.0) sum += velocity[i] / inv_mass[i];
     return sum;
   }
 

@@ -24,7 +24,9 @@
 namespace blastgran::io {
 
 inline constexpr std::string_view checkpoint_magic = "BLASTGRAN-CHECKPOINT\n";
-inline constexpr std::uint32_t checkpoint_version = 2;  // 2: charge mesh inner fraction and grading
+// 2: charge mesh inner fraction and grading; 3: tangential history in single precision, grain
+// masses kept as their inverses only, images as (owner, transform).
+inline constexpr std::uint32_t checkpoint_version = 3;
 /// Largest checkpoint file read [bytes]: far above the largest scene the driver runs (a scene
 /// checkpoint takes a few hundred bytes per grain and contact).
 inline constexpr std::uint64_t max_checkpoint_bytes = 4 * gib;
@@ -127,16 +129,17 @@ class BinaryReader {
   void section(std::string_view name, F&& read_body) {
     const std::size_t start = at_;
     const std::string found = string();
-    require(found == name, "checkpoint '{}' is corrupt: section '{}' expected at offset {}, found '{}'", source_,
-            name, start, found.size() <= 64 ? found : found.substr(0, 64) + "...");
+    require(found == name, "checkpoint '{}' is corrupt: section '{}' expected at offset {}, found '{}'",
+            source_, name, start, found.size() <= 64 ? found : found.substr(0, 64) + "...");
     const auto size = value<std::uint64_t>();
-    require(size <= limit_ - at_, "checkpoint '{}' is corrupt: section '{}' of {} bytes does not fit in the file",
-            source_, name, size);
+    require(size <= limit_ - at_,
+            "checkpoint '{}' is corrupt: section '{}' of {} bytes does not fit in the file", source_, name,
+            size);
     const std::size_t outer = limit_, end = at_ + std::size_t(size);
     limit_ = end;
     read_body(*this);
-    require(at_ == end, "checkpoint '{}' is corrupt: section '{}' holds {} bytes, {} were read", source_, name,
-            size, at_ - (end - std::size_t(size)));
+    require(at_ == end, "checkpoint '{}' is corrupt: section '{}' holds {} bytes, {} were read", source_,
+            name, size, at_ - (end - std::size_t(size)));
     limit_ = outer;
   }
   bool done() const { return at_ == bytes_.size(); }

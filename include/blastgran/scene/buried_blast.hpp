@@ -493,8 +493,8 @@ class BuriedBlast {
     for (std::size_t i = 0; i < g.size(); ++i) {
       const double r = g.position[i].norm();
       if (r <= 0.0) continue;
-      mass += g.mass[i];
-      momentum += g.mass[i] * g.velocity[i].dot(g.position[i]) / r;
+      mass += g.mass(i);
+      momentum += g.mass(i) * g.velocity[i].dot(g.position[i]) / r;
     }
     s.mean_ring_velocity_m_s = mass > 0.0 ? momentum / mass : 0.0;
     const auto inner = inner_surface();

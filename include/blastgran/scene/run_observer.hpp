@@ -162,7 +162,8 @@ class RunObserver {
     if (!field_.t.empty() && !(t_scaled > field_.t.back())) return;
     const auto& g = blast.dem().particles();
     const auto pressure = grain_pressures(blast, options_.charge_contacts);
-    const diag::GrainState<D> state{g.position, g.velocity, g.radius, g.mass, pressure};
+    const auto mass = g.masses();
+    const diag::GrainState<D> state{g.position, g.velocity, g.radius, mass, pressure};
     const auto averages = diag::band_averages<D>(state, bands_, domain_);
     for (double v : averages.dynamic_pressure_Pa)
       if (!std::isfinite(v))

@@ -27,26 +27,25 @@ struct CoulombHistoryTangential {
   /// Moves the spring by the step's slip (v_rel - v_n n) dt, keeps it in the current tangent plane,
   /// caps it at mu |f_n| / k_t (eq. 5: the spring is shortened to the cap, so it slides), and
   /// returns its force. `v_normal` = v_rel . n, f_n the signed normal force magnitude [N].
-  template <int D>
+  /// `history` is a Vec<D> or a StoredHistory<D> (float): the new elongation is rounded to it
+  /// first, and the force and the step's loss are those of the rounded spring.
+  template <int D, class History>
   static Result<D> force(const LinearContactParams& p, double k_t, const Vec<D>& normal, const Vec<D>& v_rel,
-                         double v_normal, double f_n, Vec<D>& history, double dt) {
+                         double v_normal, double f_n, History& history, double dt) {
     const Vec<D> slip = (v_rel - v_normal * normal) * dt;
-    const Vec<D> start = history;
-    history += slip;
-    history -= history.dot(normal) * normal;
-    Vec<D> f_t = -k_t * history;
+    const Vec<D> start = history.template cast<double>();
+    Vec<D> xi = start + slip;
+    xi -= xi.dot(normal) * normal;
     const double cap = p.friction * std::abs(f_n);
-    const double f_t2 = f_t.squaredNorm();
-    if (f_t2 > cap * cap) {
-      const double scale = cap / std::sqrt(f_t2);
-      f_t *= scale;
-      history *= scale;
-    }
+    const double f_t2 = k_t * k_t * xi.squaredNorm();
+    if (f_t2 > cap * cap) xi *= cap / std::sqrt(f_t2);
+    history = xi.template cast<typename History::Scalar>();
+    xi = history.template cast<double>();
     // Energy lost in the step: work done on the spring over the slip (trapezoidal in the
-    // elongation) minus the change of its stored energy; exactly 0 while it sticks.
-    const double loss =
-        0.5 * k_t * ((start + history).dot(slip) - (history.squaredNorm() - start.squaredNorm()));
-    return {f_t, loss};
+    // elongation) minus the change of its stored energy; exactly 0 while it sticks (up to the
+    // rounding to the stored precision, which it books).
+    const double loss = 0.5 * k_t * ((start + xi).dot(slip) - (xi.squaredNorm() - start.squaredNorm()));
+    return {-k_t * xi, loss};
   }
 
   /// Stored energy k_t |xi_t|^2 / 2 [J; J per m in 2D].
