@@ -196,6 +196,56 @@ TEST_CASE("same inputs give bit-identical results", "[dem][reproducible]") {
   CHECK(a.velocity == b.velocity);
 }
 
+TEMPLATE_TEST_CASE_SIG("two threads: deterministic, the lists of one thread, the physics of one thread",
+                       "[dem][threads]", ((int D), D), 2, 3) {
+  // A periodic box: grains near a face meet images whose owners sit across the box, at the far
+  // end of the storage order (the reactions a thread's overflow buffer cannot hold: its spill).
+  const int n = D == 2 ? 24 : 9;
+  const double r = 250e-6;
+  auto grains = dense_lattice<D>(n, r, 0.99, 2.0, 5);
+  const auto box = periodic_cube<D>(n * 2.0 * r * 0.99);
+  const auto engine = [&](int threads) {
+    EngineSettings settings;
+    settings.threads = threads;
+    settings.min_grains_per_thread = 64;  // share this small scene (the default waits for 10^4)
+    return Engine<D>(grains, paper_law<D>(0.2, 0.7), settings, box);
+  };
+  auto one = engine(1), two = engine(2), again = engine(2);
+  // The lists are built row block by row block and joined: the same entries in the same order.
+  REQUIRE(one.neighbour_pairs() == two.neighbour_pairs());
+  CHECK(one.energy().elastic_normal == two.energy().elastic_normal);
+  double speed = 0.0;  // m/s
+  for (const auto& v : grains.velocity) speed = std::max(speed, v.norm());
+  for (int k = 0; k < 400; ++k) {
+    if (k % 10 == 0) {  // rebuilds, with reordering and the history carried, on both
+      one.invalidate();
+      two.invalidate();
+      again.invalidate();
+    }
+    one.step();
+    two.step();
+    again.step();
+  }
+  REQUIRE(two.list_builds() > 40);
+  // Two threads sum a grain's forces in another order than one, but always the same order.
+  CHECK(two.particles().position == again.particles().position);
+  CHECK(two.particles().velocity == again.particles().velocity);
+  // ... and the same physics: the orders differ by round-off, which the dense packing amplifies
+  // over 400 steps to far below the velocities (as reordering does, in the test above).
+  std::vector<std::size_t> slot(grains.size());
+  for (std::size_t i = 0; i < grains.size(); ++i) slot[std::size_t(two.particles().id[i])] = i;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < grains.size(); ++i)
+    worst = std::max(worst, (one.particles().velocity[i] -
+                             two.particles().velocity[slot[std::size_t(one.particles().id[i])]])
+                                .norm());
+  INFO("largest velocity difference " << worst << " m/s of speeds up to " << speed << " m/s");
+  CHECK(worst < 1e-9 * speed);
+  const auto e1 = one.energy(), e2 = two.energy();
+  CHECK(e2.total() == Approx(e1.total()).epsilon(1e-10));
+  CHECK(e2.dissipated_friction == Approx(e1.dissipated_friction).epsilon(1e-8));
+}
+
 TEST_CASE("a time step above the stable limit is refused with both numbers", "[dem][timestep]") {
   auto grains = dense_lattice<2>(4, 200e-6, 1.0, 0.0, 1);
   EngineSettings settings;

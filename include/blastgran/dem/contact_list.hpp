@@ -35,6 +35,14 @@ struct ContactList {
   /// Ends row `row` after its entries were appended (rows are filled in order).
   void close_row(std::uint32_t row) { start[row + 1] = std::uint32_t(partner.size()); }
 
+  /// Appends the rows of `piece` (a list built separately for the rows that follow).
+  void append(const ContactList& piece) {
+    const auto offset = std::uint32_t(partner.size());
+    for (std::size_t r = 0; r < piece.rows(); ++r) start.push_back(offset + piece.start[r + 1]);
+    partner.insert(partner.end(), piece.partner.begin(), piece.partner.end());
+    history.insert(history.end(), piece.history.begin(), piece.history.end());
+  }
+
   /// Lists grow by doubling while they are built; give back slack above 3 % (memory per grain
   /// is a budget: 200 bytes in 3D; the next build of a list of similar length reuses the rest).
   void trim() {

@@ -504,20 +504,57 @@ class Engine {
     for (std::size_t g = 0; g < ghosts_.size(); ++g)
       all.push_back(ghosts_.position_of(g, symmetry_, p.position));
     grid.build(std::span<const VecD>(all), reach);
+    // Rows are built in contiguous blocks, one per thread (the carry, grid and images are only
+    // read); the blocks are joined in order, so the lists are those of one thread, bit for bit.
+    const int threads = step_threads();
+    const auto rows = [&](int t) { return block_begin(t, threads); };
+    grain_list_.reset(rows(1));
+    image_list_.reset(rows(1));
+    wall_list_.reset(rows(1));
+    std::vector<ContactList<D>> pieces(3 * std::size_t(threads - 1));
+#pragma omp parallel for schedule(static, 1) num_threads(threads) if (threads > 1)
+    for (int t = 0; t < threads; ++t) {
+      if (t == 0) {
+        build_rows(0, rows(1), grid, all, carry, grain_list_, image_list_, wall_list_);
+      } else {
+        auto* piece = &pieces[3 * std::size_t(t - 1)];
+        for (int k = 0; k < 3; ++k) piece[k].reset(rows(t + 1) - rows(t));
+        build_rows(rows(t), rows(t + 1), grid, all, carry, piece[0], piece[1], piece[2]);
+      }
+    }
+    for (int t = 1; t < threads; ++t) {
+      grain_list_.append(pieces[3 * std::size_t(t - 1)]);
+      image_list_.append(pieces[3 * std::size_t(t - 1) + 1]);
+      wall_list_.append(pieces[3 * std::size_t(t - 1) + 2]);
+    }
+    grain_list_.trim();
+    image_list_.trim();
+    wall_list_.trim();
+    build_position_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) build_position_[i] = p.position[i].template cast<float>();
+    force_rebuild_ = false;
+    ++builds_;
+  }
+
+  /// Rows [begin, end) of the three lists (grain pairs within the skin, grain-image pairs,
+  /// walls), with the carried histories, appended to `grains`, `images` and `walls` as their
+  /// rows from 0. `all` holds the grains' positions and then the images' (as binned in `grid`).
+  void build_rows(std::uint32_t begin, std::uint32_t end, const CellGrid<D>& grid,
+                  const std::vector<VecD>& all, const HistoryCarry<D>& carry, ContactList<D>& grains,
+                  ContactList<D>& images, ContactList<D>& walls) const {
+    const auto& p = particles_;
+    const std::size_t n = p.size();
     const double skin = settings_.skin_m;
-    grain_list_.reset(n);
-    image_list_.reset(n);
-    wall_list_.reset(n);
-    for (std::uint32_t i = 0; i < n; ++i) {
+    for (std::uint32_t i = begin; i < end; ++i) {
       const VecD xi = p.position[i];
       const double ri = p.radius[i];
       const auto id_i = p.id[i];
-      const std::size_t rr_begin = grain_list_.partner.size();
+      const std::size_t rr_begin = grains.partner.size();
       grid.for_each_near(xi, [&](std::uint32_t k) {
         if (k < n) {
           if (k <= i) return;
           const double cut = ri + p.radius[k] + skin;
-          if ((xi - p.position[k]).squaredNorm() < cut * cut) grain_list_.partner.push_back(k);
+          if ((xi - p.position[k]).squaredNorm() < cut * cut) grains.partner.push_back(k);
         } else {
           const std::uint32_t g = k - std::uint32_t(n);
           const std::uint32_t o = ghosts_.owner[g];
@@ -527,31 +564,24 @@ class Engine {
             return;
           const double cut = ri + p.radius[o] + skin;
           if ((xi - all[k]).squaredNorm() >= cut * cut) return;
-          image_list_.partner.push_back(g);
-          image_list_.history.push_back(carry.find(id_i, p.id[o], t, symmetry_));
+          images.partner.push_back(g);
+          images.history.push_back(carry.find(id_i, p.id[o], t, symmetry_));
         }
       });
       // Sorted partners walk memory forwards; history follows the sort.
-      std::sort(grain_list_.partner.begin() + std::ptrdiff_t(rr_begin), grain_list_.partner.end());
-      for (std::size_t e = rr_begin; e < grain_list_.partner.size(); ++e)
-        grain_list_.history.push_back(carry.find(id_i, p.id[grain_list_.partner[e]], 0, symmetry_));
-      grain_list_.close_row(i);
-      image_list_.close_row(i);
+      std::sort(grains.partner.begin() + std::ptrdiff_t(rr_begin), grains.partner.end());
+      for (std::size_t e = rr_begin; e < grains.partner.size(); ++e)
+        grains.history.push_back(carry.find(id_i, p.id[grains.partner[e]], 0, symmetry_));
+      grains.close_row(i - begin);
+      images.close_row(i - begin);
       for (std::uint32_t w = 0; w < walls_.size(); ++w) {
         if (walls_[w].distance(xi) < ri + skin) {
-          wall_list_.partner.push_back(w);
-          wall_list_.history.push_back(carry.find(id_i, -1 - std::int64_t(w), 0, symmetry_));
+          walls.partner.push_back(w);
+          walls.history.push_back(carry.find(id_i, -1 - std::int64_t(w), 0, symmetry_));
         }
       }
-      wall_list_.close_row(i);
+      walls.close_row(i - begin);
     }
-    grain_list_.trim();
-    image_list_.trim();
-    wall_list_.trim();
-    build_position_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) build_position_[i] = p.position[i].template cast<float>();
-    force_rebuild_ = false;
-    ++builds_;
   }
 
   double partner_radius(const ContactView<D>& c) const {
