@@ -35,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const auto set2 = pack::packing_from_table<2>(table, 2500.0, false);
     for (std::size_t i = 0; i < set2.size(); ++i)
-      if (!(set2.radius[i] > 0.0 && set2.mass[i] > 0.0)) std::abort();
+      if (!(set2.radius[i] > 0.0 && set2.mass(i) > 0.0)) std::abort();
   } catch (const InputError&) {
   }
   try {

@@ -20,6 +20,19 @@ Symmetry<D> periodic_cube(double length_m) {
   return Symmetry<D>::periodic_box(Vec<D>::Zero(), Vec<D>::Constant(length_m), all);
 }
 
+/// Largest |v_a - v_b| [m/s] over the grains, matched by identity (engines may store them in
+/// different orders).
+template <int D>
+double largest_velocity_gap(const Engine<D>& a, const Engine<D>& b) {
+  const auto &pa = a.particles(), &pb = b.particles();
+  std::vector<std::size_t> slot(pb.size());
+  for (std::size_t i = 0; i < pb.size(); ++i) slot[std::size_t(pb.id[i])] = i;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < pa.size(); ++i)
+    worst = std::max(worst, (pa.velocity[i] - pb.velocity[slot[std::size_t(pa.id[i])]]).norm());
+  return worst;
+}
+
 }  // namespace
 
 TEMPLATE_TEST_CASE_SIG("elastic frictionless assembly conserves energy", "[dem][energy]", ((int D), D), 2,
@@ -174,14 +187,7 @@ TEMPLATE_TEST_CASE_SIG("contact history survives list rebuilds and reordering", 
                 reference.particles().velocity[i] == rebuilt.particles().velocity[i];
   CHECK(identical);
   // Reordered: the same physics up to the summation order (round-off).
-  std::vector<std::size_t> slot(grains.size());
-  for (std::size_t i = 0; i < grains.size(); ++i) slot[std::size_t(reordered.particles().id[i])] = i;
-  double worst = 0.0;
-  for (std::size_t i = 0; i < grains.size(); ++i)
-    worst = std::max(worst, (reference.particles().velocity[i] -
-                             reordered.particles().velocity[slot[std::size_t(reference.particles().id[i])]])
-                                .norm());
-  CHECK(worst < 1e-9);  // m/s, against speeds of order 1 m/s
+  CHECK(largest_velocity_gap(reference, reordered) < 1e-9);  // m/s, against speeds of order 1 m/s
 }
 
 TEST_CASE("same inputs give bit-identical results", "[dem][reproducible]") {
@@ -232,13 +238,7 @@ TEMPLATE_TEST_CASE_SIG("two threads: deterministic, the lists of one thread, the
   CHECK(two.particles().velocity == again.particles().velocity);
   // ... and the same physics: the orders differ by round-off, which the dense packing amplifies
   // over 400 steps to far below the velocities (as reordering does, in the test above).
-  std::vector<std::size_t> slot(grains.size());
-  for (std::size_t i = 0; i < grains.size(); ++i) slot[std::size_t(two.particles().id[i])] = i;
-  double worst = 0.0;
-  for (std::size_t i = 0; i < grains.size(); ++i)
-    worst = std::max(worst, (one.particles().velocity[i] -
-                             two.particles().velocity[slot[std::size_t(one.particles().id[i])]])
-                                .norm());
+  const double worst = largest_velocity_gap(one, two);
   INFO("largest velocity difference " << worst << " m/s of speeds up to " << speed << " m/s");
   CHECK(worst < 1e-9 * speed);
   const auto e1 = one.energy(), e2 = two.energy();
