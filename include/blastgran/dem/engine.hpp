@@ -500,7 +500,9 @@ class Engine {
     ghosts_.make(symmetry_, p.position, reach);
     // 5. Bin grains and ghosts together; build the half list (grain pairs), the ghost list and
     //    the wall list, carrying the history over.
-    std::vector<VecD> all(p.position);
+    std::vector<VecD> all;
+    all.reserve(n + ghosts_.size());
+    all.insert(all.end(), p.position.begin(), p.position.end());
     for (std::size_t g = 0; g < ghosts_.size(); ++g)
       all.push_back(ghosts_.position_of(g, symmetry_, p.position));
     grid.build(std::span<const VecD>(all), reach);
@@ -699,11 +701,9 @@ class Engine {
     std::uint32_t last() const { return first + std::uint32_t(force.size()); }
   };
 
-  static std::uint32_t block_begin(int t, int threads, std::size_t n) {
-    return std::uint32_t(n * std::size_t(t) / std::size_t(threads));
-  }
+  /// First row of thread t's block when the rows are split evenly over `threads`.
   std::uint32_t block_begin(int t, int threads) const {
-    return block_begin(t, threads, particles_.size());
+    return std::uint32_t(particles_.size() * std::size_t(t) / std::size_t(threads));
   }
 
   /// Sizes each thread's overflow buffer to the grains its rows' grain pairs reach; done once per
