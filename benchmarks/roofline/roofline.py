@@ -33,7 +33,10 @@ import time
 
 def bench(exe, data, steps, warmup, prefix=()):
     argv = list(prefix) + [exe, "bench", "dem", "--lammps-data", data, "--steps", str(steps), "--warmup", str(warmup)]
-    run = subprocess.run(argv, capture_output=True, text=True, check=False)
+    # A policy set here keeps the driver from starting itself again (src/driver/wait_policy.hpp),
+    # which under valgrind would run the measured steps outside the tool.
+    env = dict(os.environ, OMP_WAIT_POLICY=os.environ.get("OMP_WAIT_POLICY", "passive"))
+    run = subprocess.run(argv, capture_output=True, text=True, check=False, env=env)
     if run.returncode != 0:
         sys.exit("roofline: %s failed:\n%s" % (" ".join(argv), run.stderr[-2000:]))
     result = json.loads([line for line in run.stdout.splitlines() if line.startswith("{")][-1])

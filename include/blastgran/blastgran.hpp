@@ -3,6 +3,7 @@
 // pack, diag, model, scene, study, io). tests/cli/umbrella.sh checks that none is left out.
 #include <blastgran/version.hpp>
 
+#include <blastgran/core/blocks.hpp>
 #include <blastgran/core/error.hpp>
 #include <blastgran/core/process.hpp>
 #include <blastgran/core/rng.hpp>

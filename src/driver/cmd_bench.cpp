@@ -18,6 +18,7 @@
 #include <numbers>
 
 #include "cli.hpp"
+#include "wait_policy.hpp"
 
 #ifdef BLASTGRAN_HAVE_OPENMP
 #include <omp.h>
@@ -102,12 +103,12 @@ int run_problem(const io::LammpsSphereData& data, const BenchOptions& options) {
       "\"particle_steps_per_s\": {:.6g}, \"ns_per_particle_step\": {:.6g}, \"contacts_per_particle\": "
       "{:.6g}, "
       "\"rebuilds\": {}, \"neighbour_pairs_per_particle\": {:.6g}, \"bytes_per_particle\": {:.1f}, "
-      "\"peak_rss_mb\": {:.1f}, \"kinetic_energy_J\": {:.8g}}}\n",
+      "\"peak_rss_mb\": {:.1f}, \"kinetic_energy_J\": {:.8g}, \"omp_wait_policy\": \"{}\"}}\n",
       D, engine.particles().size(), options.steps, options.warmup, options.threads, options.velocity_scale,
       wall, cpu, setup_s, n * double(options.steps) / wall, 1e9 * wall / (n * double(options.steps)),
       engine.coordination_number(), engine.list_builds() - builds_before,
       double(engine.neighbour_pairs()) / n, engine.bytes_per_particle(), peak_rss_mib(),
-      engine.energy().kinetic);
+      engine.energy().kinetic, driver::omp_wait_policy());
   if (!options.save_checkpoint.empty()) {
     io::BinaryWriter out;
     engine.save(out);

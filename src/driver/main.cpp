@@ -11,6 +11,7 @@
 
 #include "cli.hpp"
 #include "mpi_session.hpp"
+#include "wait_policy.hpp"
 
 namespace blastgran::cli {
 
@@ -111,6 +112,7 @@ void print_usage() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  blastgran::driver::prefer_passive_waits(argv);  // before anything else: it may replace the process
   const blastgran::driver::MpiSession mpi(argc, argv);
   const auto world = blastgran::driver::mpi_world();
   std::vector<std::string> args(argv + 1, argv + argc);

@@ -6,6 +6,7 @@
 // Each grain touches the charge at most once: at the closest point of the nearest facet (or
 // facet image, in a reduced domain). The law of that contact is couple/facet_penalty.hpp; this
 // class keeps the candidate (grain, facet, image) list and applies the law to every candidate.
+#include <blastgran/core/blocks.hpp>
 #include <blastgran/core/error.hpp>
 #include <blastgran/core/vec.hpp>
 #include <blastgran/couple/facet_penalty.hpp>
@@ -29,6 +30,15 @@ struct PenaltyResult {
   double max_overlap_m = 0.0;
 };
 
+/// What the caller of PenaltyContact::apply knows of the grains' motion between two calls.
+struct GrainMotion {
+  std::int64_t epoch = 0;  // changes whenever the grains were reordered (the DEM's list-build count)
+  // > 0: no grain is further than half of this [m] from where it was when the epoch began: the DEM
+  // engine's rule with its skin (dem::Engine::skin_m()). 0: every grain is checked at every call.
+  double epoch_skin_m = 0.0;
+  int threads = 1;  // for the passes over all grains
+};
+
 template <int D>
 class PenaltyContact {
  public:
@@ -44,17 +54,24 @@ class PenaltyContact {
   double stiffness() const { return k_; }
 
   /// Adds the contact forces to `grain_force` and `node_force` and reports the power and
-  /// energy. The candidate (grain, facet) list is rebuilt when a grain or a node has moved more
-  /// than skin/2 since it was built, or when `grain_epoch` changed (the grains were reordered:
-  /// pass the DEM engine's list-build count).
+  /// energy. The candidate (grain, facet) list is rebuilt when `motion.epoch` changed (the grains
+  /// were reordered: pass the DEM engine's list-build count), when a node has moved more than
+  /// skin/2 since the list was built, or when a grain has: which `motion.epoch_skin_m` lets this
+  /// class take on trust instead of checking every grain at every call (see GrainMotion). The
+  /// passes over all grains (the test and the rebuild) run on `motion.threads`; the candidate
+  /// list they give is that of one thread, and so are the forces.
   PenaltyResult apply(std::span<const BoundaryFacet<D>> facets, std::span<const VecD> nodes,
                       const dem::ParticleSet<D>& grains, std::span<VecD> grain_force,
-                      std::span<VecD> node_force, std::int64_t grain_epoch = 0,
-                      std::span<const dem::Transform<D>> images = {}) {
+                      std::span<VecD> node_force, std::span<const dem::Transform<D>> images = {},
+                      const GrainMotion& motion = {}) {
     const dem::Transform<D> identity;
     if (images.empty()) images = std::span<const dem::Transform<D>>(&identity, 1);
-    if (grain_epoch != epoch_ || needs_rebuild(facets, nodes, grains)) rebuild(facets, nodes, grains, images);
-    epoch_ = grain_epoch;
+    require(motion.epoch_skin_m >= 0.0 && std::isfinite(motion.epoch_skin_m),
+            "penalty contact: the grains' epoch skin {} m must be finite and non-negative",
+            motion.epoch_skin_m);
+    if (motion.epoch != epoch_ || needs_rebuild(facets, nodes, grains, motion))
+      rebuild(facets, nodes, grains, images, motion);
+    epoch_ = motion.epoch;
     PenaltyResult result;
     for (std::size_t c = 0; c + 1 < start_.size(); ++c) {
       const std::uint32_t g = grain_of_row_[c];
@@ -99,26 +116,45 @@ class PenaltyContact {
 
  private:
   bool needs_rebuild(std::span<const BoundaryFacet<D>> facets, std::span<const VecD> nodes,
-                     const dem::ParticleSet<D>& grains) const {
+                     const dem::ParticleSet<D>& grains, const GrainMotion& motion) const {
     if (built_nodes_.size() != nodes.size() || built_grains_.size() != grains.size() ||
-        built_facets_ != facets.size())
+        built_facets_ != facets.size() || motion.epoch_skin_m != built_epoch_skin_m_)
       return true;
     const double limit2 = 0.25 * skin_ * skin_;
     for (std::size_t i = 0; i < nodes.size(); ++i)
       if ((nodes[i] - built_nodes_[i]).squaredNorm() > limit2) return true;
-    for (std::size_t i = 0; i < grains.size(); ++i)
-      if ((grains.position[i] - built_grains_[i]).squaredNorm() > limit2) return true;
-    return false;
+    if (motion.epoch_skin_m > 0.0) return false;  // the grains are the caller's word
+    const auto moved =
+        map_blocks<char>(grains.size(), motion.threads, [&](std::size_t begin, std::size_t end) {
+          for (std::size_t i = begin; i < end; ++i)
+            if ((grains.position[i] - built_grains_[i]).squaredNorm() > limit2) return char(1);
+          return char(0);
+        });
+    return std::find(moved.begin(), moved.end(), char(1)) != moved.end();
   }
 
+  /// The candidates of one block of grains: rows of (facet, image) pairs.
+  struct Candidates {
+    std::vector<std::uint32_t> end, grain, facet, image;  // row r: entries [end[r-1], end[r])
+  };
+
   void rebuild(std::span<const BoundaryFacet<D>> facets, std::span<const VecD> nodes,
-               const dem::ParticleSet<D>& grains, std::span<const dem::Transform<D>> images) {
+               const dem::ParticleSet<D>& grains, std::span<const dem::Transform<D>> images,
+               const GrainMotion& motion) {
     ++rebuilds_;
     built_nodes_.assign(nodes.begin(), nodes.end());
-    built_grains_ = grains.position;
     built_facets_ = facets.size();
+    built_epoch_skin_m_ = motion.epoch_skin_m;
+    // Until the next rebuild the nodes move less than skin/2, and the grains less than skin/2 if
+    // checked here, or, on the caller's word, less than epoch_skin_m: half of it since the epoch
+    // began, and this rebuild may come half of it after that (a node moved).
+    if (motion.epoch_skin_m > 0.0)
+      built_grains_.resize(grains.size());  // only the count is compared
+    else
+      built_grains_ = grains.position;
+    const double margin = 0.5 * skin_ + (motion.epoch_skin_m > 0.0 ? motion.epoch_skin_m : 0.5 * skin_);
     // Box around the boundary nodes, grown by the largest reach of a grain.
-    const double reach = 2.0 * grains.max_radius() + skin_;
+    const double reach = 2.0 * grains.max_radius() + margin;
     VecD lo = VecD::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
     for (const auto& f : facets)
       for (int n : f.nodes) {
@@ -127,25 +163,38 @@ class PenaltyContact {
       }
     lo.array() -= reach;
     hi.array() += reach;
+    // Blocks of grains in order, joined in order: the list of one thread.
+    const auto parts =
+        map_blocks<Candidates>(grains.size(), motion.threads, [&](std::size_t begin, std::size_t end) {
+          Candidates c;
+          for (auto g = std::uint32_t(begin); g < end; ++g) {
+            const double cut = grains.radius[g] + margin;
+            const auto first = c.facet.size();
+            for (std::uint32_t t = 0; t < images.size(); ++t) {
+              const VecD y = images[t].linear.transpose() * (grains.position[g] - images[t].shift);
+              if ((y.array() < lo.array()).any() || (y.array() > hi.array()).any()) continue;
+              for (std::uint32_t k = 0; k < facets.size(); ++k)
+                if (closest_point<D>(y, facets[k], nodes).distance2 < cut * cut) {
+                  c.facet.push_back(k);
+                  c.image.push_back(t);
+                }
+            }
+            if (c.facet.size() == first) continue;
+            c.grain.push_back(g);
+            c.end.push_back(std::uint32_t(c.facet.size()));
+          }
+          return c;
+        });
     start_.assign(1, 0);
     grain_of_row_.clear();
     facet_.clear();
     image_.clear();
-    for (std::uint32_t g = 0; g < grains.size(); ++g) {
-      const double cut = grains.radius[g] + skin_;
-      const auto first = facet_.size();
-      for (std::uint32_t t = 0; t < images.size(); ++t) {
-        const VecD y = images[t].linear.transpose() * (grains.position[g] - images[t].shift);
-        if ((y.array() < lo.array()).any() || (y.array() > hi.array()).any()) continue;
-        for (std::uint32_t k = 0; k < facets.size(); ++k)
-          if (closest_point<D>(y, facets[k], nodes).distance2 < cut * cut) {
-            facet_.push_back(k);
-            image_.push_back(t);
-          }
-      }
-      if (facet_.size() == first) continue;
-      grain_of_row_.push_back(g);
-      start_.push_back(std::uint32_t(facet_.size()));
+    for (const auto& c : parts) {
+      const auto offset = std::uint32_t(facet_.size());
+      for (const auto e : c.end) start_.push_back(offset + e);
+      grain_of_row_.insert(grain_of_row_.end(), c.grain.begin(), c.grain.end());
+      facet_.insert(facet_.end(), c.facet.begin(), c.facet.end());
+      image_.insert(image_.end(), c.image.begin(), c.image.end());
     }
   }
 
@@ -153,6 +202,7 @@ class PenaltyContact {
   std::vector<VecD> built_nodes_, built_grains_;
   std::size_t built_facets_ = 0;
   std::vector<std::uint32_t> start_{0}, grain_of_row_, facet_, image_;
+  double built_epoch_skin_m_ = 0.0;
   std::int64_t rebuilds_ = 0, epoch_ = -1;
 };
 

@@ -10,6 +10,7 @@
 // The reaction is what the 1D charge needs: the radial force summed over the grains, positive
 // inward (RadialCharge::set_outer_force), here for the grains of the domain only; the scene
 // scales it to the whole surface.
+#include <blastgran/core/blocks.hpp>
 #include <blastgran/core/error.hpp>
 #include <blastgran/core/vec.hpp>
 #include <blastgran/couple/penalty_contact.hpp>
@@ -58,24 +59,41 @@ struct RadialPenaltyResult {
 };
 
 /// Adds k delta n to `grain_force` for every grain touching the surface of radius R_s and returns
-/// the power, stored energy and the summed radial reaction (of these grains only).
+/// the power, stored energy and the summed radial reaction (of these grains only). On `threads`
+/// blocks of grains whose sums are added in block order (core/blocks.hpp): one thread gives the
+/// serial loop's bits, more give bits fixed by their count.
 template <int D>
 RadialPenaltyResult apply_radial_penalty(const dem::ParticleSet<D>& grains, std::span<Vec<D>> grain_force,
-                                         double surface_radius_m, double stiffness_N_m) {
-  RadialPenaltyResult out;
-  for (std::size_t g = 0; g < grains.size(); ++g) {
-    const auto c = radial_penalty<D>(grains.position[g], grains.radius[g], surface_radius_m, stiffness_N_m);
-    if (!c.touching()) continue;
-    grain_force[g] += c.force;
-    out.inward_force_N += stiffness_N_m * c.overlap_m;
-    out.stiffness_N_m += stiffness_N_m;
-    out.grain_rate_N_s += stiffness_N_m * c.normal.dot(grains.velocity[g]);
-    out.grains.power_into_grains_W += c.force.dot(grains.velocity[g]);
-    out.grains.stored_energy_J += 0.5 * stiffness_N_m * c.overlap_m * c.overlap_m;
-    out.grains.max_overlap_m = std::max(out.grains.max_overlap_m, c.overlap_m);
-    ++out.grains.contacts;
+                                         double surface_radius_m, double stiffness_N_m, int threads = 1) {
+  const auto parts =
+      map_blocks<RadialPenaltyResult>(grains.size(), threads, [&](std::size_t begin, std::size_t end) {
+        RadialPenaltyResult out;
+        for (std::size_t g = begin; g < end; ++g) {
+          const auto c =
+              radial_penalty<D>(grains.position[g], grains.radius[g], surface_radius_m, stiffness_N_m);
+          if (!c.touching()) continue;
+          grain_force[g] += c.force;
+          out.inward_force_N += stiffness_N_m * c.overlap_m;
+          out.stiffness_N_m += stiffness_N_m;
+          out.grain_rate_N_s += stiffness_N_m * c.normal.dot(grains.velocity[g]);
+          out.grains.power_into_grains_W += c.force.dot(grains.velocity[g]);
+          out.grains.stored_energy_J += 0.5 * stiffness_N_m * c.overlap_m * c.overlap_m;
+          out.grains.max_overlap_m = std::max(out.grains.max_overlap_m, c.overlap_m);
+          ++out.grains.contacts;
+        }
+        return out;
+      });
+  RadialPenaltyResult total;
+  for (const auto& part : parts) {
+    total.inward_force_N += part.inward_force_N;
+    total.stiffness_N_m += part.stiffness_N_m;
+    total.grain_rate_N_s += part.grain_rate_N_s;
+    total.grains.power_into_grains_W += part.grains.power_into_grains_W;
+    total.grains.stored_energy_J += part.grains.stored_energy_J;
+    total.grains.max_overlap_m = std::max(total.grains.max_overlap_m, part.grains.max_overlap_m);
+    total.grains.contacts += part.grains.contacts;
   }
-  return out;
+  return total;
 }
 
 }  // namespace blastgran::couple

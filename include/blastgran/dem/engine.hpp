@@ -106,6 +106,12 @@ class Engine {
   double time() const { return time_; }
   std::int64_t steps() const { return steps_; }
   std::int64_t list_builds() const { return builds_; }
+  /// Threads a step uses: the settings' count, or one for a scene too small to share
+  /// (EngineSettings::min_grains_per_thread). Couplers and diagnostics use as many.
+  int threads() const { return step_threads(); }
+  /// Verlet skin [m]. While list_builds() is unchanged no grain is further than half of it from
+  /// where it was at the last build (a coupler may rely on that instead of checking every grain).
+  double skin_m() const { return settings_.skin_m; }
   VecD gravity() const { return gravity_; }
   void set_gravity(const VecD& g_m_s2) {
     gravity_ = g_m_s2;
@@ -472,7 +478,7 @@ class Engine {
     auto& p = particles_;
     const std::size_t n = p.size();
     // 1. Save the tangential history of open contacts, indexed by grain id.
-    HistoryCarry<D> carry(p.id, grain_list_, image_list_, ghosts_, wall_list_);
+    HistoryCarry<D> carry(p.id, grain_list_, image_list_, ghosts_, wall_list_, step_threads());
     // 2. Wrap grains that left a periodic domain; rotate their history along.
     if (symmetry_.kind() == Symmetry<D>::Kind::periodic_box ||
         symmetry_.kind() == Symmetry<D>::Kind::rotational_sector) {

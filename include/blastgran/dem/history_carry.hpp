@@ -34,12 +34,14 @@ class HistoryCarry {
 
   /// The non-zero histories of the lists of the last build. Row i of each list is grain i,
   /// of identity id[i]; grain partners are indices, image partners indices into `ghosts`, wall
-  /// partners wall indices. Lists of another grain count (none built yet) carry nothing.
+  /// partners wall indices. Lists of another grain count (none built yet) carry nothing. Each row
+  /// writes only its own grain's entries, so `threads` share the rows with the result of one.
   HistoryCarry(std::span<const std::int64_t> id, const ContactList<D>& grains, const ContactList<D>& images,
-               const GhostImages<D>& ghosts, const ContactList<D>& walls) {
+               const GhostImages<D>& ghosts, const ContactList<D>& walls, [[maybe_unused]] int threads = 1) {
     const std::size_t n = id.size();
     if (grains.start.size() != n + 1) return;
     std::vector<std::uint32_t> per_id(n, 0);
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
     for (std::uint32_t i = 0; i < n; ++i) {
       auto& c = per_id[std::size_t(id[i])];
       for (auto e = grains.begin(i); e < grains.end(i); ++e) c += nonzero<D>(grains.history[e]);
@@ -49,9 +51,9 @@ class HistoryCarry {
     start_.assign(n + 1, 0);
     for (std::size_t k = 0; k < n; ++k) start_[k + 1] = start_[k] + per_id[k];
     entries_.resize(start_.back());
-    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
     for (std::uint32_t i = 0; i < n; ++i) {
-      auto& f = fill[std::size_t(id[i])];
+      auto f = start_[std::size_t(id[i])];
       for (auto e = grains.begin(i); e < grains.end(i); ++e)
         if (nonzero<D>(grains.history[e])) entries_[f++] = {id[grains.partner[e]], 0, grains.history[e]};
       for (auto e = images.begin(i); e < images.end(i); ++e)
@@ -66,8 +68,12 @@ class HistoryCarry {
   }
 
   /// Number of carried (non-zero) histories.
-  std::size_t size() const { return entries_.size(); }
-  bool empty() const { return entries_.empty(); }
+  std::size_t size() const {
+    return entries_.size();
+  }
+  bool empty() const {
+    return entries_.empty();
+  }
 
   /// History of the contact of grain id_i with partner T(id_o) (partner = id_o, or -1 - wall
   /// index with transform 0), as seen from id_i: stored on id_i's side, or on the partner's

@@ -28,6 +28,7 @@
 // BuriedBlast(reader) rebuilds the scene from them without packing again and continues bit for
 // bit as the saved run would have. check_finite() / check_state() stop a run whose state went bad
 // (NaN / Inf in any array, energy growing without a source).
+#include <blastgran/core/blocks.hpp>
 #include <blastgran/core/error.hpp>
 #include <blastgran/core/timer.hpp>
 #include <blastgran/couple/penalty_contact.hpp>
@@ -236,7 +237,7 @@ class BuriedBlast {
       domain_share_ = 1.0 / dem_.symmetry().copies();
       dem_.set_external_forces([this](dem::ParticleSet<D>& grains, double) {
         const auto r = couple::apply_radial_penalty<D>(grains, grains.force, radial_->outer_radius(),
-                                                       contact_.stiffness());
+                                                       contact_.stiffness(), dem_.threads());
         // The 1D charge is the whole charge and these grains are its share of the ring / shell:
         // the whole surface feels their push, and its stiffness, divided by that share.
         radial_force_N_ = r.inward_force_N / domain_share_;
@@ -252,7 +253,7 @@ class BuriedBlast {
       dem_.set_external_forces([this](dem::ParticleSet<D>& grains, double) {
         const auto r =
             contact_.apply(facets_, fem_->positions(), grains, grains.force, fem_->external_force(),
-                           dem_.list_builds(), dem_.symmetry().transforms());
+                           dem_.symmetry().transforms(), {dem_.list_builds(), dem_.skin_m(), dem_.threads()});
         last_contact_ = r;
         return r.power_into_grains_W;
       });
@@ -366,19 +367,23 @@ class BuriedBlast {
   }
 
   /// NaN / Inf in any grain or charge array: NumericalError naming the grain (its id and initial
-  /// position) or the node / element, the step and t/tau. Costs one pass over the arrays.
+  /// position) or the node / element, the step and t/tau. Costs one pass over the arrays, on the
+  /// DEM's threads; the grain named is the first in storage order, as on one thread.
   void check_finite() const {
     const auto& g = dem_.particles();
-    for (std::size_t i = 0; i < g.size(); ++i) {
-      const char* what = !g.position[i].allFinite()   ? "position"
-                         : !g.velocity[i].allFinite() ? "velocity"
-                         : !g.force[i].allFinite()    ? "force"
-                                                      : nullptr;
-      if (what)
-        fail<NumericalError>(
-            "grain {} (initially at {} m) has a non-finite {} (limit: finite) at step {}, t/tau = {:.6g}",
-            g.id[i], where(packing_.position[std::size_t(g.id[i])]), what, steps(), time() / tau());
-    }
+    map_blocks<char>(g.size(), dem_.threads(), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const char* what = !g.position[i].allFinite()   ? "position"
+                           : !g.velocity[i].allFinite() ? "velocity"
+                           : !g.force[i].allFinite()    ? "force"
+                                                        : nullptr;
+        if (what)
+          fail<NumericalError>(
+              "grain {} (initially at {} m) has a non-finite {} (limit: finite) at step {}, t/tau = {:.6g}",
+              g.id[i], where(packing_.position[std::size_t(g.id[i])]), what, steps(), time() / tau());
+      }
+      return char(0);
+    });
     try {
       if (radial_)
         radial_->check_finite();

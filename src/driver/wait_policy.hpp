@@ -1,0 +1,48 @@
+#pragma once
+// How the driver's OpenMP threads wait at a barrier. Left unset, libgomp spins before it sleeps, so a
+// thread that waits holds its core. On a machine that other work shares, that core is the one the
+// thread it waits for needs. Measured on the project's 2-core VM beside two other runs:
+// C-12-220-0.84 on 2 threads ran at 0.43x its 1-thread rate when spinning, and 0.86x with passive
+// waits. On the idle VM the two policies were within the run-to-run noise (C-12-220: 34.4 against
+// 34.1 M particle-steps/s; P3D_100k 0.94x; P2D_50k 1.18x). A DEM step is 0.3-5 ms long, so a
+// futex wake per barrier is cheap beside it.
+//
+// The runtime reads OMP_WAIT_POLICY once, when it is loaded, which is before main(). So the driver
+// starts itself again with OMP_WAIT_POLICY=passive, unless:
+//   - the user set a policy (theirs is kept);
+//   - an MPI launcher started it (a rank must not replace itself under the launcher);
+//   - the executable cannot be named.
+// The new image gets the same argument vector. No shell is involved.
+#include <cstdlib>
+#include <string>
+
+#include <unistd.h>
+
+namespace blastgran::driver {
+
+/// The wait policy the OpenMP runtime of this process was started with: "active", "passive",
+/// "default" where none was set, or "other" for a value the runtime does not know (it ignores it).
+inline std::string omp_wait_policy() {
+  const char* policy = std::getenv("OMP_WAIT_POLICY");
+  if (!policy) return "default";
+  std::string value(policy);
+  for (char& c : value) c = char(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return value == "active" || value == "passive" ? value : "other";
+}
+
+/// Replaces this process by itself with OMP_WAIT_POLICY=passive where no policy is set (see above).
+/// It returns only where it does not re-execute, or where the exec failed (the run then goes on
+/// with the runtime's default).
+inline void prefer_passive_waits(char** argv) {
+#if defined(BLASTGRAN_HAVE_OPENMP)
+  if (std::getenv("OMP_WAIT_POLICY")) return;
+  if (std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK")) return;
+  if (::setenv("OMP_WAIT_POLICY", "passive", 0) != 0) return;
+  ::execv("/proc/self/exe", argv);  // returns only on failure
+  ::unsetenv("OMP_WAIT_POLICY");    // the runtime was started without it: say so in omp_wait_policy()
+#else
+  (void)argv;
+#endif
+}
+
+}  // namespace blastgran::driver
