@@ -3,9 +3,9 @@
 // observer), prints them and writes DIR/analysis.json with waves.json, bands.csv, peaks.csv and
 // fronts.csv (diag/run_analysis.hpp).
 #include <blastgran/diag/run_analysis.hpp>
-#include <blastgran/scene/run_observer.hpp>
 #include <blastgran/io/atomic_file.hpp>
 #include <blastgran/io/json.hpp>
+#include <blastgran/scene/run_observer.hpp>
 
 #include <fmt/core.h>
 
@@ -62,7 +62,11 @@ int analyze(const std::vector<std::string>& args) {
       "release-fraction", cli::with_default(&o.release_fraction),
       "RW arrival: fall below this fraction of the peak")(
       "min-peak-fraction", cli::with_default(&o.min_peak_fraction),
-      "ignore bands whose peak is below this fraction of the largest");
+      "ignore bands whose peak is below this fraction of the largest")(
+      "distinct-peak-fraction", cli::with_default(&o.distinct_peak_fraction),
+      "TEW_t caught up: a band's peak stands less than this fraction above its plateau, (0, 1)")(
+      "tew-max-misses", cli::with_default(&o.tew_max_misses),
+      "the TEW_t chain ends after more than this many bands in a row without a kink, [0, 100000]");
   po::positional_options_description positional;
   positional.add("dir", 1);
   po::variables_map values;

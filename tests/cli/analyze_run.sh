@@ -15,6 +15,14 @@ if [ ! -s "$out/run/field.csv" ]; then
   exit 0
 fi
 "$exe" analyze "$out/run" --out "$out/analysis" > "$out/analyze.log" 2>&1 || { cat "$out/analyze.log"; exit 1; }
+# The TEW_t chain and catch-up settings (docs/results/tew_t): out of range, one line naming the value;
+# given at their defaults, the defaults' analysis.
+for bad in "--tew-max-misses -1" "--distinct-peak-fraction 1.5"; do
+  if "$exe" analyze "$out/run" --out "$out/bad" $bad > "$out/bad.log" 2>&1; then echo "analyze $bad succeeded"; exit 1; fi
+  [ "$(wc -l < "$out/bad.log")" -eq 1 ] && grep -q -- "${bad##* }" "$out/bad.log" || { echo "analyze $bad:"; cat "$out/bad.log"; exit 1; }
+done
+"$exe" analyze "$out/run" --out "$out/explicit" --tew-max-misses 2 --distinct-peak-fraction 0.15 > /dev/null
+cmp "$out/analysis/analysis.json" "$out/explicit/analysis.json"
 /usr/bin/python3 - "$out/run/summary.json" "$out/analysis/analysis.json" <<'PY'
 import json, sys
 run, again = (json.load(open(p)) for p in sys.argv[1:3])

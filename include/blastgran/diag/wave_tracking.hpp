@@ -85,7 +85,8 @@ struct WaveTrackingOptions {
   double release_fraction = 0.1;
   int release_persistence = 3;
   double plateau_release_fraction = 0.5;
-  double distinct_peak_fraction = 0.15;
+  double distinct_peak_fraction = 0.15;  // a peak less than this above its plateau: TEW_t caught up
+  int tew_max_misses = 2;                // the TEW_t chain ends after more bands in a row without a kink
   double decline_upper = 0.75;
   double decline_lower = 0.25;
   double kink_slope_ratio = 0.25;
@@ -122,6 +123,10 @@ struct WaveTrackingOptions {
     require(rw_surface_reach >= 0.0 && rw_surface_reach < 0.5,
             "wave tracking: RW surface reach {} must lie in [0, 0.5)", rw_surface_reach);
     require(rw_max_step > 0.0, "wave tracking: RW max step {} t~ must be > 0", rw_max_step);
+    require(distinct_peak_fraction > 0.0 && distinct_peak_fraction < 1.0,
+            "wave tracking: distinct peak fraction {} must lie in (0, 1)", distinct_peak_fraction);
+    require(tew_max_misses >= 0 && tew_max_misses <= 100000,
+            "wave tracking: TEW_t chain misses {} must lie in [0, 100000]", tew_max_misses);
     require(release_persistence >= 1, "wave tracking: release persistence {} must be >= 1",
             release_persistence);
     require(plateau_window > 0.0 && plateau_window <= 10.0,
@@ -478,7 +483,7 @@ inline WaveTracking track_waves(const SpaceTimeField& field, const WaveTrackingO
 
   // TEW_t.
   // The TEW_t starts at the inner surface: a chain of distinct kinks from the innermost one,
-  // ended by more than two consecutive bands without one.
+  // ended by more than tew_max_misses (2) consecutive bands without one.
   int misses = 0;
   for (const auto& b : out.bands) {
     if (!b.valid) continue;
@@ -486,7 +491,7 @@ inline WaveTracking track_waves(const SpaceTimeField& field, const WaveTrackingO
       out.TEW_t.t.push_back(*b.t_TEW_t);
       out.TEW_t.r.push_back(b.r);
       misses = 0;
-    } else if (!out.TEW_t.t.empty() && ++misses > 2) {
+    } else if (!out.TEW_t.t.empty() && ++misses > options.tew_max_misses) {
       break;
     }
   }
