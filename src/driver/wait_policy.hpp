@@ -3,10 +3,11 @@
 // a thread that waits holds its core. On a machine that other work shares, that core is the one the
 // thread it waits for needs. Measured on the project's 2-core VM beside two other runs:
 // C-12-220-0.84 on 2 threads ran at 0.32x its 1-thread rate when spinning and 0.84x with passive
-// waits (0.43x and 0.86x before its coupling ran on the threads). On the idle VM the two policies
-// were within the run-to-run noise (C-12-220: 30.3 against 30.4 M particle-steps/s, medians of
-// three; P3D_100k 0.94x; P2D_50k 1.18x). A DEM step is 0.3-5 ms long, so a futex wake per barrier
-// is cheap beside it.
+// waits (0.43x and 0.86x before its coupling ran on the threads). On the idle VM passive waits cost
+// nothing measurable on C-12-220 (30.3 against 30.4 M particle-steps/s, medians of three) and 3-6 %
+// on the peers' DEM problems on 2 threads (P2D_50k, P3D_100k): a DEM step is 0.3-5 ms long, and a
+// futex wake per barrier is small beside it. OMP_WAIT_POLICY=active gets that back on a machine of
+// one's own.
 //
 // The runtime reads OMP_WAIT_POLICY once, when it is loaded, which is before main(). So the driver
 // starts itself again with OMP_WAIT_POLICY=passive, unless:
