@@ -20,6 +20,11 @@ struct MpiWorld {
   int rank = 0, size = 1;
 };
 
+/// Whether an MPI launcher started this process (mpirun's, MPICH's or PMIx's environment).
+inline bool started_by_mpi_launcher() {
+  return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK");
+}
+
 inline MpiWorld& mpi_world() {
   static MpiWorld world;
   return world;
@@ -30,7 +35,7 @@ class MpiSession {
  public:
   MpiSession([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) {
 #if defined(BLASTGRAN_HAVE_MPI)
-    if (!std::getenv("OMPI_COMM_WORLD_SIZE") && !std::getenv("PMI_SIZE") && !std::getenv("PMIX_RANK")) return;
+    if (!started_by_mpi_launcher()) return;
     MPI_Init(&argc, &argv);
     MPI_Comm_rank(MPI_COMM_WORLD, &mpi_world().rank);
     MPI_Comm_size(MPI_COMM_WORLD, &mpi_world().size);

@@ -20,6 +20,8 @@
 
 #include <unistd.h>
 
+#include "mpi_session.hpp"
+
 namespace blastgran::driver {
 
 /// The wait policy the OpenMP runtime of this process was started with: "active", "passive",
@@ -38,7 +40,7 @@ inline std::string omp_wait_policy() {
 inline void prefer_passive_waits(char** argv) {
 #if defined(BLASTGRAN_HAVE_OPENMP)
   if (std::getenv("OMP_WAIT_POLICY")) return;
-  if (std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK")) return;
+  if (started_by_mpi_launcher()) return;
   if (::setenv("OMP_WAIT_POLICY", "passive", 0) != 0) return;
   ::execv("/proc/self/exe", argv);  // returns only on failure
   ::unsetenv("OMP_WAIT_POLICY");    // the runtime was started without it: say so in omp_wait_policy()

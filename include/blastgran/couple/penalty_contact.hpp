@@ -117,7 +117,7 @@ class PenaltyContact {
  private:
   bool needs_rebuild(std::span<const BoundaryFacet<D>> facets, std::span<const VecD> nodes,
                      const dem::ParticleSet<D>& grains, const GrainMotion& motion) const {
-    if (built_nodes_.size() != nodes.size() || built_grains_.size() != grains.size() ||
+    if (built_nodes_.size() != nodes.size() || built_grain_count_ != grains.size() ||
         built_facets_ != facets.size() || motion.epoch_skin_m != built_epoch_skin_m_)
       return true;
     const double limit2 = 0.25 * skin_ * skin_;
@@ -148,8 +148,9 @@ class PenaltyContact {
     // Until the next rebuild the nodes move less than skin/2, and the grains less than skin/2 if
     // checked here, or, on the caller's word, less than epoch_skin_m: half of it since the epoch
     // began, and this rebuild may come half of it after that (a node moved).
+    built_grain_count_ = grains.size();
     if (motion.epoch_skin_m > 0.0)
-      built_grains_.resize(grains.size());  // only the count is compared
+      built_grains_.clear();  // not compared: the grains are the caller's word
     else
       built_grains_ = grains.position;
     const double margin = 0.5 * skin_ + (motion.epoch_skin_m > 0.0 ? motion.epoch_skin_m : 0.5 * skin_);
@@ -200,7 +201,7 @@ class PenaltyContact {
 
   double k_, skin_;
   std::vector<VecD> built_nodes_, built_grains_;
-  std::size_t built_facets_ = 0;
+  std::size_t built_facets_ = 0, built_grain_count_ = 0;
   std::vector<std::uint32_t> start_{0}, grain_of_row_, facet_, image_;
   double built_epoch_skin_m_ = 0.0;
   std::int64_t rebuilds_ = 0, epoch_ = -1;

@@ -11,6 +11,7 @@
 // under a reflection (T = T^-1) is a contact that the symmetry maps onto itself: the force acts
 // on i only and its energy counts half, so that the reduced domain holds exactly its share of
 // the full body's energy.
+#include <blastgran/core/blocks.hpp>
 #include <blastgran/core/error.hpp>
 #include <blastgran/core/vec.hpp>
 #include <blastgran/dem/cell_grid.hpp>
@@ -709,7 +710,7 @@ class Engine {
 
   /// First row of thread t's block when the rows are split evenly over `threads`.
   std::uint32_t block_begin(int t, int threads) const {
-    return std::uint32_t(particles_.size() * std::size_t(t) / std::size_t(threads));
+    return std::uint32_t(blastgran::block_begin(particles_.size(), t, threads));
   }
 
   /// Sizes each thread's overflow buffer to the grains its rows' grain pairs reach; done once per
