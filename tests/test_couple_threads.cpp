@@ -76,6 +76,26 @@ TEST_CASE("blocks: results in block order, one thread inline, the first block's 
   CHECK_THROWS_WITH(map_blocks<int>(9, 3, failing), "block at 3");
 }
 
+TEST_CASE("balanced blocks: equal cost, not equal counts; all-zero costs the even split", "[threads]") {
+  using V = std::vector<std::size_t>;
+  const std::vector<double> even{1, 1, 1, 1};
+  CHECK(balanced_blocks(even, 2) == V{0, 2, 4});
+  CHECK(balanced_blocks(even, 1) == V{0, 4});
+  // One item as dear as the ten others together: it is a block of its own.
+  std::vector<double> heavy(11, 1.0);
+  heavy[0] = 10.0;
+  CHECK(balanced_blocks(heavy, 2) == V{0, 1, 11});
+  // An item straddling the half (5 of 10) goes to the side that leaves the smaller miss; on a tie
+  // (3 and 3 + 4 = 7 both 2 from 5) it starts the later block.
+  CHECK(balanced_blocks(std::vector<double>{3, 4, 3}, 2) == V{0, 1, 3});
+  CHECK(balanced_blocks(std::vector<double>{4, 4, 2}, 2) == V{0, 1, 3});  // 4 is 1 short, 8 is 3 over
+  CHECK(balanced_blocks(std::vector<double>{2, 4, 4}, 2) == V{0, 2, 3});  // 2 is 3 short, 6 is 1 over
+  const std::vector<double> zero(10, 0.0);
+  CHECK(balanced_blocks(zero, 3) == V{0, 3, 6, 10});
+  // More threads than items: empty blocks, every item in exactly one.
+  CHECK(balanced_blocks(std::vector<double>{5}, 3) == V{0, 0, 1, 1});
+}
+
 TEST_CASE("the facet penalty on two threads: the candidates and forces of one thread, action = reaction",
           "[couple][threads]") {
   const auto charge = polygon(96);

@@ -5,12 +5,11 @@
 
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 
 #include "dem_fixtures.hpp"
+#include "scratch_folder.hpp"
 
 using namespace blastgran;
 using namespace blastgran::dem;
@@ -19,18 +18,14 @@ using blastgran::test::paper_law;
 
 namespace {
 
-// ctest runs the test cases as parallel processes: one scratch folder per process.
-std::filesystem::path scratch(const std::string& name) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("blastgran-test-checkpoint-" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  return dir / name;
-}
+// One scratch folder per test process, removed when it ends.
+const testing::ScratchFolder scratch("checkpoint");
 
 template <int D>
-Engine<D> make(const ParticleSet<D>& grains) {
+Engine<D> make(const ParticleSet<D>& grains, int threads = 1) {
   EngineSettings settings;
-  settings.threads = 1;
+  settings.threads = threads;
+  settings.min_grains_per_thread = 32;  // share these small scenes (their blocks split by work)
   return Engine<D>(grains, paper_law<D>(0.2, 0.7), settings, Symmetry<D>::mirror_wedge(std::numbers::pi / 2));
 }
 
@@ -39,10 +34,13 @@ Engine<D> make(const ParticleSet<D>& grains) {
 TEMPLATE_TEST_CASE_SIG("a resumed run is bit-identical to the uninterrupted one", "[dem][checkpoint]",
                        ((int D), D), 2, 3) {
   // Grains in the quadrant x, y > 0 (mirror lines x = 0, y = 0), shaken: contacts with history,
-  // images, list rebuilds and reordering all happen before and after the checkpoint.
+  // images, list rebuilds and reordering all happen before and after the checkpoint. On two
+  // threads the row blocks are split by work at each list build: the resumed run splits alike.
   auto grains = dense_lattice<D>(D == 2 ? 12 : 5, 250e-6, 0.995, 3.0, 9, 0.05, 0.01);
   for (auto& x : grains.position) x.array() += 300e-6;
-  auto reference = make<D>(grains);
+  const int threads = GENERATE(1, 2);
+  INFO(threads << " thread(s)");
+  auto reference = make<D>(grains, threads);
   reference.run(700);
   io::BinaryWriter out;
   reference.save(out);
@@ -50,7 +48,7 @@ TEMPLATE_TEST_CASE_SIG("a resumed run is bit-identical to the uninterrupted one"
   io::write_checkpoint(path, out);
   reference.run(900);
 
-  auto resumed = make<D>(grains);
+  auto resumed = make<D>(grains, threads);
   auto in = io::read_checkpoint(path);
   resumed.load(in);
   CHECK(in.done());

@@ -246,6 +246,40 @@ TEMPLATE_TEST_CASE_SIG("two threads: deterministic, the lists of one thread, the
   CHECK(e2.dissipated_friction == Approx(e1.dissipated_friction).epsilon(1e-8));
 }
 
+TEST_CASE("two threads split the rows by work: the crowded grains get a block of fewer rows",
+          "[dem][threads]") {
+  // Two 20 x 20 lattices of discs in opposite quadrants: at x, y < 0 touching (spacing 0.98 d),
+  // at x, y > 0 1.5 d apart (beyond the skin, no candidate pairs). In cell order the crowded
+  // grains come first (either axis first) and each carries two touching pairs of the half list.
+  // The split weighs a row at 1 + its candidates + 5 per touching pair: 13 crowded, 1 sparse.
+  const double r = 250e-6, d = 2.0 * r;
+  ParticleSet<2> grains;
+  for (int a = 0; a < 20; ++a)
+    for (int b = 0; b < 20; ++b) {
+      grains.add(Vec<2>(-(a + 1) * 0.98 * d, -(b + 1) * 0.98 * d), Vec<2>::Zero(), r,
+                 grain_mass<2>(r, 2700.0));
+      grains.add(Vec<2>((a + 1) * 1.5 * d, (b + 1) * 1.5 * d), Vec<2>::Zero(), r, grain_mass<2>(r, 2700.0));
+    }
+  EngineSettings settings;
+  settings.threads = 2;
+  settings.min_grains_per_thread = 64;
+  Engine<2> two(grains, paper_law<2>(), settings);
+  settings.threads = 1;
+  Engine<2> one(grains, paper_law<2>(), settings);
+  const auto blocks = two.force_blocks();
+  REQUIRE(blocks.size() == 3);
+  CHECK(one.force_blocks().empty());
+  // Work 400 x 13 (less the lattice's edges) + 400 x 1: half of it is ~210 crowded rows.
+  INFO("block 0 holds rows [0, " << blocks[1] << ")");
+  CHECK(blocks[1] > 180);
+  CHECK(blocks[1] < 240);
+  for (std::uint32_t i = 0; i < blocks[1]; ++i) CHECK(two.particles().position[i][0] < 0.0);
+  // The split moves where the sums are taken, not what they are.
+  for (std::size_t i = 0; i < grains.size(); ++i)
+    CHECK((two.particles().force[i] - one.particles().force[i]).norm() <=
+          1e-12 * one.particles().force[i].norm() + 1e-30);
+}
+
 TEST_CASE("a time step above the stable limit is refused with both numbers", "[dem][timestep]") {
   auto grains = dense_lattice<2>(4, 200e-6, 1.0, 0.0, 1);
   EngineSettings settings;

@@ -8,7 +8,7 @@
 
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
+#include "scratch_folder.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -19,13 +19,8 @@ using namespace blastgran;
 
 namespace {
 
-// ctest runs the test cases as parallel processes: one scratch folder per process.
-std::filesystem::path scratch(const std::string& name) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("blastgran-test-scene-ckpt-" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  return dir / name;
-}
+// One scratch folder per test process, removed when it ends.
+const testing::ScratchFolder scratch("scene-ckpt");
 
 scene::SceneOptions small_wedge() {
   scene::SceneOptions o;

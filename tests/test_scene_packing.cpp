@@ -7,6 +7,7 @@
 
 #include "input_error.hpp"
 
+#include <cmath>
 #include <string>
 
 using namespace blastgran;
@@ -60,6 +61,15 @@ TEST_CASE("a packing that does not fit the geometry is refused", "[scene][packin
   p.position[1] = Vec<2>(r * std::cos(-0.1), r * std::sin(-0.1));
   CHECK_THAT(error_of([&] { Blast::check_packing_fits(o, p, "w.csv"); }),
              Catch::Contains("is outside the 10 deg wedge of the scene"));
+  // A grain whose centre is inside but whose disc crosses the mirror line y = 0 by half its
+  // radius (what a periodic-sector packing holds): it would overlap its own image.
+  p = packed.packing();
+  const double rho = p.position[2].norm(), r2 = p.radius[2];
+  p.position[2] = Vec<2>(std::sqrt(rho * rho - 0.25 * r2 * r2), 0.5 * r2);
+  CHECK_THAT(error_of([&] { Blast::check_packing_fits(o, p, "periodic.csv"); }),
+             Catch::StartsWith("packing 'periodic.csv', grain 2 at") &&
+                 Catch::Contains("crosses a mirror line of the 10 deg wedge by") &&
+                 Catch::Contains("pack it with `blastgran pack --sector 10 --mirror`"));
   // Half the grains: a fraction far from phi0 (0.7, tolerance 0.02).
   p = packed.packing();
   p.position.resize(p.size() / 2);

@@ -8,7 +8,7 @@
 
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
+#include "scratch_folder.hpp"
 
 #include <cmath>
 #include <csignal>
@@ -21,12 +21,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// ctest runs the test cases as parallel processes: one scratch folder per process.
+// One scratch folder per test process, removed when it ends; a name's old contents are cleared.
+const testing::ScratchFolder scratch_folder("scene-run");
 fs::path scratch(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("blastgran-test-scene-run-" + std::to_string(getpid()));
-  fs::remove_all(dir / name);
-  fs::create_directories(dir);
-  return dir / name;
+  const auto path = scratch_folder(name);
+  fs::remove_all(path);
+  return path;
 }
 
 scene::RunOptions small_run(const fs::path& out) {
@@ -89,7 +89,8 @@ TEST_CASE("run protocol: a library run completes with status, summary and honest
   REQUIRE(outcome.complete());
   CHECK(outcome.exit_code == 0);
   CHECK(file(out / "status.json").find("\"status\": \"complete\"") != std::string::npos);
-  for (const char* f : {"summary.json", "timeseries.csv", "field.csv", "run.log", "grains.pvd", "grains_0002.vtp"})
+  for (const char* f :
+       {"summary.json", "timeseries.csv", "field.csv", "run.log", "grains.pvd", "grains_0002.vtp"})
     CHECK(fs::exists(out / f));
   const std::string summary = file(out / "summary.json");
   // At 1 tau the ring still accelerates: V_mean at the end is reported, no converged value.
@@ -103,10 +104,12 @@ TEST_CASE("run protocol: a library run completes with status, summary and honest
   CHECK(samples.back().t_over_tau == Approx(1.0).margin(0.01));
   REQUIRE(run.analysis());
   // A second run into the folder while this one holds it is refused (the lock lives with the run).
-  CHECK_THROWS_WITH(scene::Run<2>(small_run(out), quiet()), Catch::Contains("in use by another blastgran run"));
+  CHECK_THROWS_WITH(scene::Run<2>(small_run(out), quiet()),
+                    Catch::Contains("in use by another blastgran run"));
 }
 
-TEST_CASE("run protocol: a stop request leaves a checkpoint and the resume is bit-identical", "[run][resume]") {
+TEST_CASE("run protocol: a stop request leaves a checkpoint and the resume is bit-identical",
+          "[run][resume]") {
   const auto reference = scratch("reference"), split = scratch("split");
   {
     scene::Run<2> run(small_run(reference), quiet());
@@ -130,6 +133,7 @@ TEST_CASE("run protocol: a stop request leaves a checkpoint and the resume is bi
     scene::Run<2> resumed(scene::open_resume(split), -1, std::nullopt, quiet());
     REQUIRE(resumed.execute().complete());
   }
-  for (const char* f : {"timeseries.csv", "field.csv", "surfaces.csv", "bands.csv", "waves.json", "grains_0002.vtp"})
+  for (const char* f :
+       {"timeseries.csv", "field.csv", "surfaces.csv", "bands.csv", "waves.json", "grains_0002.vtp"})
     CHECK(file(split / f) == file(reference / f));
 }

@@ -5,6 +5,7 @@
 // bits of the plain serial loop (0 + x = x).
 #include <cstddef>
 #include <exception>
+#include <span>
 #include <vector>
 
 namespace blastgran {
@@ -12,6 +13,34 @@ namespace blastgran {
 /// First index of block t of `threads` over [0, n).
 inline std::size_t block_begin(std::size_t n, int t, int threads) {
   return n * std::size_t(t) / std::size_t(threads);
+}
+
+/// Boundaries b[0] = 0 <= b[1] <= ... <= b[threads] = n of contiguous blocks over the items of
+/// `cost` (n = cost.size(), each cost >= 0) such that block t starts at the first item whose
+/// cumulative cost before it reaches t / threads of the total: equal work where the items' costs
+/// differ (a blast wave's contacts crowd one end of a cell-ordered grain list). Only the costs
+/// decide, so the split is deterministic. Costs all zero give the even split of block_begin.
+inline std::vector<std::size_t> balanced_blocks(std::span<const double> cost, int threads) {
+  threads = threads < 1 ? 1 : threads;
+  const std::size_t n = cost.size();
+  double total = 0.0;
+  for (double c : cost) total += c;
+  std::vector<std::size_t> bounds(std::size_t(threads) + 1, n);
+  bounds[0] = 0;
+  if (!(total > 0.0)) {
+    for (int t = 1; t < threads; ++t) bounds[std::size_t(t)] = block_begin(n, t, threads);
+    return bounds;
+  }
+  double before = 0.0;  // cost of items [0, i)
+  std::size_t i = 0;
+  for (int t = 1; t < threads; ++t) {
+    const double target = total * double(t) / double(threads);
+    while (i < n && before + cost[i] <= target) before += cost[i++];
+    // Item i straddles the target: it goes to the side that leaves the smaller excess.
+    if (i < n && target - before > before + cost[i] - target) before += cost[i++];
+    bounds[std::size_t(t)] = i;
+  }
+  return bounds;
 }
 
 /// Calls part(begin, end) on the blocks of [0, n), one per thread, and returns their results in

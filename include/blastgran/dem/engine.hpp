@@ -110,6 +110,9 @@ class Engine {
   /// Threads a step uses: the settings' count, or one for a scene too small to share
   /// (EngineSettings::min_grains_per_thread). Couplers and diagnostics use as many.
   int threads() const { return step_threads(); }
+  /// Where the last force evaluation on threads split the rows: the first row of each thread's
+  /// block, then the row count (empty on one thread). Blocks of about equal work, not equal rows.
+  std::span<const std::uint32_t> force_blocks() const { return force_block_; }
   /// Verlet skin [m]. While list_builds() is unchanged no grain is further than half of it from
   /// where it was at the last build (a coupler may rely on that instead of checking every grain).
   double skin_m() const { return settings_.skin_m; }
@@ -634,11 +637,11 @@ class Engine {
     auto& p = particles_;
     const std::size_t n = p.size();
     require(std::isfinite(gravity_.squaredNorm()), "gravity must be finite");
-    // Rows are split into contiguous blocks, one per thread, and only thread t writes the forces
-    // of its own block. The half lists name partners after the row (j > i, image owners o >= i),
-    // so a thread's reactions on later grains go to its overflow (dem::Engine::Overflow), which
-    // the later blocks' threads add after a barrier, in thread order: deterministic for a given
-    // thread count.
+    // Rows are split into contiguous blocks, one per thread, of about equal work (plan_blocks),
+    // and only thread t writes the forces of its own block. The half lists name partners after
+    // the row (j > i, image owners o >= i), so a thread's reactions on later grains go to its
+    // overflow (dem::Engine::Overflow), which the later blocks' threads add after a barrier, in
+    // thread order: deterministic for a given thread count.
     const int threads = step_threads();
     std::vector<Tally> tallies(static_cast<std::size_t>(threads));
     if (threads == 1) {
@@ -647,12 +650,12 @@ class Engine {
       Overflow none;
       force_rows(0, std::uint32_t(n), p.force.data(), none, tallies[0], history_dt);
     } else {
-      size_overflow(threads);
+      plan_blocks(threads);
 #ifdef BLASTGRAN_HAVE_OPENMP
 #pragma omp parallel num_threads(threads)
       {
         const int t = omp_get_thread_num();
-        const std::uint32_t begin = block_begin(t, threads), end = block_begin(t + 1, threads);
+        const std::uint32_t begin = force_block_[std::size_t(t)], end = force_block_[std::size_t(t) + 1];
         start_forces(begin, end);
         Overflow none;
         Overflow& mine = t + 1 < threads ? overflow_[std::size_t(t)] : none;
@@ -713,13 +716,41 @@ class Engine {
     return std::uint32_t(blastgran::block_begin(particles_.size(), t, threads));
   }
 
-  /// Sizes each thread's overflow buffer to the grains its rows' grain pairs reach; done once per
-  /// list build (the grains are in cell order, so that is a few layers of cells past the block).
-  void size_overflow(int threads) {
+  /// A touching grain pair costs the force loop about this many candidate pairs that do not touch
+  /// (the law, the history update and the reaction, against a distance test). Measured on
+  /// C-12-220-0.84 at 2 threads, where the blast front's contacts crowd the first rows: with 4 the
+  /// first block still took 28 % longer than the second, with 6 the second 8 % longer than the first.
+  static constexpr double touching_pair_cost = 5.0;
+
+  /// Splits the rows into one block per thread of about equal force-loop work, and sizes each
+  /// thread's overflow buffer to the grains its rows' grain pairs reach (the grains are in cell
+  /// order, so that is a few layers of cells past the block). Done once per list build. A row's
+  /// work is its candidates plus touching_pair_cost per grain pair that touched at the build
+  /// (from the build positions, which a checkpoint keeps: a restart makes the same split).
+  void plan_blocks(int threads) {
     if (overflow_build_ == builds_ && overflow_.size() == std::size_t(threads - 1)) return;
+    const auto& p = particles_;
+    std::vector<double> work(p.size());
+    const std::uint32_t n = std::uint32_t(p.size());
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const Vec<D> xi = build_position_[i].template cast<double>();
+      double touching = 0.0;
+      for (std::uint32_t e = grain_list_.begin(i); e < grain_list_.end(i); ++e) {
+        const std::uint32_t j = grain_list_.partner[e];
+        const double rsum = p.radius[i] + p.radius[j];
+        if ((xi - build_position_[j].template cast<double>()).squaredNorm() < rsum * rsum) touching += 1.0;
+      }
+      const double candidates = double(grain_list_.end(i) - grain_list_.begin(i)) +
+                                double(image_list_.end(i) - image_list_.begin(i)) +
+                                double(wall_list_.end(i) - wall_list_.begin(i));
+      work[i] = 1.0 + candidates + touching_pair_cost * touching;  // 1: the row's own loads and stores
+    }
+    const auto bounds = balanced_blocks(work, threads);
+    force_block_.assign(bounds.begin(), bounds.end());
     overflow_.resize(std::size_t(threads - 1));
     for (int t = 0; t + 1 < threads; ++t) {
-      const std::uint32_t begin = block_begin(t, threads), end = block_begin(t + 1, threads);
+      const std::uint32_t begin = force_block_[std::size_t(t)], end = force_block_[std::size_t(t) + 1];
       std::uint32_t reach = end;
       for (std::uint32_t e = grain_list_.begin(begin); e < grain_list_.begin(end); ++e)
         reach = std::max(reach, grain_list_.partner[e] + 1);
@@ -859,8 +890,9 @@ class Engine {
   std::vector<Wall<D>> walls_;
   VecD gravity_ = VecD::Zero();
   std::function<double(ParticleSet<D>&, double)> external_;
-  std::vector<Overflow> overflow_;    // threads 0..T-2: reactions on later blocks (compute_forces)
-  std::int64_t overflow_build_ = -1;  // the list build the overflow buffers were sized for
+  std::vector<Overflow> overflow_;          // threads 0..T-2: reactions on later blocks (compute_forces)
+  std::int64_t overflow_build_ = -1;        // the list build the blocks and overflow buffers were planned for
+  std::vector<std::uint32_t> force_block_;  // first row of each thread's block, then the row count
 
   double dt_ = 0.0, time_ = 0.0;
   std::int64_t steps_ = 0, builds_ = 0;

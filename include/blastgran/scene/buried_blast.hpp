@@ -181,8 +181,9 @@ class BuriedBlast {
   static constexpr double packing_phi_tolerance = 0.02;
 
   /// Refuses a packing that does not fit the options' geometry: a grain outside the ring / shell
-  /// (beyond 1 % of its radius: the packer leaves at most 1e-6 d_mean) or outside the sector /
-  /// domain, or a fraction more than packing_phi_tolerance from phi0. Names the grain.
+  /// (beyond 1 % of its radius: the packer leaves at most 1e-6 d_mean), outside the sector /
+  /// domain or across one of its mirror lines / planes by as much, or a fraction more than
+  /// packing_phi_tolerance from phi0. Names the grain.
   static void check_packing_fits(const SceneOptions& o, const pack::Packing<D>& p,
                                  const std::string& source) {
     o.validate();
@@ -205,6 +206,19 @@ class BuriedBlast {
               "packing '{}', grain {} at {} m is outside the {} of the scene", source, i,
               where(p.position[i]),
               D == 2 ? fmt::format("{} deg wedge", o.sector_deg) : o.domain + " domain");
+      // A grain across a mirror line overlaps its own image by twice the crossing: a packing made
+      // for a periodic sector (`pack --sector A` without --mirror) would fail at its first step
+      // with an overlap the time step is blamed for.
+      const double depth = domain.symmetry().depth_inside(p.position[i]);
+      require(
+          domain.symmetry().kind() != dem::Symmetry<D>::Kind::mirror || depth >= 0.99 * r,
+          "packing '{}', grain {} at {} m (r = {:.4g} mm) crosses a mirror {} of the {} by {:.4g} mm, so it "
+          "overlaps its own image; the scene's {} are mirror-bounded: pack it with {}",
+          source, i, where(p.position[i]), r / units::mm, D == 2 ? "line" : "plane",
+          D == 2 ? fmt::format("{} deg wedge", o.sector_deg) : o.domain + " domain", (r - depth) / units::mm,
+          D == 2 ? "wedges" : "domains",
+          D == 2 ? fmt::format("`blastgran pack --sector {} --mirror`", o.sector_deg)
+                 : fmt::format("`blastgran pack --domain {}`", o.domain));
     }
     const double phi = pack::packing_fraction<D>(domain, p.radius);
     require(std::abs(phi - g.phi0) <= packing_phi_tolerance,
