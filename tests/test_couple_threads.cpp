@@ -6,6 +6,7 @@
 #include <blastgran/core/rng.hpp>
 #include <blastgran/couple/penalty_contact.hpp>
 #include <blastgran/couple/radial_penalty.hpp>
+#include <blastgran/diag/contact_adapter.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -193,4 +194,46 @@ TEST_CASE("the facet penalty on the DEM's word: the contacts of checking every g
   CHECK(trusting.rebuilds() == 2);                    // the first build and the node move
   CHECK(trusting.rebuilds() <= checking.rebuilds());  // never more: the grains are not checked
   CHECK(most_contacts > 100);
+}
+
+TEST_CASE(
+    "the observer's passes on two threads: the images and contact records of one, the energy to rounding",
+    "[threads]") {
+  // Shaken spheres in the octant (three mirror planes): images, self-mirror contacts and pairs.
+  Rng rng(3);
+  dem::ParticleSet<3> grains;
+  const double r = 250e-6, spacing = 1.98 * r;  // m: neighbours overlap by 1 % of d
+  for (int a = 0; a < 9; ++a)
+    for (int b = 0; b < 9; ++b)
+      for (int c = 0; c < 9; ++c) {
+        const Vec<3> x = Vec<3>(a + 0.5, b + 0.5, c + 0.5) * spacing +
+                         Vec<3>(rng.uniform(), rng.uniform(), rng.uniform()) * 0.01 * r;
+        grains.add(x, Vec<3>(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5),
+                   r * (1.0 + 0.05 * rng.uniform()), 1.5e-7);
+      }
+  // One state, two engines (stepping on two threads would sum the forces in another order).
+  const auto engine = [&](int threads) {
+    dem::EngineSettings settings;
+    settings.threads = threads;
+    settings.min_grains_per_thread = 64;
+    return dem::Engine<3>(grains, dem::LinearSpringDashpot<3>(), settings, dem::Symmetry<3>::octant());
+  };
+  const auto one = engine(1), two = engine(2);
+  REQUIRE(two.threads() == 2);
+  REQUIRE(one.ghosts() > 100);
+  CHECK(one.ghosts() == two.ghosts());
+  CHECK(one.neighbour_pairs() == two.neighbour_pairs());
+  const auto a = diag::engine_contacts(one), b = diag::engine_contacts(two);
+  REQUIRE(a.size() > grains.size());
+  REQUIRE(a.size() == b.size());
+  std::size_t same = 0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    same += a[k].i == b[k].i && a[k].j == b[k].j && a[k].branch_i == b[k].branch_i &&
+            a[k].branch_j == b[k].branch_j && a[k].force_on_i == b[k].force_on_i &&
+            a[k].force_on_j == b[k].force_on_j;
+  CHECK(same == a.size());
+  const auto e1 = one.energy(), e2 = two.energy();
+  CHECK(e1.elastic_normal > 0.0);
+  CHECK(e2.elastic_normal == Approx(e1.elastic_normal).epsilon(1e-13));
+  CHECK(e2.kinetic == e1.kinetic);
 }

@@ -219,7 +219,8 @@ TEMPLATE_TEST_CASE_SIG("two threads: deterministic, the lists of one thread, the
   auto one = engine(1), two = engine(2), again = engine(2);
   // The lists are built row block by row block and joined: the same entries in the same order.
   REQUIRE(one.neighbour_pairs() == two.neighbour_pairs());
-  CHECK(one.energy().elastic_normal == two.energy().elastic_normal);
+  // The energy's sums are taken in two blocks, added in order: equal to rounding.
+  CHECK(two.energy().elastic_normal == Approx(one.energy().elastic_normal).epsilon(1e-13));
   double speed = 0.0;  // m/s
   for (const auto& v : grains.velocity) speed = std::max(speed, v.norm());
   for (int k = 0; k < 400; ++k) {

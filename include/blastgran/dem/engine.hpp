@@ -280,43 +280,21 @@ class Engine {
 
   // ---- diagnostics -------------------------------------------------------------------
   EnergyBudget energy() const {
-    EnergyBudget e = budget_;
+    EnergyBudget e = budget_;  // its elastic terms are zero: they are sums of the state
     e.kinetic = particles_.kinetic_energy();
     e.potential = 0.0;
-    for (std::size_t i = 0; i < particles_.size(); ++i)
-      if (particles_.inv_mass[i] > 0.0)
-        e.potential -= gravity_.dot(particles_.position[i]) / particles_.inv_mass[i];
     // The springs' energy needs only overlaps and histories: the contacts of for_each_contact, in
-    // its order and with its tests (so the sums round alike), without its force evaluation.
-    const auto& p = particles_;
-    const auto spring = [&](std::uint32_t i, double r_j, double overlap, double weight,
-                            const StoredHistory<D>& history) {
-      const double r_i = p.radius[i];
-      e.elastic_normal += weight * 0.5 * law_.normal_stiffness(r_i, r_j) * overlap * overlap;
-      e.elastic_tangential +=
-          weight * 0.5 * law_.tangential_stiffness(r_i, r_j) * to_double(history).squaredNorm();
-    };
-    for (std::uint32_t i = 0; i < p.size(); ++i) {
-      for (std::uint32_t k = grain_list_.begin(i); k < grain_list_.end(i); ++k) {
-        const std::uint32_t j = grain_list_.partner[k];
-        const double dist = VecD(p.position[i] - p.position[j]).norm();
-        const double overlap = p.radius[i] + p.radius[j] - dist;
-        if (overlap <= 0.0 || dist <= 0.0) continue;
-        spring(i, p.radius[j], overlap, 1.0, grain_list_.history[k]);
-      }
-      for (std::uint32_t k = image_list_.begin(i); k < image_list_.end(i); ++k) {
-        const std::uint32_t g = image_list_.partner[k];
-        const double r_j = p.radius[ghosts_.owner[g]];
-        const double dist = VecD(p.position[i] - ghosts_.position_of(g, symmetry_, p.position)).norm();
-        const double overlap = p.radius[i] + r_j - dist;
-        if (overlap <= 0.0 || dist <= 0.0) continue;
-        spring(i, r_j, overlap, ghosts_.weight(g, i, symmetry_), image_list_.history[k]);
-      }
-      for (std::uint32_t k = wall_list_.begin(i); k < wall_list_.end(i); ++k) {
-        const double overlap = p.radius[i] - walls_[wall_list_.partner[k]].distance(p.position[i]);
-        if (overlap <= 0.0) continue;
-        spring(i, Wall<D>::radius_m, overlap, 1.0, wall_list_.history[k]);
-      }
+    // its order and with its tests (so the sums round alike), without its force evaluation. The
+    // rows run in blocks on the engine's threads and the blocks' sums are added in block order: on
+    // one thread the serial loop's bits (0 + x = x).
+    const auto parts =
+        map_blocks<RowEnergy>(particles_.size(), step_threads(), [&](std::size_t begin, std::size_t end) {
+          return energy_of_rows(std::uint32_t(begin), std::uint32_t(end));
+        });
+    for (const auto& part : parts) {
+      e.potential += part.potential;
+      e.elastic_normal += part.normal;
+      e.elastic_tangential += part.tangential;
     }
     return e;
   }
@@ -324,8 +302,14 @@ class Engine {
   /// Visits every contact with positive overlap: visit(ContactView, tangential history).
   template <class Visit>
   void for_each_contact(Visit&& visit) const {
+    for_each_contact_of_rows(0, std::uint32_t(particles_.size()), visit);
+  }
+  /// The same for the contacts of rows [begin, end) (the grains in storage order), in the same
+  /// order: blocks of rows visited on threads and joined in block order give the serial sequence.
+  template <class Visit>
+  void for_each_contact_of_rows(std::uint32_t begin, std::uint32_t end, Visit&& visit) const {
     const auto& p = particles_;
-    for (std::uint32_t i = 0; i < p.size(); ++i) {
+    for (std::uint32_t i = begin; i < end; ++i) {
       for (std::uint32_t e = grain_list_.begin(i); e < grain_list_.end(i); ++e) {
         const std::uint32_t j = grain_list_.partner[e];
         emit(i, p.position[j], p.velocity[j], p.radius[j], p.inv_mass[j], std::int64_t(j), 0, 1.0,
@@ -391,6 +375,46 @@ class Engine {
   struct PairLimit {
     double dt_crit, t_contact, k_n, m_eff;
   };
+
+  /// Potential and spring energies [J] of some rows (Engine::energy's blocks).
+  struct RowEnergy {
+    double potential = 0.0, normal = 0.0, tangential = 0.0;
+  };
+  RowEnergy energy_of_rows(std::uint32_t begin, std::uint32_t end) const {
+    RowEnergy sum;
+    const auto& p = particles_;
+    for (std::uint32_t i = begin; i < end; ++i)
+      if (p.inv_mass[i] > 0.0) sum.potential -= gravity_.dot(p.position[i]) / p.inv_mass[i];
+    const auto spring = [&](std::uint32_t i, double r_j, double overlap, double weight,
+                            const StoredHistory<D>& history) {
+      const double r_i = p.radius[i];
+      sum.normal += weight * 0.5 * law_.normal_stiffness(r_i, r_j) * overlap * overlap;
+      sum.tangential += weight * 0.5 * law_.tangential_stiffness(r_i, r_j) * to_double(history).squaredNorm();
+    };
+    for (std::uint32_t i = begin; i < end; ++i) {
+      for (std::uint32_t k = grain_list_.begin(i); k < grain_list_.end(i); ++k) {
+        const std::uint32_t j = grain_list_.partner[k];
+        const double dist = VecD(p.position[i] - p.position[j]).norm();
+        const double overlap = p.radius[i] + p.radius[j] - dist;
+        if (overlap <= 0.0 || dist <= 0.0) continue;
+        spring(i, p.radius[j], overlap, 1.0, grain_list_.history[k]);
+      }
+      for (std::uint32_t k = image_list_.begin(i); k < image_list_.end(i); ++k) {
+        const std::uint32_t g = image_list_.partner[k];
+        const double r_j = p.radius[ghosts_.owner[g]];
+        const double dist = VecD(p.position[i] - ghosts_.position_of(g, symmetry_, p.position)).norm();
+        const double overlap = p.radius[i] + r_j - dist;
+        if (overlap <= 0.0 || dist <= 0.0) continue;
+        spring(i, r_j, overlap, ghosts_.weight(g, i, symmetry_), image_list_.history[k]);
+      }
+      for (std::uint32_t k = wall_list_.begin(i); k < wall_list_.end(i); ++k) {
+        const double overlap = p.radius[i] - walls_[wall_list_.partner[k]].distance(p.position[i]);
+        if (overlap <= 0.0) continue;
+        spring(i, Wall<D>::radius_m, overlap, 1.0, wall_list_.history[k]);
+      }
+    }
+    return sum;
+  }
 
   // ---- setup checks -------------------------------------------------------------------
   void validate_setup() {
@@ -507,7 +531,7 @@ class Engine {
       p.permute(order);
     }
     // 4. Ghost images near the symmetry boundaries.
-    ghosts_.make(symmetry_, p.position, reach);
+    ghosts_.make(symmetry_, p.position, reach, step_threads());
     // 5. Bin grains and ghosts together; build the half list (grain pairs), the ghost list and
     //    the wall list, carrying the history over.
     std::vector<VecD> all;

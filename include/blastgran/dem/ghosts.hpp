@@ -6,6 +6,7 @@
 // An image is chosen at a list rebuild and moves with its owner between rebuilds: it is kept
 // as (owner, transform) only, and its position and velocity are the owner's, transformed, where
 // a contact needs them (the same arithmetic as a stored copy, 48 bytes an image saved in 3D).
+#include <blastgran/core/blocks.hpp>
 #include <blastgran/core/vec.hpp>
 #include <blastgran/dem/symmetry.hpp>
 
@@ -25,21 +26,24 @@ struct GhostImages {
 
   /// Images of the grains at `x` within `reach_m` of a boundary: one per transform that puts
   /// the image within `reach_m` of the domain. A grain on a mirror plane is its own image there
-  /// and gets none.
-  void make(const Symmetry<D>& symmetry, std::span<const Vec<D>> x, double reach_m) {
+  /// and gets none. The grains are shared by `threads` in blocks joined in order: the images of
+  /// one thread, in the same order.
+  void make(const Symmetry<D>& symmetry, std::span<const Vec<D>> x, double reach_m, int threads = 1) {
     owner.clear();
     transform.clear();
     if (symmetry.kind() == Symmetry<D>::Kind::none) return;
-    const auto& table = symmetry.transforms();
-    for (std::uint32_t i = 0; i < x.size(); ++i) {
-      if (symmetry.depth_inside(x[i]) > reach_m) continue;  // far from every boundary
-      for (std::size_t t = 1; t < table.size(); ++t) {
-        const Vec<D> image = table[t].apply(x[i]);
-        if (!symmetry.near_domain(image, reach_m)) continue;
-        if ((image - x[i]).squaredNorm() < 1e-24) continue;  // on a mirror plane: itself
-        owner.push_back(i);
-        transform.push_back(int(t));
-      }
+    if (threads <= 1) {
+      add_images(symmetry, x, reach_m, 0, std::uint32_t(x.size()));
+      return;
+    }
+    const auto pieces = map_blocks<GhostImages>(x.size(), threads, [&](std::size_t begin, std::size_t end) {
+      GhostImages piece;
+      piece.add_images(symmetry, x, reach_m, std::uint32_t(begin), std::uint32_t(end));
+      return piece;
+    });
+    for (const auto& piece : pieces) {
+      owner.insert(owner.end(), piece.owner.begin(), piece.owner.end());
+      transform.insert(transform.end(), piece.transform.begin(), piece.transform.end());
     }
   }
 
@@ -85,6 +89,23 @@ struct GhostImages {
   void load(Reader& in) {
     in.vector(owner);
     in.vector(transform);
+  }
+
+ private:
+  /// Appends the images of grains [begin, end).
+  void add_images(const Symmetry<D>& symmetry, std::span<const Vec<D>> x, double reach_m, std::uint32_t begin,
+                  std::uint32_t end) {
+    const auto& table = symmetry.transforms();
+    for (std::uint32_t i = begin; i < end; ++i) {
+      if (symmetry.depth_inside(x[i]) > reach_m) continue;  // far from every boundary
+      for (std::size_t t = 1; t < table.size(); ++t) {
+        const Vec<D> image = table[t].apply(x[i]);
+        if (!symmetry.near_domain(image, reach_m)) continue;
+        if ((image - x[i]).squaredNorm() < 1e-24) continue;  // on a mirror plane: itself
+        owner.push_back(i);
+        transform.push_back(int(t));
+      }
+    }
   }
 };
 

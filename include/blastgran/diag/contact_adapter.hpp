@@ -20,6 +20,7 @@
 // as couple::PenaltyContact::apply (couple/facet_penalty.hpp: each grain against its nearest
 // facet, force k delta n at the closest point, no damping), so that the inner layer's stress
 // includes the gas-side load.
+#include <blastgran/core/blocks.hpp>
 #include <blastgran/core/error.hpp>
 #include <blastgran/core/vec.hpp>
 #include <blastgran/couple/facet_penalty.hpp>
@@ -39,45 +40,67 @@ struct ContactSelection {
   bool walls = true;  // include grain-wall contacts as boundary records
 };
 
+/// Appends engine contact `c` as a diag::Contact record: a grain pair, a boundary record (a wall,
+/// or a grain's own mirror image, whose force acts on it alone), or a pair with an image whose
+/// branch and force are carried back to the image's owner. `x` are the grains' positions.
+template <int D>
+void append_engine_contact(std::vector<Contact<D>>& out, const dem::ContactView<D>& c,
+                           std::span<const Vec<D>> x, std::span<const dem::Transform<D>> table,
+                           ContactSelection selection) {
+  const auto i = static_cast<std::int64_t>(c.i);
+  const Vec<D>& x_i = x[c.i];
+  if (c.partner < 0) {
+    if (selection.walls) out.push_back(Contact<D>::boundary(i, x_i, c.contact_point, c.force_on_i));
+    return;
+  }
+  const std::int64_t o = c.partner;
+  const Vec<D>& x_o = x[std::size_t(o)];
+  if (c.transform == 0) {
+    out.push_back(Contact<D>::pair(i, o, x_i, x_o, c.contact_point, c.force_on_i));
+    return;
+  }
+  require(c.transform > 0 && std::size_t(c.transform) < table.size(),
+          "contact adapter: symmetry transform {} outside the table of {}", c.transform, table.size());
+  const auto& T = table[std::size_t(c.transform)];
+  if (o == i && T.inverse == c.transform) {  // own mirror image: the force acts on i only
+    out.push_back(Contact<D>::boundary(i, x_i, c.contact_point, c.force_on_i));
+    return;
+  }
+  const Mat<D> back = T.linear.transpose();  // A^T = A^-1 (orthogonal)
+  Contact<D> rec;
+  rec.i = i;
+  rec.j = o;  // o == i: the reaction of i's own non-mirror image acts on i
+  rec.branch_i = c.contact_point - x_i;
+  rec.branch_j = back * (c.contact_point - T.apply(x_o));
+  rec.force_on_i = c.force_on_i;
+  rec.force_on_j = -(back * c.force_on_i);
+  out.push_back(rec);
+}
+
 /// Every engine contact with positive overlap as a diag::Contact (forces elastic + damping +
-/// friction, as the engine evaluates them at the current state).
+/// friction, as the engine evaluates them at the current state), in the engine's order. The rows
+/// are shared by the engine's threads in blocks joined in order: the records of one thread.
 template <int D, class Law>
 std::vector<Contact<D>> engine_contacts(const dem::Engine<D, Law>& engine, ContactSelection selection = {}) {
   const auto& p = engine.particles();
-  const auto& table = engine.symmetry().transforms();
-  std::vector<Contact<D>> out;
-  out.reserve(3 * p.size());
-  engine.for_each_contact([&](const dem::ContactView<D>& c, const Vec<D>&) {
-    const auto i = static_cast<std::int64_t>(c.i);
-    const Vec<D>& x_i = p.position[c.i];
-    if (c.partner < 0) {
-      if (selection.walls) out.push_back(Contact<D>::boundary(i, x_i, c.contact_point, c.force_on_i));
-      return;
-    }
-    const std::int64_t o = c.partner;
-    const Vec<D>& x_o = p.position[std::size_t(o)];
-    if (c.transform == 0) {
-      out.push_back(Contact<D>::pair(i, o, x_i, x_o, c.contact_point, c.force_on_i));
-      return;
-    }
-    require(c.transform > 0 && std::size_t(c.transform) < table.size(),
-            "contact adapter: symmetry transform {} outside the table of {}", c.transform, table.size());
-    const auto& T = table[std::size_t(c.transform)];
-    if (o == i && T.inverse == c.transform) {  // own mirror image: the force acts on i only
-      out.push_back(Contact<D>::boundary(i, x_i, c.contact_point, c.force_on_i));
-      return;
-    }
-    const Mat<D> back = T.linear.transpose();  // A^T = A^-1 (orthogonal)
-    Contact<D> rec;
-    rec.i = i;
-    rec.j = o;  // o == i: the reaction of i's own non-mirror image acts on i
-    rec.branch_i = c.contact_point - x_i;
-    rec.branch_j = back * (c.contact_point - T.apply(x_o));
-    rec.force_on_i = c.force_on_i;
-    rec.force_on_j = -(back * c.force_on_i);
-    out.push_back(rec);
-  });
-  return out;
+  const std::span<const dem::Transform<D>> table = engine.symmetry().transforms();
+  auto blocks = map_blocks<std::vector<Contact<D>>>(
+      p.size(), engine.threads(), [&](std::size_t begin, std::size_t end) {
+        std::vector<Contact<D>> out;
+        out.reserve(3 * (end - begin));
+        engine.for_each_contact_of_rows(std::uint32_t(begin), std::uint32_t(end),
+                                        [&](const dem::ContactView<D>& c, const Vec<D>&) {
+                                          append_engine_contact<D>(out, c, p.position, table, selection);
+                                        });
+        return out;
+      });
+  if (blocks.size() == 1) return std::move(blocks.front());
+  std::size_t count = 0;
+  for (const auto& block : blocks) count += block.size();
+  std::vector<Contact<D>> all;
+  all.reserve(count);
+  for (const auto& block : blocks) all.insert(all.end(), block.begin(), block.end());
+  return all;
 }
 
 /// The penalty contacts of the grains with the 1D radial charge's smooth surface of radius
