@@ -199,6 +199,10 @@ TEST_CASE("the facet penalty on the DEM's word: the contacts of checking every g
 TEST_CASE(
     "the observer's passes on two threads: the images and contact records of one, the energy to rounding",
     "[threads]") {
+#ifndef BLASTGRAN_HAVE_OPENMP
+  WARN("built without OpenMP: one thread only");
+  return;
+#endif
   // Shaken spheres in the octant (three mirror planes): images, self-mirror contacts and pairs.
   Rng rng(3);
   dem::ParticleSet<3> grains;

@@ -253,6 +253,10 @@ TEST_CASE("two threads split the rows by work: the crowded grains get a block of
   // at x, y > 0 1.5 d apart (beyond the skin, no candidate pairs). In cell order the crowded
   // grains come first (either axis first) and each carries two touching pairs of the half list.
   // The split weighs a row at 1 + its candidates + 5 per touching pair: 13 crowded, 1 sparse.
+#ifndef BLASTGRAN_HAVE_OPENMP
+  WARN("built without OpenMP: one thread, no split to test");
+  return;
+#endif
   const double r = 250e-6, d = 2.0 * r;
   ParticleSet<2> grains;
   for (int a = 0; a < 20; ++a)

@@ -70,6 +70,11 @@ TEST_CASE("a packing that does not fit the geometry is refused", "[scene][packin
              Catch::StartsWith("packing 'periodic.csv', grain 2 at") &&
                  Catch::Contains("crosses a mirror line of the 10 deg wedge by") &&
                  Catch::Contains("pack it with `blastgran pack --sector 10 --mirror`"));
+  // Across by 0.05 d_mean: a self-image overlap of 0.1 d_mean, which the packer's overlap route
+  // may leave (its bound goes up to 0.2 d_mean), fits.
+  const double d_mean = packed.packing().d_mean_m;
+  p.position[2] = Vec<2>(std::sqrt(rho * rho - std::pow(r2 - 0.05 * d_mean, 2)), r2 - 0.05 * d_mean);
+  CHECK(error_of([&] { Blast::check_packing_fits(o, p, "overlap.csv"); }).empty());
   // Half the grains: a fraction far from phi0 (0.7, tolerance 0.02).
   p = packed.packing();
   p.position.resize(p.size() / 2);

@@ -756,7 +756,7 @@ class Engine {
     const auto& p = particles_;
     std::vector<double> work(p.size());
     const std::uint32_t n = std::uint32_t(p.size());
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
     for (std::uint32_t i = 0; i < n; ++i) {
       const Vec<D> xi = build_position_[i].template cast<double>();
       double touching = 0.0;

@@ -83,6 +83,9 @@ using PackProgressCallback = std::function<void(const PackProgress&)>;
 /// pair overlaps at a minimum of the overlap energy (a fraction above jamming, see the header).
 enum class PackingRoute { overlap_free, overlap };
 
+/// Largest pair overlap [d_mean] the overlap route may be asked to leave (its bound's upper limit).
+inline constexpr double largest_residual_overlap = 0.2;
+
 struct PackingOptions {
   double phi_target = 0.6;  // grain volume / domain volume
   PackingRoute route = PackingRoute::overlap_free;
@@ -310,8 +313,9 @@ class RadiusExpansion {
     require(options_.phi_target > 0.0 && options_.phi_target < (D == 2 ? 0.9069 : 0.7405),
             "packing fraction phi0 = {} must lie in (0, {}) (the densest {} packing)", options_.phi_target,
             D == 2 ? 0.9069 : 0.7405, D == 2 ? "disc" : "sphere");
-    require(options_.max_residual_overlap > 0.0 && options_.max_residual_overlap <= 0.2,
-            "packing: the overlap bound {} d_mean must lie in (0, 0.2]", options_.max_residual_overlap);
+    require(options_.max_residual_overlap > 0.0 && options_.max_residual_overlap <= largest_residual_overlap,
+            "packing: the overlap bound {} d_mean must lie in (0, {}]", options_.max_residual_overlap,
+            largest_residual_overlap);
     require(options_.phi_start > 0.0 && options_.phi_start <= options_.phi_target,
             "packing: phi_start = {} must lie in (0, phi0 = {}]", options_.phi_start, options_.phi_target);
     const double target_volume = options_.phi_target * domain_.volume();

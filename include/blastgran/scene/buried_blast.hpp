@@ -182,8 +182,8 @@ class BuriedBlast {
 
   /// Refuses a packing that does not fit the options' geometry: a grain outside the ring / shell
   /// (beyond 1 % of its radius: the packer leaves at most 1e-6 d_mean), outside the sector /
-  /// domain or across one of its mirror lines / planes by as much, or a fraction more than
-  /// packing_phi_tolerance from phi0. Names the grain.
+  /// domain, across one of its mirror lines / planes by more than the packer's overlap route can
+  /// leave, or a fraction more than packing_phi_tolerance from phi0. Names the grain.
   static void check_packing_fits(const SceneOptions& o, const pack::Packing<D>& p,
                                  const std::string& source) {
     o.validate();
@@ -193,6 +193,13 @@ class BuriedBlast {
     require(!p.position.empty() && p.radius.size() == p.position.size(), "packing '{}' holds no grains",
             source);
     const auto domain = packing_domain(o);
+    // Half the largest self-image overlap the packer may leave: 0.1 d_mean, about 20 % of a radius.
+    double diameter_sum_m = 0.0;
+    std::size_t sized = 0;
+    for (double r : p.radius)
+      if (r > 0.0 && std::isfinite(r)) diameter_sum_m += 2.0 * r, ++sized;
+    const double allowed_crossing_m =
+        0.5 * pack::largest_residual_overlap * diameter_sum_m / double(std::max<std::size_t>(sized, 1));
     for (std::size_t i = 0; i < p.size(); ++i) {
       const double r = p.radius[i], rho = p.position[i].norm();
       require(r > 0.0 && std::isfinite(r) && p.position[i].allFinite(),
@@ -206,17 +213,20 @@ class BuriedBlast {
               "packing '{}', grain {} at {} m is outside the {} of the scene", source, i,
               where(p.position[i]),
               D == 2 ? fmt::format("{} deg wedge", o.sector_deg) : o.domain + " domain");
-      // A grain across a mirror line overlaps its own image by twice the crossing: a packing made
-      // for a periodic sector (`pack --sector A` without --mirror) would fail at its first step
-      // with an overlap the time step is blamed for.
+      // A grain across a mirror line overlaps its own image by twice the crossing. The packer's
+      // overlap route leaves pair overlaps, self-image ones included, up to its bound
+      // (pack::largest_residual_overlap d_mean at most); a packing made for a periodic sector
+      // (`pack --sector A` without --mirror) has grains straddling the seam by up to their radius,
+      // which the run would meet as an overlap at its first step, blaming the time step.
       const double depth = domain.symmetry().depth_inside(p.position[i]);
       require(
-          domain.symmetry().kind() != dem::Symmetry<D>::Kind::mirror || depth >= 0.99 * r,
-          "packing '{}', grain {} at {} m (r = {:.4g} mm) crosses a mirror {} of the {} by {:.4g} mm, so it "
-          "overlaps its own image; the scene's {} are mirror-bounded: pack it with {}",
+          domain.symmetry().kind() != dem::Symmetry<D>::Kind::mirror || r - depth <= allowed_crossing_m,
+          "packing '{}', grain {} at {} m (r = {:.4g} mm) crosses a mirror {} of the {} by {:.4g} mm (the "
+          "packer leaves at most {:.4g} mm), so it overlaps its own image; the scene's {} are "
+          "mirror-bounded: pack it with {}",
           source, i, where(p.position[i]), r / units::mm, D == 2 ? "line" : "plane",
           D == 2 ? fmt::format("{} deg wedge", o.sector_deg) : o.domain + " domain", (r - depth) / units::mm,
-          D == 2 ? "wedges" : "domains",
+          allowed_crossing_m / units::mm, D == 2 ? "wedges" : "domains",
           D == 2 ? fmt::format("`blastgran pack --sector {} --mirror`", o.sector_deg)
                  : fmt::format("`blastgran pack --domain {}`", o.domain));
     }
