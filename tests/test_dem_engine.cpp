@@ -4,6 +4,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <optional>
+#ifdef BLASTGRAN_HAVE_OPENMP
+#include <omp.h>
+#endif
+
 #include "dem_fixtures.hpp"
 
 using namespace blastgran;
@@ -245,6 +250,45 @@ TEMPLATE_TEST_CASE_SIG("two threads: deterministic, the lists of one thread, the
   const auto e1 = one.energy(), e2 = two.energy();
   CHECK(e2.total() == Approx(e1.total()).epsilon(1e-10));
   CHECK(e2.dissipated_friction == Approx(e1.dissipated_friction).epsilon(1e-8));
+}
+
+TEST_CASE("two threads granted a team of one: the forces of a full team, bit for bit", "[dem][threads]") {
+  // A caller's parallel region without nesting (or OMP_THREAD_LIMIT) gives the engine's force
+  // region one thread where it asked for two. That thread must then do both blocks: a block left
+  // undone would leave its grains with last step's forces.
+#ifndef BLASTGRAN_HAVE_OPENMP
+  WARN("built without OpenMP: one thread, no team to test");
+  return;
+#else
+  const double r = 250e-6;
+  auto grains = dense_lattice<2>(24, r, 0.99, 2.0, 5);
+  const auto box = periodic_cube<2>(24 * 2.0 * r * 0.99);
+  EngineSettings settings;
+  settings.threads = 2;
+  settings.min_grains_per_thread = 64;
+  Engine<2> full(grains, paper_law<2>(0.2, 0.7), settings, box);
+  std::optional<Engine<2> > granted_one;
+  const int levels = omp_get_max_active_levels();
+  omp_set_max_active_levels(1);  // the engine's regions inside the one below get one thread
+  int team_inside = 0;
+#pragma omp parallel num_threads(2)
+  {
+#pragma omp single
+    {
+#pragma omp parallel num_threads(2)
+      if (omp_get_thread_num() == 0) team_inside = omp_get_num_threads();
+      granted_one.emplace(grains, paper_law<2>(0.2, 0.7), settings, box);
+      for (int k = 0; k < 200; ++k) granted_one->step();
+    }
+  }
+  omp_set_max_active_levels(levels);
+  REQUIRE(team_inside == 1);
+  full.run(200);
+  REQUIRE(granted_one->force_blocks().size() == 3);  // it planned two blocks, as the full team did
+  CHECK(granted_one->particles().position == full.particles().position);
+  CHECK(granted_one->particles().velocity == full.particles().velocity);
+  CHECK(granted_one->energy().total() == full.energy().total());
+#endif
 }
 
 TEST_CASE("two threads split the rows by work: the crowded grains get a block of fewer rows",

@@ -678,19 +678,27 @@ class Engine {
 #ifdef BLASTGRAN_HAVE_OPENMP
 #pragma omp parallel num_threads(threads)
       {
-        const int t = omp_get_thread_num();
-        const std::uint32_t begin = force_block_[std::size_t(t)], end = force_block_[std::size_t(t) + 1];
-        start_forces(begin, end);
-        Overflow none;
-        Overflow& mine = t + 1 < threads ? overflow_[std::size_t(t)] : none;
-        force_rows(begin, end, p.force.data(), mine, tallies[std::size_t(t)], history_dt);
+        // OpenMP may grant fewer threads than asked (OMP_THREAD_LIMIT, or a caller's parallel
+        // region without nesting): a thread then takes every team-th block. What a block computes
+        // does not depend on the thread that runs it, so the forces are a full team's, bit for bit.
+        const int team = omp_get_num_threads();
+        for (int t = omp_get_thread_num(); t < threads; t += team) {
+          const std::uint32_t begin = force_block_[std::size_t(t)], end = force_block_[std::size_t(t) + 1];
+          start_forces(begin, end);
+          Overflow none;
+          Overflow& mine = t + 1 < threads ? overflow_[std::size_t(t)] : none;
+          force_rows(begin, end, p.force.data(), mine, tallies[std::size_t(t)], history_dt);
+        }
 #pragma omp barrier
-        for (int s = 0; s < t; ++s) {  // the earlier threads' reactions on this block
-          auto& from = overflow_[std::size_t(s)];
-          const std::uint32_t lo = std::max(begin, from.first), hi = std::min(end, from.last());
-          for (std::uint32_t i = lo; i < hi; ++i) {
-            p.force[i] += from.force[i - from.first];
-            from.force[i - from.first].setZero();
+        for (int t = omp_get_thread_num(); t < threads; t += team) {
+          const std::uint32_t begin = force_block_[std::size_t(t)], end = force_block_[std::size_t(t) + 1];
+          for (int s = 0; s < t; ++s) {  // the earlier blocks' reactions on this block
+            auto& from = overflow_[std::size_t(s)];
+            const std::uint32_t lo = std::max(begin, from.first), hi = std::min(end, from.last());
+            for (std::uint32_t i = lo; i < hi; ++i) {
+              p.force[i] += from.force[i - from.first];
+              from.force[i - from.first].setZero();
+            }
           }
         }
       }
