@@ -45,7 +45,10 @@ struct EngineSettings {
   double max_overlap_fraction = 0.5;  // stop when an overlap exceeds this fraction of the smaller radius
   int reorder_every = 1;              // reorder grains along the cell grid every N list builds (0 = never)
   int threads = 0;                    // OpenMP threads for the force loop (0 = OMP_NUM_THREADS / all cores)
-  int min_grains_per_thread = 5000;   // below this a scene runs on one thread (threading costs more)
+  // Fewer grains than this per thread run on one thread: each parallel region of a step costs a
+  // futex wake with the driver's passive waits. The default coupled scene on this project's 2-core
+  // VM: 6,486 discs 1.35x on two threads, 3,243 discs 0.8-1.0x (medians of three, idle machine).
+  int min_grains_per_thread = 3000;
 };
 
 /// Energy bookkeeping [J] (2D: J per metre of depth). total() is conserved when all sources
