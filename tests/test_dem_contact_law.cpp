@@ -215,3 +215,77 @@ TEST_CASE("composed law, isolated pair: restitution exp(-pi xi / sqrt(1 - xi^2))
     CHECK(std::abs(averaged(LinearSpringDashpot<3>(p), r, m3, 50).e - 1.0) < 1e-6);  // measured 1.3e-7
   }
 }
+
+TEST_CASE(
+    "normal sub-model (Hertz): F = k_n delta sqrt(delta / (f R*)), energy its integral; hooke unchanged") {
+  using contact::ElasticNormal;
+  LinearContactParams p;  // from the moduli, Yd
+  const double r_i = 2.9e-4, r_j = 4.1e-4, r_star = r_i * r_j / (r_i + r_j);
+  const double k_n = contact::HookeNormal::stiffness<3>(p, r_i, r_j);
+  // hooke: the secant is k_n itself and the energy the linear spring's, bit for bit.
+  CHECK(ElasticNormal::secant(p, k_n, 3e-6, r_i, r_j) == k_n);
+  CHECK(ElasticNormal::energy(p, k_n, 3e-6, r_i, r_j) == contact::HookeNormal::energy(k_n, 3e-6));
+  p.normal_law = LinearContactParams::NormalLaw::hertz;
+  p.hertz_match_overlap = 0.02;
+  const double reference = 0.02 * r_star;  // m
+  // Equal to the linear spring at delta_ref, delta^(3/2) about it.
+  CHECK(ElasticNormal::secant(p, k_n, reference, r_i, r_j) == Approx(k_n).epsilon(tol));
+  for (double delta : {1e-7, 1e-6, 1e-5}) {
+    const double f = ElasticNormal::force(ElasticNormal::secant(p, k_n, delta, r_i, r_j), delta);
+    CHECK(f == Approx(k_n * std::pow(delta, 1.5) / std::sqrt(reference)).epsilon(1e-13));
+    // The energy's derivative is the force (central difference, step 1e-4 delta: error ~1e-8).
+    const double h = 1e-4 * delta;
+    const double dE = (ElasticNormal::energy(p, k_n, delta + h, r_i, r_j) -
+                       ElasticNormal::energy(p, k_n, delta - h, r_i, r_j)) /
+                      (2 * h);
+    CHECK(dE == Approx(f).epsilon(1e-7));
+  }
+  // Hertz's size scaling: with k_n = 4 Y R* (Yd), F / (sqrt(R*) delta^(3/2)) is the same for any pair.
+  const double f_small = ElasticNormal::force(ElasticNormal::secant(p, k_n, 1e-6, r_i, r_j), 1e-6);
+  const double k_big = contact::HookeNormal::stiffness<3>(p, 2 * r_i, 2 * r_j);
+  const double f_big = ElasticNormal::force(ElasticNormal::secant(p, k_big, 1e-6, 2 * r_i, 2 * r_j), 1e-6);
+  CHECK(f_big / f_small == Approx(std::sqrt(2.0)).epsilon(1e-13));
+  p.hertz_match_overlap = 0.0;
+  CHECK_THROWS_WITH(p.validate(), Catch::Contains("Hertz match overlap 0 R* must lie in (0, 1]"));
+}
+
+TEST_CASE("composed law with the Hertz spring, isolated pair: Hertz's largest overlap and contact time") {
+  // Undamped head-on impact at relative speed v of two spheres, F = K delta^(3/2) with
+  // K = k_n / sqrt(delta_ref): delta_max = (5 m_eff v^2 / (4 K))^(2/5) and the contact lasts
+  // t_c = 2 (delta_max / v) int_0^1 (1 - x^(5/2))^(-1/2) dx = (2 delta_max / v) Gamma(2/5)
+  // sqrt(pi) / ((5/2) Gamma(9/10)) = 2.9433 delta_max / v (Johnson, Contact Mechanics, sec. 11.4).
+  LinearContactParams p;
+  p.damping_ratio = 0.0;
+  p.friction = 0.0;
+  p.normal_law = LinearContactParams::NormalLaw::hertz;
+  const LinearSpringDashpot<3> law(p);
+  const double r = 2.75e-4, m = 4.0 / 3.0 * std::numbers::pi * r * r * r * 2700.0, m_eff = 0.5 * m;
+  const double v0 = 50.0, v = 2 * v0;  // m/s each, relative (blast-wave grain speeds)
+  const double K = law.normal_stiffness(r, r) / std::sqrt(p.hertz_match_overlap * 0.5 * r);
+  const double delta_max = std::pow(5.0 * m_eff * v * v / (4.0 * K), 0.4);
+  const double t_c =
+      2.0 * delta_max / v * std::tgamma(0.4) * std::sqrt(std::numbers::pi) / (2.5 * std::tgamma(0.9));
+  const double dt = t_c / 4000.0;
+  double x_a = -r, x_b = r, v_a = v0, v_b = -v0, f_a = 0.0, deepest = 0.0;
+  int touching_steps = 0;
+  Vec<3> history = Vec<3>::Zero();
+  for (int n = 0; n < 100000 && !(x_b - x_a > 2 * r && v_b - v_a > 0.0); ++n) {
+    v_a += 0.5 * dt * f_a / m, v_b -= 0.5 * dt * f_a / m;
+    x_a += dt * v_a, x_b += dt * v_b;
+    f_a = 0.0;
+    const double overlap = 2 * r - (x_b - x_a);
+    if (overlap > 0.0) {
+      ++touching_steps;
+      deepest = std::max(deepest, overlap);
+      const auto c = law.evaluate(Vec<3>(-1.0, 0.0, 0.0), overlap, Vec<3>(v_a - v_b, 0.0, 0.0), r, r, 2.0 / m,
+                                  history, dt);
+      f_a = c.force[0];
+    }
+    v_a += 0.5 * dt * f_a / m, v_b -= 0.5 * dt * f_a / m;
+  }
+  INFO("delta_max " << delta_max << " m, t_c " << t_c << " s");
+  CHECK(deepest == Approx(delta_max).epsilon(1e-5));         // the peak is flat: sampling error ~1e-7
+  CHECK(touching_steps * dt == Approx(t_c).epsilon(5e-4));   // +- one step of 4000
+  CHECK((v_b - v_a) / v == Approx(1.0).epsilon(1e-6));       // undamped: elastic
+  CHECK(delta_max > 2.0 * p.hertz_match_overlap * 0.5 * r);  // past delta_ref: the stiff branch is tested
+}

@@ -1,7 +1,7 @@
 #pragma once
 // The grain contact law, composed of sub-models chosen at compile time (the organisation of
 // LAMMPS's GRANULAR package, src/GRANULAR/gran_sub_mod_*.h, without its run-time dispatch):
-//   Normal      the elastic normal force and its stiffness     (dem/contact/normal_hooke.hpp)
+//   Normal      the elastic normal force and its stiffness     (dem/contact/normal_elastic.hpp)
 //   Damping     the normal dashpot                             (dem/contact/damping_viscous.hpp)
 //   Tangential  the tangential spring with its Coulomb cap     (dem/contact/tangential_coulomb.hpp)
 // The default, LinearSpringDashpot, is the paper's law: linear spring-dashpot normal contact with
@@ -12,7 +12,7 @@
 #include <blastgran/core/error.hpp>
 #include <blastgran/core/vec.hpp>
 #include <blastgran/dem/contact/damping_viscous.hpp>
-#include <blastgran/dem/contact/normal_hooke.hpp>
+#include <blastgran/dem/contact/normal_elastic.hpp>
 #include <blastgran/dem/contact/params.hpp>
 #include <blastgran/dem/contact/tangential_coulomb.hpp>
 
@@ -29,8 +29,9 @@ struct ContactForce {
 };
 
 /// The contact-law concept the engine is templated on: stiffness per pair, damping per pair,
-/// and the force evaluation that updates the tangential history in place. Normal must be a
-/// linear spring (the dashpot's time-level solve below assumes F_n^el = k_n delta).
+/// and the force evaluation that updates the tangential history in place. The dashpot's
+/// time-level solve below works with Normal's secant stiffness k = F_n^el / delta (k_n for a
+/// linear spring), the force at the step's end.
 template <int D, class Normal, class Damping, class Tangential>
 class ComposedContactLaw {
  public:
@@ -59,9 +60,10 @@ class ComposedContactLaw {
   ///
   /// The dashpot acts on the normal velocity at the force's own time level, v_n(t + dt), not on
   /// the half-step value (a dashpot lagging half a step shifts the restitution by O(dt), 1.2 %
-  /// at 50 steps per contact). For the pair alone, v_n(t + dt) = v_n + (dt/2)(k_n delta - c_n
-  /// v_n(t + dt)) / m_eff, solved here in closed form; the binary collision then reproduces
-  /// e = exp(-pi xi / sqrt(1 - xi^2)) to second order in dt.
+  /// at 50 steps per contact). For the pair alone, v_n(t + dt) = v_n + (dt/2)(k delta - c_n
+  /// v_n(t + dt)) / m_eff (k the secant stiffness at t + dt), solved here in closed form; with a
+  /// linear spring the binary collision then reproduces e = exp(-pi xi / sqrt(1 - xi^2)) to
+  /// second order in dt.
   /// `history` is a Vec<D> or the lists' StoredHistory<D> (single precision).
   template <class History>
   ContactForce<D> evaluate(const Vec<D>& normal, double overlap, const Vec<D>& v_rel, double r_i, double r_j,
@@ -69,13 +71,13 @@ class ComposedContactLaw {
     // inv_mass_sum = 1/m_i + 1/m_j = 1/m_eff; written so that a contact costs one division.
     // Two fixed grains (both masses infinite, inv_mass_sum 0): no force, neither can move.
     if (inv_mass_sum <= 0.0) return {Vec<D>::Zero(), 0.0, 0.0};
-    const double k_n = normal_stiffness(r_i, r_j);
+    const double k = Normal::secant(p_, normal_stiffness(r_i, r_j), overlap, r_i, r_j);
     const double h = 0.5 * dt * inv_mass_sum;  // (dt/2) / m_eff [s/kg]
     const double m_eff = 1.0 / inv_mass_sum;   // kg
-    const auto damping = Damping::terms(p_, k_n, inv_mass_sum, m_eff, dt);
+    const auto damping = Damping::terms(p_, k, inv_mass_sum, m_eff, dt);
     const double v_half = v_rel.dot(normal);
-    const double v_n = (v_half + h * k_n * overlap) / (1.0 + damping.h_c);
-    const double f_n = Normal::force(k_n, overlap) - damping.c_n * v_n;  // signed magnitude along `normal`
+    const double v_n = (v_half + h * k * overlap) / (1.0 + damping.h_c);
+    const double f_n = Normal::force(k, overlap) - damping.c_n * v_n;  // signed magnitude along `normal`
     ContactForce<D> out;
     // Work of the dashpot over the step: velocity Verlet applies the mean of the forces at the
     // step's two ends over the displacement dt v_half, and that mean is -c_n v_half + O(dt^2).
@@ -89,9 +91,13 @@ class ComposedContactLaw {
     return out;
   }
 
+  /// Elastic energy of the normal spring at `overlap` [J; J per m in 2D].
+  double normal_energy(double overlap, double r_i, double r_j) const {
+    return Normal::energy(p_, normal_stiffness(r_i, r_j), overlap, r_i, r_j);
+  }
   /// Elastic energy stored in a contact [J].
   double stored_energy(double overlap, const Vec<D>& history, double r_i, double r_j) const {
-    return Normal::energy(normal_stiffness(r_i, r_j), overlap) +
+    return normal_energy(overlap, r_i, r_j) +
            Tangential::template energy<D>(tangential_stiffness(r_i, r_j), history);
   }
 
@@ -100,9 +106,10 @@ class ComposedContactLaw {
 };
 
 /// The paper's law: Hooke normal spring, viscous normal dashpot, tangential spring with history
-/// and a Coulomb cap.
+/// and a Coulomb cap. Its normal spring may be made Hertzian at run time (LinearContactParams::
+/// normal_law, a sensitivity level); the default is the linear one, bit for bit.
 template <int D>
 using LinearSpringDashpot =
-    ComposedContactLaw<D, contact::HookeNormal, contact::ViscousDamping, contact::CoulombHistoryTangential>;
+    ComposedContactLaw<D, contact::ElasticNormal, contact::ViscousDamping, contact::CoulombHistoryTangential>;
 
 }  // namespace blastgran::dem

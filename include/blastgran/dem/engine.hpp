@@ -391,7 +391,9 @@ class Engine {
     const auto spring = [&](std::uint32_t i, double r_j, double overlap, double weight,
                             const StoredHistory<D>& history) {
       const double r_i = p.radius[i];
-      sum.normal += weight * 0.5 * law_.normal_stiffness(r_i, r_j) * overlap * overlap;
+      // weight is 1 or 1/2: scaling by it is exact, so a linear spring's terms keep the bits of
+      // weight * 0.5 * k_n * overlap^2.
+      sum.normal += weight * law_.normal_energy(overlap, r_i, r_j);
       sum.tangential += weight * 0.5 * law_.tangential_stiffness(r_i, r_j) * to_double(history).squaredNorm();
     };
     for (std::uint32_t i = begin; i < end; ++i) {

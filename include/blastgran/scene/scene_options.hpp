@@ -45,6 +45,11 @@ struct SceneOptions {
   // k_n and k_t from Y and G (dem/contact/params.hpp): "Yd" (k_n = Y d for equal spheres, Y per
   // unit depth for discs) or "YR" (half: Yade's Y R). The paper does not say which (section 2).
   std::string stiffness_convention = "Yd";
+  // The normal spring (dem/contact/normal_elastic.hpp): "hooke" (the paper's linear spring) or
+  // "hertz" (F ∝ delta^(3/2), equal to the linear one at hertz_match_overlap R*): a sensitivity
+  // level for the TEW_t's speed (docs/results/tew_t), not the paper's law.
+  std::string normal_law = "hooke";
+  double hertz_match_overlap = 0.01;  // delta_ref / R*
   // Grain sizes: the paper's truncated Gaussian by default (pack/size_distribution.hpp).
   std::string psd_kind = "gaussian";      // gaussian | uniform | table
   double psd_mean_m = 550.0 * units::um;  // truncated mean (gaussian)
@@ -149,6 +154,9 @@ struct SceneOptions {
     p.friction = friction;
     p.modulus_convention = stiffness_convention == "YR" ? dem::LinearContactParams::ModulusConvention::YR
                                                         : dem::LinearContactParams::ModulusConvention::Yd;
+    p.normal_law = normal_law == "hertz" ? dem::LinearContactParams::NormalLaw::hertz
+                                         : dem::LinearContactParams::NormalLaw::hooke;
+    p.hertz_match_overlap = hertz_match_overlap;
     return p;
   }
 
@@ -248,6 +256,10 @@ struct SceneOptions {
             damping_ratio);
     require(stiffness_convention == "Yd" || stiffness_convention == "YR",
             "stiffness convention '{}' must be Yd or YR", io::printable(stiffness_convention));
+    require(normal_law == "hooke" || normal_law == "hertz", "normal law '{}' must be hooke or hertz",
+            io::printable(normal_law));
+    require(hertz_match_overlap > 0.0 && hertz_match_overlap <= 1.0,
+            "Hertz match overlap {} R* must lie in (0, 1]", hertz_match_overlap);
     require(friction >= 0.0 && friction <= 100.0, "friction mu = {} must be >= 0 and finite (range [0, 100])",
             friction);
   }
@@ -436,6 +448,20 @@ inline const OptionTable<SceneOptions>& scene_option_table() {
        .help = "k_n, k_t from Y, G: Yd (4 Y r_i r_j / (r_i + r_j) = Y d for spheres, Y per unit depth for "
                "discs) or YR (half of that: Yade's Y R)",
        .cli = "stiffness-convention"},
+      {.section = "grains",
+       .key = "normal_law",
+       .member = &O::normal_law,
+       .choices = {"hooke", "hertz"},
+       .help =
+           "normal spring: hooke (the paper's linear k_n delta) or hertz (k_n delta sqrt(delta / delta_ref), "
+           "delta_ref = hertz_match_overlap R*; a sensitivity level)",
+       .cli = "normal-law"},
+      {.section = "grains",
+       .key = "hertz_match_overlap",
+       .member = &O::hertz_match_overlap,
+       .range = open_closed(0, 1),
+       .help = "overlap [R* = r_i r_j / (r_i + r_j)] where the hertz spring equals the linear k_n",
+       .cli = "hertz-match-overlap"},
       {.section = "grains",
        .key = "size_distribution",
        .member = &O::psd_kind,

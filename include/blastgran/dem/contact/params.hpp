@@ -18,6 +18,13 @@ struct LinearContactParams {
   ///    kn = 2 E1 R1 E2 R2 / (E1 R1 + E2 R2) for one material), k = M / 2 in 2D by the same factor.
   /// The paper says only that k_n and k_t "are calculated from" Y and G (section 2).
   enum class ModulusConvention { Yd, YR };
+  /// The elastic normal force (dem/contact/normal_elastic.hpp):
+  ///  * hooke: F = k_n delta, the paper's linear spring. The default.
+  ///  * hertz: F = k_n delta sqrt(delta / delta_ref), delta_ref = hertz_match_overlap R*
+  ///    (R* = r_i r_j / (r_i + r_j)): Hertz's delta^(3/2) and sqrt(R*) scaling, stiffening under
+  ///    load, equal to the linear spring at delta_ref. A sensitivity level (issue 15: can a
+  ///    stiffening contact let the release overtake the blast wave?), not the paper's law.
+  enum class NormalLaw { hooke, hertz };
 
   Stiffness stiffness = Stiffness::from_moduli;
   ModulusConvention modulus_convention = ModulusConvention::Yd;
@@ -29,6 +36,8 @@ struct LinearContactParams {
   double damping_ratio = 0.2;  // xi, dimensionless, in [0, 1)
   double gamma_n = 0.0;        // 1/s, when damping == per_unit_mass
   double friction = 0.7;       // mu, Coulomb coefficient
+  NormalLaw normal_law = NormalLaw::hooke;
+  double hertz_match_overlap = 0.01;  // delta_ref / R* of the hertz law, in (0, 1]
 
   /// The law of the peer benchmark problems (shared/peers/dem/PROBLEMS.md section 3), on which
   /// LAMMPS and LIGGGHTS were timed: k_n = 2e7 N/m, k_t = 0.417 k_n, damping per unit effective
@@ -70,6 +79,8 @@ struct LinearContactParams {
       require(gamma_n >= 0.0, "damping gamma_n = {} 1/s must be >= 0", gamma_n);
     require(friction >= 0.0 && std::isfinite(friction), "friction coefficient mu = {} must be >= 0",
             friction);
+    require(hertz_match_overlap > 0.0 && hertz_match_overlap <= 1.0,
+            "Hertz match overlap {} R* must lie in (0, 1]", hertz_match_overlap);
   }
 };
 
