@@ -51,6 +51,22 @@ TEST_CASE("the coupled energy budget closes within 0.3 % through detonation and 
   CHECK(balance < 3e-3);
 }
 
+TEST_CASE("with the Hertzian normal spring the coupled budget closes as well", "[scene][energy][hertz]") {
+  // The sensitivity level of docs/results/tew_t: the springs store 2 k delta^2 / 5 (k the secant
+  // stiffness), the dashpot follows k. A wrong energy (k delta^2 / 2) shows: 9.7e-3 against 1.4e-3.
+  auto o = small_ring(45.0, 1);
+  o.normal_law = "hertz";
+  double balance = 0.0;
+  const auto hertz = velocity_history(o, &balance);
+  const auto hooke = velocity_history(small_ring(45.0, 1));
+  INFO("V_mean at t/tau = 5: hertz " << hertz.back() << " m/s, hooke " << hooke.back() << " m/s; balance "
+                                     << balance);
+  CHECK(balance < 3e-3);  // the linear law's bound above
+  // The same packing and charge: the law changes the ring's response, not the drive's scale.
+  CHECK(hertz.back() == Approx(hooke.back()).epsilon(0.3));
+  CHECK(hertz.back() != hooke.back());  // and the option does reach the grains
+}
+
 TEST_CASE("a 90-degree wedge gives the mean ring velocity of the full ring", "[scene][symmetry]") {
   // The full disc mesh is four copies of the 90-degree wedge mesh, so the charge is discretised
   // identically; only the grains differ (independent packings, mirror lines vs none).
