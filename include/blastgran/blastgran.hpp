@@ -13,6 +13,7 @@
 
 #include <blastgran/dem/cell_grid.hpp>
 #include <blastgran/dem/contact/damping_viscous.hpp>
+#include <blastgran/dem/contact/normal_elastic.hpp>
 #include <blastgran/dem/contact/normal_hooke.hpp>
 #include <blastgran/dem/contact/params.hpp>
 #include <blastgran/dem/contact/stored_history.hpp>
