@@ -376,16 +376,20 @@ inline std::string mass_ratio_note(const std::string& from, const std::string& t
       mc(from), mc(to));
 }
 
+/// Where the contact-law study (a Hertzian spring on the same packings) bears on a claim.
+inline constexpr const char* contact_law_study_note =
+    "the same packings with a stiffening (Hertzian) contact: docs/results/tew_t/hertz/";
+
 /// The claims of the paper's sections 4-6 against `table`.
 inline std::vector<Claim> paper_claims(const Table2& table) {
   std::vector<Claim> claims;
   const std::vector<double> phi_series = {0.4, 0.52, 0.6, 0.69, 0.76, 0.84};
 
   // --- Sec. 5.1, Table 2: V~_BW falls with the ring thickness (M/C).
-  claims.push_back(drop_claim(table, "vbw-mc-2d",
-                              "V~_BW falls as M/C goes from 21 to 436 (2D, R_in,0 = 12 mm, phi0 = 0.84)",
-                              "Sec. 5.1, Table 2", 0.222, "C-12-50-0.84", "C-12-220-0.84",
-                              mass_ratio_note("C-12-50-0.84", "C-12-220-0.84")));
+  claims.push_back(drop_claim(
+      table, "vbw-mc-2d", "V~_BW falls as M/C goes from 21 to 436 (2D, R_in,0 = 12 mm, phi0 = 0.84)",
+      "Sec. 5.1, Table 2", 0.222, "C-12-50-0.84", "C-12-220-0.84",
+      mass_ratio_note("C-12-50-0.84", "C-12-220-0.84") + "; " + contact_law_study_note));
   {
     // 3D: the paper's S-12-24-0.68 -> S-12-84-0.68; a sweep that ran the S systems at another phi0
     // is compared at that phi0 (and says so).
@@ -519,7 +523,7 @@ inline std::vector<Claim> paper_claims(const Table2& table) {
             "V~_TEW_t > V~_BW",
             {},
             Verdict::not_measured,
-            {},
+            std::string("how it is timed: docs/results/tew_t/; ") + contact_law_study_note,
             {},
             {}};
     int systems = 0, faster = 0, slower = 0;
@@ -546,9 +550,9 @@ inline std::vector<Claim> paper_claims(const Table2& table) {
   }
 
   // --- Where the TEW_t catches the BW inside the ring (r~_cr < 1) and where it does not.
-  claims.push_back(
-      presence_claim(table, "rcr-48-0.52", "the TEW_t catches the BW inside the ring (r~_cr < 1)",
-                     "Sec. 5.2, Fig. 10d (by t~ = 3.98)", "caught", "C-48-150-0.52", "r_cr", true));
+  claims.push_back(presence_claim(
+      table, "rcr-48-0.52", "the TEW_t catches the BW inside the ring (r~_cr < 1)",
+      "Sec. 5.2, Fig. 10d (by t~ = 3.98)", "caught", "C-48-150-0.52", "r_cr", true, contact_law_study_note));
   claims.push_back(
       presence_claim(table, "rcr-48-0.69", "the TEW_t catches the BW inside the ring (r~_cr < 1)",
                      "Sec. 5.2, Fig. 10d (by t~ = 3.98)", "caught", "C-48-150-0.69", "r_cr", true));

@@ -1,0 +1,89 @@
+#!/usr/bin/python3
+"""The TEW_t under two contact laws on the same packings (issue 15, docs/results/tew_t).
+
+Each LEVEL is NAME=SWEEP_DIR:ESTIMATORS_CSV, a sweep folder (its runs.csv) and the per-run output of
+tew_t_estimators.py for it. Runs are paired by (system, seed): only the seeds that every level has
+for a system are used, so the levels differ by the law alone (the seed fixes the packing). For each
+system and level the script prints V~_BW, V~_TEW_t / V~_BW under the three estimators, how many runs
+found r~_cr (the TEW_t caught the BW), and the peak's excess over its plateau at the last band.
+
+  law_compare.py --out OUT.csv NAME=SWEEP:EST.csv NAME=SWEEP:EST.csv ...
+"""
+import argparse
+import csv
+import math
+import os
+import statistics
+import sys
+
+MAX_BYTES = 64 << 20  # a runs.csv or an estimators CSV is kilobytes
+
+
+def read_csv(path):
+    if os.path.getsize(path) > MAX_BYTES:
+        sys.exit("law_compare: %s is larger than %d bytes" % (path, MAX_BYTES))
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def number(text):
+    try:
+        value = float(text)
+    except (TypeError, ValueError):
+        return None
+    return value if math.isfinite(value) else None
+
+
+def mean_sd(values):
+    values = [v for v in values if v is not None]
+    if not values:
+        return "-"
+    if len(values) == 1:
+        return "%.3f" % values[0]
+    return "%.3f +- %.3f" % (statistics.mean(values), statistics.stdev(values))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", required=True)
+    parser.add_argument("levels", nargs="+", help="NAME=SWEEP_DIR:ESTIMATORS_CSV")
+    args = parser.parse_args()
+    levels = []
+    for spec in args.levels:
+        name, _, rest = spec.partition("=")
+        sweep, _, estimators = rest.partition(":")
+        if not name or not sweep or not estimators:
+            sys.exit("law_compare: level '%s' is not NAME=SWEEP_DIR:ESTIMATORS_CSV" % spec)
+        runs = {(r["label"], r["seed"]): r for r in read_csv(os.path.join(sweep, "runs.csv"))}
+        est = {(r["label"], r["seed"], r["estimator"]): r for r in read_csv(estimators)}
+        levels.append((name, runs, est))
+    systems = sorted(set.intersection(*({k[0] for k in runs} for _, runs, _ in levels)))
+    rows = []
+    print("| system | law | runs | V~_BW | V~_TEW_t / V~_BW: tracker | two-line | drop90 | r~_cr found | peak excess, last band |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for system in systems:
+        seeds = sorted(set.intersection(*({k[1] for k, r in runs.items() if k[0] == system and number(r["V_BW"])}
+                                          for _, runs, _ in levels)), key=int)
+        for name, runs, est in levels:
+            picked = [runs[(system, s)] for s in seeds]
+            ratio = {e: [number(est[(system, s, e)]["ratio"]) if (system, s, e) in est else None for s in seeds]
+                     for e in ("tracker", "two-line", "drop90")}
+            excess = [number(est[(system, s, "tracker")]["excess_outer"]) if (system, s, "tracker") in est else None
+                      for s in seeds]
+            caught = sum(1 for r in picked if number(r["r_cr"]) is not None)
+            row = {"label": system, "law": name, "runs": len(seeds), "V_BW": mean_sd(number(r["V_BW"]) for r in picked),
+                   "ratio_tracker": mean_sd(ratio["tracker"]), "ratio_two_line": mean_sd(ratio["two-line"]),
+                   "ratio_drop90": mean_sd(ratio["drop90"]), "r_cr_found": "%d of %d" % (caught, len(seeds)),
+                   "excess_outer": mean_sd(excess)}
+            rows.append(row)
+            print("| %s | %s | %d | %s | %s | %s | %s | %s | %s |" % tuple(row[k] for k in (
+                "label", "law", "runs", "V_BW", "ratio_tracker", "ratio_two_line", "ratio_drop90", "r_cr_found",
+                "excess_outer")))
+    with open(args.out, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()) if rows else ["label"])
+        w.writeheader()
+        w.writerows(rows)
+
+
+if __name__ == "__main__":
+    main()
