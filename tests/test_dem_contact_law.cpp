@@ -30,18 +30,17 @@ LinearContactParams given(double k_n, double k_t, double xi, double mu) {
 
 struct Restitution {
   double e, dissipated_J, kinetic_lost_J;
+  double deepest_m = 0.0, contact_s = 0.0;  // largest overlap; steps touching x dt
 };
 
-/// Velocity Verlet (the engine's scheme) for two grains on the x axis approaching at v0 each,
-/// with the composed law alone; `steps` per undamped half period pi / omega0.
+/// Velocity Verlet (the engine's scheme) for two grains of mass m on the x axis approaching at v0
+/// each, with the composed law alone, from a gap of `gap` [m], at step dt.
 template <int D>
-Restitution collide(const LinearSpringDashpot<D>& law, double r, double m, double v0, double steps,
-                    double phase = 0.5) {
-  const double inv_sum = 2.0 / m, m_eff = 0.5 * m;
-  const double k = law.normal_stiffness(r, r);
-  const double dt = std::numbers::pi / std::sqrt(k / m_eff) / steps;
-  const double gap = phase * 2.0 * v0 * dt;  // travel to the contact: `phase` of a step
+Restitution impact(const LinearSpringDashpot<D>& law, double r, double m, double v0, double dt, double gap) {
+  const double inv_sum = 2.0 / m;
   double x_a = -r - 0.5 * gap, x_b = r + 0.5 * gap, v_a = v0, v_b = -v0, f_a = 0.0, dissipated = 0.0;
+  double deepest = 0.0;
+  int touching = 0;
   Vec<D> history = Vec<D>::Zero();
   const double kinetic0 = m * v0 * v0;
   for (int n = 0; n < 100000 && !(x_b - x_a > 2 * r && v_b - v_a > 0.0); ++n) {
@@ -50,6 +49,8 @@ Restitution collide(const LinearSpringDashpot<D>& law, double r, double m, doubl
     f_a = 0.0;
     const double overlap = 2 * r - (x_b - x_a);
     if (overlap > 0.0) {
+      ++touching;
+      deepest = std::max(deepest, overlap);
       Vec<D> normal = Vec<D>::Zero(), v_rel = Vec<D>::Zero();
       normal[0] = -1.0;  // from b to a
       v_rel[0] = v_a - v_b;
@@ -59,7 +60,19 @@ Restitution collide(const LinearSpringDashpot<D>& law, double r, double m, doubl
     }
     v_a += 0.5 * dt * f_a / m, v_b -= 0.5 * dt * f_a / m;
   }
-  return {(v_b - v_a) / (2 * v0), dissipated, kinetic0 - 0.5 * m * (v_a * v_a + v_b * v_b)};
+  return {(v_b - v_a) / (2 * v0), dissipated, kinetic0 - 0.5 * m * (v_a * v_a + v_b * v_b), deepest,
+          touching * dt};
+}
+
+/// The same with `steps` per undamped half period pi / omega0 of the linear spring, the contact
+/// starting `phase` of a step after the first.
+template <int D>
+Restitution collide(const LinearSpringDashpot<D>& law, double r, double m, double v0, double steps,
+                    double phase = 0.5) {
+  const double m_eff = 0.5 * m;
+  const double k = law.normal_stiffness(r, r);
+  const double dt = std::numbers::pi / std::sqrt(k / m_eff) / steps;
+  return impact(law, r, m, v0, dt, phase * 2.0 * v0 * dt);  // travel to the contact: `phase` of a step
 }
 
 }  // namespace
@@ -265,27 +278,10 @@ TEST_CASE("composed law with the Hertz spring, isolated pair: Hertz's largest ov
   const double delta_max = std::pow(5.0 * m_eff * v * v / (4.0 * K), 0.4);
   const double t_c =
       2.0 * delta_max / v * std::tgamma(0.4) * std::sqrt(std::numbers::pi) / (2.5 * std::tgamma(0.9));
-  const double dt = t_c / 4000.0;
-  double x_a = -r, x_b = r, v_a = v0, v_b = -v0, f_a = 0.0, deepest = 0.0;
-  int touching_steps = 0;
-  Vec<3> history = Vec<3>::Zero();
-  for (int n = 0; n < 100000 && !(x_b - x_a > 2 * r && v_b - v_a > 0.0); ++n) {
-    v_a += 0.5 * dt * f_a / m, v_b -= 0.5 * dt * f_a / m;
-    x_a += dt * v_a, x_b += dt * v_b;
-    f_a = 0.0;
-    const double overlap = 2 * r - (x_b - x_a);
-    if (overlap > 0.0) {
-      ++touching_steps;
-      deepest = std::max(deepest, overlap);
-      const auto c = law.evaluate(Vec<3>(-1.0, 0.0, 0.0), overlap, Vec<3>(v_a - v_b, 0.0, 0.0), r, r, 2.0 / m,
-                                  history, dt);
-      f_a = c.force[0];
-    }
-    v_a += 0.5 * dt * f_a / m, v_b -= 0.5 * dt * f_a / m;
-  }
+  const auto hit = impact(law, r, m, v0, t_c / 4000.0, 0.0);
   INFO("delta_max " << delta_max << " m, t_c " << t_c << " s");
-  CHECK(deepest == Approx(delta_max).epsilon(1e-5));         // the peak is flat: sampling error ~1e-7
-  CHECK(touching_steps * dt == Approx(t_c).epsilon(5e-4));   // +- one step of 4000
-  CHECK((v_b - v_a) / v == Approx(1.0).epsilon(1e-6));       // undamped: elastic
+  CHECK(hit.deepest_m == Approx(delta_max).epsilon(1e-5));   // the peak is flat: sampling error ~1e-7
+  CHECK(hit.contact_s == Approx(t_c).epsilon(5e-4));         // +- two steps of 4000
+  CHECK(hit.e == Approx(1.0).epsilon(1e-6));                 // undamped: elastic
   CHECK(delta_max > 2.0 * p.hertz_match_overlap * 0.5 * r);  // past delta_ref: the stiff branch is tested
 }

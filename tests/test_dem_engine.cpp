@@ -218,7 +218,7 @@ TEMPLATE_TEST_CASE_SIG("two threads: deterministic, the lists of one thread, the
   const auto engine = [&](int threads) {
     EngineSettings settings;
     settings.threads = threads;
-    settings.min_grains_per_thread = 64;  // share this small scene (the default waits for 10^4)
+    settings.min_grains_per_thread = 64;  // share this small scene (the default waits for 6,000)
     return Engine<D>(grains, paper_law<D>(0.2, 0.7), settings, box);
   };
   auto one = engine(1), two = engine(2), again = engine(2);
@@ -260,6 +260,10 @@ TEST_CASE("two threads granted a team of one: the forces of a full team, bit for
   WARN("built without OpenMP: one thread, no team to test");
   return;
 #else
+  if (omp_get_thread_limit() < 2) {  // the reference itself would be a team of one
+    WARN("OMP_THREAD_LIMIT below 2: no full team to compare with");
+    return;
+  }
   const double r = 250e-6;
   auto grains = dense_lattice<2>(24, r, 0.99, 2.0, 5);
   const auto box = periodic_cube<2>(24 * 2.0 * r * 0.99);
@@ -354,4 +358,24 @@ TEST_CASE("the stable limit is the closed form for the stiffest pair", "[dem][ti
   Engine<2> engine(grains, paper_law<2>());
   CHECK(engine.critical_time_step() == Approx(76.47e-9).epsilon(1e-3));
   CHECK(engine.shortest_contact_time() == Approx(149.53e-9).epsilon(1e-3));
+}
+
+TEST_CASE("a stiffening spring's stable limit is taken at the overlap guard", "[dem][timestep][hertz]") {
+  // The same pair with the Hertzian spring matched at 1 % of R*: the lightest pair (the 200 um
+  // disc with its like, R* = 100 um) stiffens up to the guard's overlap 0.5 x 200 um = 100 delta_ref,
+  // a tangent of 1.5 sqrt(100) k = 15 k: dt_crit = 76.47 ns / sqrt(15). The contact time, which
+  // sets the default step, stays that of k.
+  ParticleSet<2> grains;
+  grains.add(Vec<2>(0, 0), Vec<2>::Zero(), 200e-6, grain_mass<2>(200e-6, 2700.0));
+  grains.add(Vec<2>(1e-3, 0), Vec<2>::Zero(), 400e-6, grain_mass<2>(400e-6, 2700.0));
+  LinearContactParams hertz;
+  hertz.normal_law = LinearContactParams::NormalLaw::hertz;
+  Engine<2> engine(grains, LinearSpringDashpot<2>(hertz));
+  CHECK(engine.critical_time_step() == Approx(76.47e-9 / std::sqrt(15.0)).epsilon(1e-3));
+  CHECK(engine.shortest_contact_time() == Approx(149.53e-9).epsilon(1e-3));
+  // Matched at 1e-6 R*, the spring at the guard is 1500 k: the default step (0.02 t_c = 3.0 ns)
+  // is above its limit (2.0 ns) and refused.
+  hertz.hertz_match_overlap = 1e-6;
+  CHECK_THROWS_WITH(Engine<2>(grains, LinearSpringDashpot<2>(hertz)),
+                    Catch::Contains("exceeds the stable limit"));
 }

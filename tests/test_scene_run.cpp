@@ -3,6 +3,7 @@
 // outputs are bit for bit those of an uninterrupted run; the convergence rule behind
 // V_mean_con finds the exact onset on a series with a closed-form growth rate.
 #include <blastgran/diag/convergence.hpp>
+#include <blastgran/io/json_read.hpp>
 #include <blastgran/io/read_file.hpp>
 #include <blastgran/scene/run.hpp>
 
@@ -136,4 +137,12 @@ TEST_CASE("run protocol: a stop request leaves a checkpoint and the resume is bi
   for (const char* f :
        {"timeseries.csv", "field.csv", "surfaces.csv", "bands.csv", "waves.json", "grains_0002.vtp"})
     CHECK(file(split / f) == file(reference / f));
+  // The resumed run's cost counts both legs: the first leg's 200 steps and set-up are in
+  // wall_total_s, not in the last leg's wall_s; a run of one leg has the two equal.
+  const auto one = io::read_json_scalars_file(reference / "summary.json", "summary");
+  const auto two = io::read_json_scalars_file(split / "summary.json", "summary");
+  REQUIRE(one.number("wall_total_s"));
+  CHECK(*one.number("wall_total_s") == *one.number("wall_s"));
+  REQUIRE(two.number("wall_total_s"));
+  CHECK(*two.number("wall_total_s") > *two.number("wall_s"));
 }

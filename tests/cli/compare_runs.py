@@ -7,7 +7,7 @@ import os
 import sys
 
 # run_id names a run (each fresh run draws its own), it is not a result.
-WALL_CLOCK_KEYS = {"wall_s", "setup_s", "particle_steps_per_s", "run_id"}
+WALL_CLOCK_KEYS = {"wall_s", "wall_total_s", "setup_s", "particle_steps_per_s", "run_id"}
 # status.json carries the run's own timings and checkpoint bookkeeping, checkpoint.bin the
 # packer's wall time: not results. run.svg draws timeseries.csv and summary.json, compared themselves
 # (and is absent after --no-plot).

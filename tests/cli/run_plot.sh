@@ -94,7 +94,7 @@ for name in files(a):
     if name == "summary.json":
         sa, sb = (json.load(open(os.path.join(d, name))) for d in (a, b))
         assert sa["inputs"]["run"].pop("plot") is True and sb["inputs"]["run"].pop("plot") is False
-        for key in ("wall_s", "setup_s", "particle_steps_per_s", "run_id"):
+        for key in ("wall_s", "wall_total_s", "setup_s", "particle_steps_per_s", "run_id"):
             sa.pop(key), sb.pop(key)
         assert sa == sb, {k: (sa.get(k), sb.get(k)) for k in set(sa) | set(sb) if sa.get(k) != sb.get(k)}
     else:

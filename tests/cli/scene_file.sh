@@ -48,7 +48,7 @@ magic = b"BLASTGRAN-CHECKPOINT\n"
 start = data.index(magic) + len(magic) + 20
 body = bytearray(data[start:])
 tag = struct.unpack_from("<Q", body, 0)[0]
-assert body[8:8 + tag] == b"blastgran-run" and struct.unpack_from("<I", body, 8 + tag)[0] == 5
+assert body[8:8 + tag] == b"blastgran-run" and struct.unpack_from("<I", body, 8 + tag)[0] == 6
 struct.pack_into("<I", body, 8 + tag, 2)
 h = 0xcbf29ce484222325
 for c in body:
@@ -60,7 +60,7 @@ PY
 set +e
 "$exe" resume "$out/old_format" > /dev/null 2> "$out/old_format.log"; rc=$?
 set -e
-[ "$rc" -eq 2 ] && grep -q "holds run format 2; this blastgran reads format 5 only" "$out/old_format.log" \
+[ "$rc" -eq 2 ] && grep -q "holds run format 2; this blastgran reads format 6 only" "$out/old_format.log" \
   || { cat "$out/old_format.log"; echo "old-format checkpoint: exit $rc"; exit 1; }
 
 # 4. run --packing with the packing of `blastgran pack`
@@ -71,7 +71,7 @@ run given run "${common[@]}" --packing "$out/pack/packing.csv" --out "$out/given
 /usr/bin/python3 - "$out/packed" "$out/given" <<'PY'
 import json, os, sys
 a, b = sys.argv[1:3]
-skip = {"wall_s", "setup_s", "particle_steps_per_s", "run_id"}
+skip = {"wall_s", "wall_total_s", "setup_s", "particle_steps_per_s", "run_id"}
 sa, sb = (json.load(open(os.path.join(d, "summary.json"))) for d in (a, b))
 assert sb["inputs"]["grains"].pop("packing_file").endswith("packing.csv")
 sa["inputs"]["grains"].pop("packing_file")

@@ -41,7 +41,7 @@ for r in runs:
     assert s["label"] == r["label"] and str(s["seed"]) == r["seed"]
     for key in ["t_end_over_tau", "wall_s", "particle_steps_per_s", "steps", "particles",
                 "r_in_REW_h", "V_mean_over_V_G_phi"] + Q:
-        got, want = num(r[key]), s[key]
+        got, want = num(r[key]), s["wall_total_s" if key == "wall_s" else key]  # runs.csv: all legs
         if want is None:
             assert got is None, (key, r[key])
         else:

@@ -91,6 +91,10 @@ class ComposedContactLaw {
     return out;
   }
 
+  /// Tangent stiffness of the normal spring at `overlap` [N/m] (k_n for a linear spring).
+  double normal_tangent_stiffness(double overlap, double r_i, double r_j) const {
+    return Normal::tangent(p_, normal_stiffness(r_i, r_j), overlap, r_i, r_j);
+  }
   /// Elastic energy of the normal spring at `overlap` [J; J per m in 2D].
   double normal_energy(double overlap, double r_i, double r_j) const {
     return Normal::energy(p_, normal_stiffness(r_i, r_j), overlap, r_i, r_j);

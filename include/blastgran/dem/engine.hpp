@@ -45,9 +45,10 @@ struct EngineSettings {
   double max_overlap_fraction = 0.5;  // stop when an overlap exceeds this fraction of the smaller radius
   int reorder_every = 1;              // reorder grains along the cell grid every N list builds (0 = never)
   int threads = 0;                    // OpenMP threads for the force loop (0 = OMP_NUM_THREADS / all cores)
-  // Fewer grains than this per thread run on one thread: each parallel region of a step costs a
-  // futex wake with the driver's passive waits. The default coupled scene on this project's 2-core
-  // VM: 6,486 discs 1.35x on two threads, 3,243 discs 0.8-1.0x (medians of three, idle machine).
+  // A scene of fewer than twice this many grains runs on one thread: each parallel region of a
+  // step costs a futex wake with the driver's passive waits. The default coupled scene on this
+  // project's 2-core VM: 6,486 discs 1.23x on two threads (median of five interleaved pairs),
+  // 3,243 discs 0.8-1.0x.
   int min_grains_per_thread = 3000;
 };
 
@@ -458,9 +459,15 @@ class Engine {
       if (std::isinf(m_a) && std::isinf(m_b)) return;  // two fixed grains: nothing moves
       const double m_eff = std::isinf(m_b) ? m_a : std::isinf(m_a) ? m_b : m_a * m_b / (m_a + m_b);
       const double k = law_.normal_stiffness(r_a, r_b);
-      const double omega = std::sqrt(k / m_eff);
+      // The stable limit at the stiffest the spring gets before the overlap guard stops the run
+      // (a stiffening spring's tangent; k itself for a linear one); the contact time, which sets
+      // the default step, at k.
+      const double k_top =
+          law_.normal_tangent_stiffness(settings_.max_overlap_fraction * std::min(r_a, r_b), r_a, r_b);
+      const double omega = std::sqrt(k / m_eff), omega_top = std::sqrt(k_top / m_eff);
       const double xi = std::min(law_.damping_ratio(k, m_eff), 0.999999);
-      const double dt_crit = 2.0 / omega * (std::sqrt(1.0 + xi * xi) - xi);
+      const double xi_top = std::min(law_.damping_ratio(k_top, m_eff), 0.999999);
+      const double dt_crit = 2.0 / omega_top * (std::sqrt(1.0 + xi_top * xi_top) - xi_top);
       const double t_contact = std::numbers::pi / (omega * std::sqrt(1.0 - xi * xi));
       if (dt_crit < worst.dt_crit) worst = {dt_crit, std::min(worst.t_contact, t_contact), k, m_eff};
       worst.t_contact = std::min(worst.t_contact, t_contact);

@@ -2,14 +2,16 @@
 // What a packing with residual overlaps (PackingRoute::overlap) leaves behind: how many grains
 // touch, how deep (overlap delta over the pair's mean diameter r_i + r_j), the fraction of space
 // the grains really fill (the nominal fraction counts every overlapped lens twice), and the
-// contact stress the overlaps store with the scene's linear contact law (Love-Weber, Eq. 30).
+// contact stress the overlaps store with the scene's contact law (Love-Weber, Eq. 30).
 //
 // Contacts are those the DEM engine will see: every real pair once, every grain with every
 // symmetry image (each side of an image pair carries its own half, as in the engine), and every
-// wall. The normal force is k_n delta with k_n of dem::contact::HookeNormal (3D: 4 Y r_i r_j /
-// (r_i + r_j)); a wall contact is a grain against a rigid wall, k_n = 2 Y d_i (the grain's own
+// wall. The normal force is k delta, k the secant stiffness of the scene's normal law
+// (dem::contact::ElasticNormal: k_n of HookeNormal, 3D: 4 Y r_i r_j / (r_i + r_j), for the
+// linear spring); a wall contact is a grain against a rigid wall, k_n = 2 Y d_i (the grain's own
 // spring). The branch vector runs from the centre to the middle of the overlap.
-#include <blastgran/dem/contact/normal_hooke.hpp>
+#include <blastgran/dem/contact/normal_elastic.hpp>
+#include <blastgran/dem/wall.hpp>
 #include <blastgran/diag/contact.hpp>
 #include <blastgran/diag/particle_stress.hpp>
 #include <blastgran/pack/domain.hpp>
@@ -88,8 +90,10 @@ OverlapStatistics overlap_statistics(const Domain<D>& domain, std::span<const Ve
           (D == 3 ? k_n : 2.0 * law.youngs_modulus) *
           (law.modulus_convention == dem::LinearContactParams::ModulusConvention::YR ? 0.5 : 1.0);
       out.max_overlap_d = std::max(out.max_overlap_d, delta / (2.0 * radius[i]));
+      const double k_secant =
+          dem::contact::ElasticNormal::secant(law, k, delta, radius[i], dem::Wall<D>::radius_m);
       contacts.push_back(diag::Contact<D>::boundary(
-          std::int64_t(i), xi, xi - (distance + 0.5 * delta) * inward, k * delta * inward));
+          std::int64_t(i), xi, xi - (distance + 0.5 * delta) * inward, k_secant * delta * inward));
     });
     grid.for_each_near(xi, [&](std::uint32_t p) {
       if (p < n && p <= i) return;  // each real pair once; an image pair from each side
@@ -99,7 +103,9 @@ OverlapStatistics overlap_statistics(const Domain<D>& domain, std::span<const Ve
       if (delta <= 0.0) return;
       const double share = p < n ? 1.0 : 0.5;  // an image pair is met twice
       const Vec<D> normal = d / s;
-      const double k_n = dem::contact::HookeNormal::stiffness<D>(law, radius[i], radius[j]);
+      const double k_n = dem::contact::ElasticNormal::secant(
+          law, dem::contact::HookeNormal::stiffness<D>(law, radius[i], radius[j]), delta, radius[i],
+          radius[j]);
       const Vec<D> x_c = xi + (radius[i] - 0.5 * delta) * normal;
       const Vec<D> force_on_i = -k_n * delta * normal;
       if (p < n)

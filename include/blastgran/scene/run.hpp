@@ -300,17 +300,26 @@ class Run {
     std::vector<VtkEntry> vtk;
     double next_sample = 0.0, next_vtk = 0.0, next_checkpoint = 0.0, next_memory = 0.0;
     double facet_ratio = 0.0;  // boundary facet / grain diameter of the initial charge (summary)
+    // Wall time of the earlier legs of a resumed run, each up to the state it handed on [s]
+    // (work redone after a kill counts once: in the leg that kept it).
+    double earlier_legs_s = 0.0;
 
-    void save(io::BinaryWriter& out) const {
+    /// Writes the state; leg_s is the wall time of the current leg so far [s].
+    void save(io::BinaryWriter& out, double leg_s) const {
       out.vector(samples);
       out.vector(vtk);
-      for (double v : {next_sample, next_vtk, next_checkpoint, next_memory, facet_ratio}) out.value(v);
+      for (double v :
+           {next_sample, next_vtk, next_checkpoint, next_memory, facet_ratio, earlier_legs_s + leg_s})
+        out.value(v);
     }
     void load(io::BinaryReader& in) {
       in.vector(samples);
       in.vector(vtk);
-      for (double* v : {&next_sample, &next_vtk, &next_checkpoint, &next_memory, &facet_ratio})
+      for (double* v :
+           {&next_sample, &next_vtk, &next_checkpoint, &next_memory, &facet_ratio, &earlier_legs_s})
         *v = in.value<double>();
+      require(std::isfinite(earlier_legs_s) && earlier_legs_s >= 0.0,
+              "checkpoint '{}' is corrupt: earlier legs' wall time {} s", in.source(), earlier_legs_s);
       require(in.done(), "checkpoint '{}' is corrupt: unread bytes after the run state", in.source());
     }
   };
@@ -484,7 +493,7 @@ class Run {
     write_run_options(out, options_);
     out.section("scene", [&](io::BinaryWriter& s) { blast().save(s); });
     out.section("observer", [&](io::BinaryWriter& s) { observer_->save(s); });
-    out.section("loop", [&](io::BinaryWriter& s) { state_.save(s); });
+    out.section("loop", [&](io::BinaryWriter& s) { state_.save(s, wall_.seconds()); });
     return out;
   }
 
@@ -674,10 +683,13 @@ class Run {
     summary["facet_over_grain_diameter"] = state_.facet_ratio;
     summary["steps"] = double(b.steps());
     summary["dt_s"] = b.dt();
-    // Wall-clock keys (setup_s, wall_s, particle_steps_per_s) are the only ones that differ
-    // between a resumed and an uninterrupted run; a resumed run reports its own leg.
+    // Wall-clock keys (setup_s, wall_s, wall_total_s, particle_steps_per_s) are the only ones that
+    // differ between a resumed and an uninterrupted run; a resumed run reports its own leg, and in
+    // wall_total_s the whole run's cost (the earlier legs up to the checkpoints it went on from).
+    const double leg_s = wall_.seconds();
     summary["setup_s"] = setup_s_;
-    summary["wall_s"] = wall_.seconds();
+    summary["wall_s"] = leg_s;
+    summary["wall_total_s"] = state_.earlier_legs_s + leg_s;
     summary["particle_steps_per_s"] =
         loop_s > 0.0 ? double(b.steps() - steps_before_) * double(b.dem().particles().size()) / loop_s : 0.0;
     summary["energy_balance_error"] = last.energy_balance_error;

@@ -122,8 +122,9 @@ inline const OptionTable<RunOptions>& run_option_table() {
 constexpr std::string_view run_tag = "blastgran-run";
 // 2: run id and step limit; 3: named, sized sections; 4: the run and scene options by name
 // (scene/option_table.hpp), with the scene's geometry, sizes and explosive; 5: the ParaView
-// format (--vtk-format), the automatic run length and the packing tolerance.
-constexpr std::uint32_t run_format = 5;
+// format (--vtk-format), the automatic run length and the packing tolerance; 6: the earlier legs'
+// wall time (summary wall_total_s).
+constexpr std::uint32_t run_format = 6;
 inline void write_run_options(io::BinaryWriter& out, const RunOptions& o) {
   out.section("run options", [&](io::BinaryWriter& s) { write_option_section(s, run_option_table(), o); });
 }

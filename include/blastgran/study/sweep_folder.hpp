@@ -160,7 +160,10 @@ inline RunRecord read_run_record(const std::filesystem::path& folder, const std:
           label, seed);
   r.status = "complete";
   r.t_end_over_tau = s.number("t_end_over_tau");
-  r.wall_s = s.number("wall_s");
+  // The whole run's wall time: every leg of a resumed run (summaries before run format 6 have
+  // only the last leg's wall_s).
+  r.wall_s = s.number("wall_total_s");
+  if (!r.wall_s) r.wall_s = s.number("wall_s");
   r.particle_steps_per_s = s.number("particle_steps_per_s");
   r.steps = s.number("steps");
   r.particles = s.number("particles");

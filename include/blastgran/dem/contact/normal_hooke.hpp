@@ -21,10 +21,17 @@ struct HookeNormal {
     if (p.stiffness == LinearContactParams::Stiffness::given) return p.k_n;
     return p.from_modulus<D>(p.youngs_modulus, r_i, r_j);
   }
+  /// Secant F / delta and tangent dF / d delta stiffness at any overlap: k_n (the Normal interface
+  /// of contact_law.hpp).
+  static double secant(const LinearContactParams&, double k_n, double, double, double) { return k_n; }
+  static double tangent(const LinearContactParams&, double k_n, double, double, double) { return k_n; }
   /// Elastic normal force k_n delta [N], signed along n (positive: repulsive).
   static double force(double k_n, double overlap_m) { return k_n * overlap_m; }
   /// Stored energy k_n delta^2 / 2 [J; J per m in 2D].
   static double energy(double k_n, double overlap_m) { return 0.5 * k_n * overlap_m * overlap_m; }
+  static double energy(const LinearContactParams&, double k_n, double overlap_m, double, double) {
+    return energy(k_n, overlap_m);
+  }
 };
 
 }  // namespace blastgran::dem::contact

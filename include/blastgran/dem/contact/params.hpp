@@ -21,9 +21,10 @@ struct LinearContactParams {
   /// The elastic normal force (dem/contact/normal_elastic.hpp):
   ///  * hooke: F = k_n delta, the paper's linear spring. The default.
   ///  * hertz: F = k_n delta sqrt(delta / delta_ref), delta_ref = hertz_match_overlap R*
-  ///    (R* = r_i r_j / (r_i + r_j)): Hertz's delta^(3/2) and sqrt(R*) scaling, stiffening under
-  ///    load, equal to the linear spring at delta_ref. A sensitivity level (issue 15: can a
-  ///    stiffening contact let the release overtake the blast wave?), not the paper's law.
+  ///    (R* = r_i r_j / (r_i + r_j)): Hertz's delta^(3/2), stiffening under load, equal to the
+  ///    linear spring at delta_ref (and Hertz's sqrt(R*) for spheres with k_n from the moduli).
+  ///    A sensitivity level (issue 15: can a stiffening contact let the release overtake the
+  ///    blast wave?), not the paper's law.
   enum class NormalLaw { hooke, hertz };
 
   Stiffness stiffness = Stiffness::from_moduli;
