@@ -272,3 +272,51 @@ TEST_CASE("equal threshold medians (neither reached: inf and inf) are inconclusi
   CHECK(c.ours.find("inf (S-12) vs inf") != std::string::npos);
   CHECK(c.verdict == Verdict::inconclusive);
 }
+
+TEST_CASE("the catch-up read off the profiles: counted over the runs that carry it", "[study][claims]") {
+  // C-48-150-0.52: 3 runs carry the profile reading, caught in 2 (r~_cr,profile 0.3 and 0.5:
+  // mean 0.4, sd 0.1414); a fourth run's summary predates it and is not counted.
+  // C-12-50-0.84: 2 runs carry it, caught in neither. C-48-150-0.84: none carries it.
+  std::vector<RunRecord> runs;
+  const std::optional<double> caught[] = {0.3, std::nullopt, 0.5};
+  for (int k = 0; k < 3; ++k) {
+    auto r = run("C-48-150-0.52", k + 1, {{"V_BW", 0.16}, {"r_cr_profile", caught[k]}});
+    r.profile_judged = true;
+    runs.push_back(r);
+  }
+  runs.push_back(run("C-48-150-0.52", 4, {{"V_BW", 0.16}, {"r_cr_profile", 0.9}}));  // not judged
+  for (int k = 0; k < 2; ++k) {
+    auto r = run("C-12-50-0.84", k + 1, {{"V_BW", 0.5}});
+    r.profile_judged = true;
+    runs.push_back(r);
+  }
+  runs.push_back(run("C-48-150-0.84", 1, {{"V_BW", 0.5}}));
+  const auto row = study::aggregate("C-48-150-0.52", runs);
+  CHECK(row.profile_judged == 3);
+  CHECK(row.r_cr_profile.found == 2);
+  CHECK(*row.r_cr_profile.mean == Approx(0.4));
+  CHECK(*row.r_cr_profile.sd == Approx(std::sqrt(0.02)));
+  // runs.csv's last column: r~_cr,profile, inf where judged and never caught, empty where the
+  // run's summary predates the reading.
+  std::vector<std::string> lines;
+  const auto csv = study::runs_csv(runs);
+  for (std::size_t at = 0, end; (end = csv.find('\n', at)) != std::string::npos; at = end + 1)
+    lines.push_back(csv.substr(at, end - at));
+  REQUIRE(lines.size() == 8);
+  CHECK(lines[0].ends_with(",RW_record_ended,r_cr_profile"));
+  CHECK(lines[1].ends_with(",0.3"));
+  CHECK(lines[2].ends_with(",inf"));
+  CHECK(lines[4].ends_with(",0,0,"));  // seed 4: not judged
+  const auto table =
+      study::parse_table2(table_text(runs, {"C-48-150-0.52", "C-12-50-0.84", "C-48-150-0.84"}), "t.csv");
+  CHECK(table.find("C-48-150-0.52")->count("r_cr_profile_judged") == 3);
+  const auto claims = study::paper_claims(table);
+  const auto& loose = claim(claims, "rcr-profile-48-0.52");
+  CHECK(loose.verdict == Verdict::inconclusive);  // 2 of 3
+  CHECK(loose.ours.find("caught in the profiles in 2 of 3 runs (r~_cr,profile 0.4 +- 0.14)") !=
+        std::string::npos);
+  CHECK(claim(claims, "rcr-profile-12-0.84").verdict == Verdict::agrees);  // 0 of 2: not caught
+  CHECK(claim(claims, "rcr-profile-48-0.84").verdict == Verdict::not_measured);
+  CHECK(claim(claims, "rcr-profile-48-0.84").ours.find("no run carries") != std::string::npos);
+  CHECK(claim(claims, "rcr-profile-12-220").verdict == Verdict::not_measured);  // not in the sweep
+}

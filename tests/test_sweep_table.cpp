@@ -139,7 +139,8 @@ TEST_CASE("sweep table: CSV layout", "[sweep]") {
   CHECK(header.rfind("label,n_runs,n_incomplete,V_BW_mean,V_BW_sd,V_BW_found,V_BW_record_ended,V_BW_absent,",
                      0) == 0);
   CHECK(header.find(",R_out_th_I_m,R_out_th_II_m,Dt_I,Dt_II,Dt_III,V_mean_over_V_G_phi_mean,"
-                    "V_mean_over_V_G_phi_sd") != std::string::npos);
+                    "V_mean_over_V_G_phi_sd,r_cr_profile_mean,r_cr_profile_sd,r_cr_profile_found,"
+                    "r_cr_profile_judged") != std::string::npos);
   CHECK(table.find("\nC-12-50-0.84,3,1,0.5,0.1,3,0,0,") != std::string::npos);
   const std::string rows = study::runs_csv(runs);
   CHECK(rows.rfind(

@@ -23,12 +23,14 @@ runs = list(csv.DictReader(open(os.path.join(d, "runs.csv"))))
 table = list(csv.DictReader(open(os.path.join(d, "table2.csv"))))
 want_runs = ["label", "seed", "dimension", "domain", "t_end_over_tau", "status", "wall_s",
              "particle_steps_per_s", "steps", "particles"] + Q + \
-            ["r_in_REW_h", "V_mean_over_V_G_phi", "converged", "BW_record_ended", "RW_record_ended"]
+            ["r_in_REW_h", "V_mean_over_V_G_phi", "converged", "BW_record_ended", "RW_record_ended",
+             "r_cr_profile"]
 assert list(runs[0].keys()) == want_runs, list(runs[0].keys())
 want_table = ["label", "n_runs", "n_incomplete"] + \
              [q + s for q in Q for s in ("_mean", "_sd", "_found", "_record_ended", "_absent")] + \
              ["r_in_REW_h_mean", "R_out_th_I_m", "R_out_th_II_m", "Dt_I", "Dt_II", "Dt_III",
-              "V_mean_over_V_G_phi_mean", "V_mean_over_V_G_phi_sd"]
+              "V_mean_over_V_G_phi_mean", "V_mean_over_V_G_phi_sd", "r_cr_profile_mean",
+              "r_cr_profile_sd", "r_cr_profile_found", "r_cr_profile_judged"]
 assert list(table[0].keys()) == want_table, list(table[0].keys())
 assert [(r["label"], r["seed"]) for r in runs] == [
     ("C-12-15-0.7", "1"), ("C-12-15-0.7", "2"), ("C-12-24-0.8", "1"), ("C-12-24-0.8", "2")]
@@ -48,6 +50,9 @@ for r in runs:
             assert got is not None and math.isclose(got, want, rel_tol=1e-8, abs_tol=1e-300), (key, got, want)
     for key in ["converged", "BW_record_ended", "RW_record_ended"]:
         assert r[key] == ("1" if s[key] else "0"), (key, r[key], s[key])
+    # The profile reading: the summary's r_cr_profile, inf where it is null (never caught).
+    want = s["r_cr_profile"]
+    assert (r["r_cr_profile"] == "inf") if want is None else math.isclose(float(r["r_cr_profile"]), want, rel_tol=1e-8)
     assert s["t_end_auto"] is True
 
 bw_only = {"V_BW", "t_DW_in", "t_BW_out"}
@@ -71,6 +76,10 @@ for t in table:
             assert math.isclose(float(t[q + "_sd"]), statistics.stdev(values), rel_tol=1e-7, abs_tol=tol), q
         else:
             assert t[q + "_sd"] == "", q
+    caught = [float(r["r_cr_profile"]) for r in mine if r["r_cr_profile"] != "inf"]
+    assert t["r_cr_profile_judged"] == "2" and int(t["r_cr_profile_found"]) == len(caught), t
+    if caught:
+        assert math.isclose(float(t["r_cr_profile_mean"]), statistics.mean(caught), rel_tol=1e-8)
     v = [float(r["V_mean_over_V_G_phi"]) for r in mine]
     assert math.isclose(float(t["V_mean_over_V_G_phi_mean"]), statistics.mean(v), rel_tol=1e-8)
     assert math.isclose(float(t["V_mean_over_V_G_phi_sd"]), statistics.stdev(v), rel_tol=1e-7,

@@ -11,9 +11,12 @@
 //   bands.csv     per band: arrivals, peak and plateau pressure, durations Dt~_I, Dt~_II, Dt~_III
 //   peaks.csv     <P_peak>(r~) and <P_d,peak>(r~)
 //   fronts.csv    blast front centre and width against t~
+//   catch_up.csv  per judged profile: the BW front, crest and plateau, and whether the TEW_t has
+//                 caught the BW there (profile_catch_up.hpp; summary keys r_cr_profile, t_cr_profile)
 // Velocities are scaled as in the paper (V~ = V / varsigma, varsigma = (R_out,0 - R_in,0)/tau),
 // which is r~ per t~.
 #include <blastgran/core/error.hpp>
+#include <blastgran/diag/profile_catch_up.hpp>
 #include <blastgran/diag/profiles.hpp>
 #include <blastgran/diag/space_time_field.hpp>
 #include <blastgran/diag/wave_tracking.hpp>
@@ -60,6 +63,7 @@ struct RunAnalysis {
   PeakDecay peaks;
   std::vector<FrontWidthSample> fronts;
   std::vector<PressureHistoryCharacteristics> histories;  // one per tracked band (waves.bands)
+  ProfileCatchUp catch_up;                                // the TEW_t's catch-up read off the profiles
 };
 
 /// Tracks the waves on the bands r~ <= r_max_tracking and evaluates the other diagnostics.
@@ -71,6 +75,9 @@ inline RunAnalysis analyze_field(const SpaceTimeField& field, const WaveTracking
   out.peaks = peak_decay(inside, options.smoothing_samples);
   out.fronts = front_width_history(inside);
   for (const auto& b : out.waves.bands) out.histories.push_back(history_characteristics(b));
+  ProfileCatchUpOptions catch_up;
+  catch_up.distinct_peak_fraction = options.distinct_peak_fraction;  // one caught-up cut for both readings
+  out.catch_up = profile_catch_up(inside, out.waves.bands, catch_up);
   return out;
 }
 
@@ -100,13 +107,23 @@ inline double or_nan(const std::optional<double>& x) {
 
 }  // namespace detail
 
-/// Writes waves.json, bands.csv, peaks.csv and fronts.csv into `folder` and adds the summary
-/// keys to `summary`.
+/// The profile reading's keys: r~_cr,profile and its t~ (null where the TEW_t never catches the BW).
+inline void add_catch_up_keys(io::Json& summary, const ProfileCatchUp& c) {
+  summary["r_cr_profile"] = std::isfinite(c.r_cr) ? io::Json(c.r_cr) : io::Json();
+  summary["t_cr_profile"] = c.t_cr ? io::Json(*c.t_cr) : io::Json();
+}
+
+/// Writes waves.json, bands.csv, peaks.csv, fronts.csv and catch_up.csv into `folder` and adds
+/// the summary keys to `summary`.
 inline void write_analysis(const std::filesystem::path& folder, const RunAnalysis& a, io::Json& summary) {
   io::ensure_folder(folder);
   add_summary_keys(summary, a.waves);
+  add_catch_up_keys(summary, a.catch_up);
   auto waves = io::Json::object();
   add_summary_keys(waves, a.waves);
+  add_catch_up_keys(waves, a.catch_up);
+  waves["caught_fraction_after_profile"] =
+      a.catch_up.caught_fraction_after ? io::Json(*a.catch_up.caught_fraction_after) : io::Json();
   waves["BW"] = detail::trajectory_json(a.waves.BW);
   waves["TEW_t"] = detail::trajectory_json(a.waves.TEW_t);
   waves["RW"] = detail::trajectory_json(a.waves.RW);
@@ -160,6 +177,26 @@ inline void write_analysis(const std::filesystem::path& folder, const RunAnalysi
   fronts.add_column("r_centre_scaled", fc);
   fronts.add_column("width_scaled", fw);
   io::write_csv(folder / "fronts.csv", fronts);
+
+  io::CsvTable catch_up;
+  std::vector<double> ct, cf, cc, cPc, cPp, ce, cu;
+  for (const auto& s : a.catch_up.samples) {
+    ct.push_back(s.t);
+    cf.push_back(s.r_front);
+    cc.push_back(s.r_crest);
+    cPc.push_back(s.P_crest_Pa);
+    cPp.push_back(s.P_plateau_Pa);
+    ce.push_back(s.excess);
+    cu.push_back(s.caught_up ? 1.0 : 0.0);
+  }
+  catch_up.add_column("t_scaled", ct);
+  catch_up.add_column("r_front_scaled", cf);
+  catch_up.add_column("r_crest_scaled", cc);
+  catch_up.add_column("P_crest_Pa", cPc);
+  catch_up.add_column("P_plateau_Pa", cPp);
+  catch_up.add_column("excess", ce);
+  catch_up.add_column("caught_up", cu);
+  io::write_csv(folder / "catch_up.csv", catch_up);
 }
 
 }  // namespace blastgran::diag

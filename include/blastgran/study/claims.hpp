@@ -307,6 +307,42 @@ inline Claim presence_claim(const Table2& table, std::string id, std::string sta
   return c;
 }
 
+/// The catch-up read off the radial profiles (diag/profile_catch_up.hpp) for one system: caught in
+/// r_cr_profile_found of the r_cr_profile_judged runs; the verdict as presence_claim's.
+inline Claim profile_catch_up_claim(const Table2& table, std::string id, std::string statement,
+                                    std::string source, std::string paper, const std::string& label,
+                                    bool expect_caught) {
+  Claim c{std::move(id),
+          std::move(statement),
+          std::move(source),
+          std::move(paper),
+          {},
+          Verdict::not_measured,
+          "read off the radial profiles: the crest stands less than the caught-up cut above the plateau "
+          "behind it (catch_up.csv; docs/results/tew_t/profile/)",
+          {},
+          {}};
+  const auto* row = table.find(label);
+  if (!row) {
+    c.ours = label + " not in the sweep";
+    return c;
+  }
+  const int n = row->count("r_cr_profile_judged"), caught = row->count("r_cr_profile_found");
+  if (n == 0) {
+    c.ours = fmt::format("{}: no run carries the profile reading", label);
+    return c;
+  }
+  c.ours = fmt::format("{}: caught in the profiles in {} of {} runs", label, caught, n);
+  if (caught > 0) {
+    const auto mean = row->get("r_cr_profile_mean"), sd = row->get("r_cr_profile_sd");
+    c.ours += fmt::format(" (r~_cr,profile {}{})", mean ? fmt::format("{:.3g}", *mean) : std::string("none"),
+                          sd ? fmt::format(" +- {:.2g}", *sd) : std::string());
+  }
+  const int agree = expect_caught ? caught : n - caught, contrary = n - agree;
+  c.verdict = agree == n ? Verdict::agrees : contrary == n ? Verdict::opposite : Verdict::inconclusive;
+  return c;
+}
+
 /// R_out,th / R_in,0 of a row (threshold "I" or "II"): the paper's double-tilde scaling.
 inline std::optional<double> scaled_threshold(const Table2Row& row, std::string_view which) {
   const auto t = row.get(which == "I" ? "R_out_th_I_m" : "R_out_th_II_m");
@@ -567,6 +603,27 @@ inline std::vector<Claim> paper_claims(const Table2& table) {
   claims.push_back(
       presence_claim(table, "rcr-12-0.84", "the TEW_t does not catch the BW before the outer surface",
                      "Sec. 5.2, Fig. 12a; Sec. 5.3", "not caught", "C-12-50-0.84", "r_cr", false));
+
+  // --- The same catch-up read off the radial profiles, as Fig. 10 shows it.
+  claims.push_back(
+      profile_catch_up_claim(table, "rcr-profile-48-0.52",
+                             "the TEW_t catches the BW inside the ring: the profile's crest is worn "
+                             "down to the plateau",
+                             "Sec. 5.2, Fig. 10d (by t~ = 3.98)", "caught", "C-48-150-0.52", true));
+  claims.push_back(
+      profile_catch_up_claim(table, "rcr-profile-48-0.69",
+                             "the TEW_t catches the BW inside the ring: the profile's crest is worn "
+                             "down to the plateau",
+                             "Sec. 5.2, Fig. 10d (by t~ = 3.98)", "caught", "C-48-150-0.69", true));
+  claims.push_back(profile_catch_up_claim(table, "rcr-profile-12-220",
+                                          "the TEW_t catches the BW inside the thickest ring (profiles)",
+                                          "Sec. 5.3, Fig. 16a-b", "caught", "C-12-220-0.84", true));
+  claims.push_back(profile_catch_up_claim(
+      table, "rcr-profile-48-0.84", "the TEW_t does not catch the BW before the outer surface (profiles)",
+      "Sec. 5.2, Fig. 12a; Sec. 5.3", "not caught", "C-48-150-0.84", false));
+  claims.push_back(profile_catch_up_claim(
+      table, "rcr-profile-12-0.84", "the TEW_t does not catch the BW before the outer surface (profiles)",
+      "Sec. 5.2, Fig. 12a; Sec. 5.3", "not caught", "C-12-50-0.84", false));
 
   // --- Sec. 5.1: the RW dies before the inner surface in the loosest small rings only.
   for (const char* label : {"C-12-50-0.4", "C-12-50-0.52", "C-12-50-0.6"})

@@ -170,6 +170,8 @@ inline RunRecord read_run_record(const std::filesystem::path& folder, const std:
   for (auto q : table_quantities) r.values[std::string(q)] = s.number(std::string(q));
   r.values["r_in_REW_h"] = s.number("r_in_REW_h");
   r.values["V_mean_over_V_G_phi"] = s.number("V_mean_over_V_G_phi");
+  r.values["r_cr_profile"] = s.number("r_cr_profile");
+  r.profile_judged = s.has("r_cr_profile");
   r.converged = s.boolean("converged");
   r.BW_record_ended = s.boolean("BW_record_ended");
   r.RW_record_ended = s.boolean("RW_record_ended");

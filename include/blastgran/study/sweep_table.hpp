@@ -14,6 +14,9 @@
 //  * absent: none, and settled: the wave died (V_RW, t_SSW_in of a loose ring), the TEW_t did not
 //    catch the BW inside the ring (r_cr), or the tracker found no such wave (V_TEW_t of a thin ring).
 // Runs that did not complete (failed, interrupted, not yet run) count in n_incomplete only.
+// The catch-up read off the radial profiles (diag/profile_catch_up.hpp) is a second reading of
+// r_cr, kept apart: r_cr_profile_found of r_cr_profile_judged runs (those whose summary carries
+// it; runs by a binary before it are not judged), with the mean and sd of r~_cr,profile.
 #include <blastgran/core/error.hpp>
 #include <blastgran/model/label.hpp>
 #include <blastgran/model/system_model.hpp>
@@ -24,6 +27,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -46,6 +50,9 @@ struct RunRecord {
   std::optional<double> t_end_over_tau, wall_s, particle_steps_per_s, steps, particles;
   std::map<std::string, std::optional<double>> values;  // table_quantities, r_in_REW_h, V_mean_over_V_G_phi
   std::optional<bool> converged, BW_record_ended, RW_record_ended;
+  // The summary carries the profile reading of the catch-up (values["r_cr_profile"], null where the
+  // profiles never show it); summaries of runs before it do not, and their runs are not counted.
+  bool profile_judged = false;
 
   bool complete() const { return status == "complete"; }
   std::optional<double> value(std::string_view key) const {
@@ -97,6 +104,8 @@ struct SystemRow {
   int n_incomplete = 0;  // failed, interrupted or not yet run
   std::map<std::string, QuantityStats> quantities;
   Spread r_in_REW_h, V_mean_over_V_G_phi;
+  Spread r_cr_profile;     // the catch-up read off the profiles, over the runs that found it
+  int profile_judged = 0;  // runs whose summary carries the profile reading
   // Eqs. 6-8 (model/wave_timing.hpp, solved in physical units) and Eqs. 15-17 at r~ = 0.5, from
   // the means of this system's runs; empty where a mean is missing, +inf where never reached.
   std::optional<double> R_out_th_I_m, R_out_th_II_m;
@@ -111,7 +120,7 @@ inline SystemRow aggregate(const std::string& label, const std::vector<RunRecord
   SystemRow row;
   row.label = label;
   std::map<std::string, std::vector<double>> found;
-  std::vector<double> r_in, v_mean;
+  std::vector<double> r_in, v_mean, r_cr_profile;
   for (const auto& run : runs) {
     if (run.label != label) continue;
     if (!run.complete()) {
@@ -128,6 +137,10 @@ inline SystemRow aggregate(const std::string& label, const std::vector<RunRecord
     }
     if (const auto v = run.value("r_in_REW_h")) r_in.push_back(*v);
     if (const auto v = run.value("V_mean_over_V_G_phi")) v_mean.push_back(*v);
+    if (run.profile_judged) {
+      ++row.profile_judged;
+      if (const auto v = run.value("r_cr_profile")) r_cr_profile.push_back(*v);
+    }
   }
   for (auto q : table_quantities) {
     auto& stats = row.quantities[std::string(q)];
@@ -136,6 +149,7 @@ inline SystemRow aggregate(const std::string& label, const std::vector<RunRecord
   }
   row.r_in_REW_h = spread(r_in);
   row.V_mean_over_V_G_phi = spread(v_mean);
+  row.r_cr_profile = spread(r_cr_profile);
 
   const auto mean = [&](std::string_view q) { return row.quantities[std::string(q)].spread.mean; };
   const auto t_DW = mean("t_DW_in"), t_REWh = mean("t_REW_h_in"), V_BW = mean("V_BW"),
@@ -188,8 +202,8 @@ inline std::vector<std::string> runs_columns() {
                                     "t_end_over_tau", "status",   "wall_s",    "particle_steps_per_s",
                                     "steps",          "particles"};
   for (auto q : table_quantities) names.emplace_back(q);
-  for (const char* extra :
-       {"r_in_REW_h", "V_mean_over_V_G_phi", "converged", "BW_record_ended", "RW_record_ended"})
+  for (const char* extra : {"r_in_REW_h", "V_mean_over_V_G_phi", "converged", "BW_record_ended",
+                            "RW_record_ended", "r_cr_profile"})
     names.emplace_back(extra);
   return names;
 }
@@ -218,6 +232,11 @@ inline std::string runs_csv(const std::vector<RunRecord>& runs) {
     cells.push_back(cell(r.converged));
     cells.push_back(cell(r.BW_record_ended));
     cells.push_back(cell(r.RW_record_ended));
+    // r_cr_profile: inf where the profiles never show the catch-up, empty where not judged.
+    cells.push_back(!r.profile_judged
+                        ? std::string()
+                        : cell(std::optional<double>(
+                              r.value("r_cr_profile").value_or(std::numeric_limits<double>::infinity()))));
     out += join(cells);
   }
   return out;
@@ -231,7 +250,8 @@ inline std::vector<std::string> table_columns() {
     for (const char* suffix : {"_mean", "_sd", "_found", "_record_ended", "_absent"})
       names.push_back(std::string(q) + suffix);
   for (const char* extra : {"r_in_REW_h_mean", "R_out_th_I_m", "R_out_th_II_m", "Dt_I", "Dt_II", "Dt_III",
-                            "V_mean_over_V_G_phi_mean", "V_mean_over_V_G_phi_sd"})
+                            "V_mean_over_V_G_phi_mean", "V_mean_over_V_G_phi_sd", "r_cr_profile_mean",
+                            "r_cr_profile_sd", "r_cr_profile_found", "r_cr_profile_judged"})
     names.emplace_back(extra);
   return names;
 }
@@ -251,8 +271,11 @@ inline std::string table_csv(const std::vector<SystemRow>& rows) {
       cells.push_back(fmt::format("{}", s.absent));
     }
     for (const auto& x : {row.r_in_REW_h.mean, row.R_out_th_I_m, row.R_out_th_II_m, row.Dt_I, row.Dt_II,
-                          row.Dt_III, row.V_mean_over_V_G_phi.mean, row.V_mean_over_V_G_phi.sd})
+                          row.Dt_III, row.V_mean_over_V_G_phi.mean, row.V_mean_over_V_G_phi.sd,
+                          row.r_cr_profile.mean, row.r_cr_profile.sd})
       cells.push_back(cell(x));
+    cells.push_back(fmt::format("{}", row.r_cr_profile.found));
+    cells.push_back(fmt::format("{}", row.profile_judged));
     out += join(cells);
   }
   return out;

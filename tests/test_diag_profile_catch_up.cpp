@@ -1,0 +1,165 @@
+// The profile reading of the TEW_t's catch-up (diag/profile_catch_up.hpp) on planted fields whose
+// catch-up radius is known in closed form, and on a field where it and the band histories'
+// reading must disagree.
+#include <blastgran/diag/profile_catch_up.hpp>
+#include <blastgran/diag/run_analysis.hpp>
+#include <blastgran/diag/space_time_field.hpp>
+#include <blastgran/diag/wave_tracking.hpp>
+#include <blastgran/model/scaling.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+namespace diag = blastgran::diag;
+namespace model = blastgran::model;
+
+namespace {
+
+constexpr int band_count = 100;  // r~ band width 0.01
+constexpr double dt = 0.01;      // t~ between samples
+constexpr double V_BW = 0.5;     // r~ per t~: the front is at r~ = V_BW t~
+
+/// A field <P>(r~, t~) = shape(r~, t~) on bands of width 0.01 over the ring, inner surface at rest.
+diag::SpaceTimeField planted(const std::function<double(double, double)>& shape, double t_end) {
+  std::vector<double> r;
+  for (int i = 0; i < band_count; ++i) r.push_back((i + 0.5) / band_count);
+  diag::SpaceTimeField f(model::ScaledCoordinates{0.012, 0.062, 1e-5}, r);
+  std::vector<double> P(r.size()), zero(r.size(), 0.0), phi(r.size(), 0.8);
+  for (int k = 1; k * dt <= t_end + 1e-12; ++k) {
+    const double t = k * dt;
+    for (std::size_t i = 0; i < r.size(); ++i) P[i] = shape(r[i], t);
+    f.append_scaled(t, P, zero, zero, phi, 0.0, 1.0);
+  }
+  return f;
+}
+
+/// Behind the front r_f = V_BW t: the plateau P_p, and a triangular crest of height A(t) and
+/// length L(t) that the TEW_t (faster than the BW by dV) wears down: L = L0 - dV t, A = A0 L/L0.
+/// The crest stands less than the cut c of itself above the plateau once A < c/(1 - c) P_p.
+struct WornCrest {
+  double P_p = 1e6, A0 = 2e6, L0 = 0.15, dV = 0.1;  // Pa, Pa, r~, r~ per t~
+  double length(double t) const { return std::max(0.0, L0 - dV * t); }
+  double operator()(double r, double t) const {
+    const double front = V_BW * t;
+    if (r > front) return 0.0;
+    const double L = length(t);
+    const double crest = L > 0.0 ? A0 * L / L0 * std::max(0.0, 1.0 - (front - r) / L) : 0.0;
+    return P_p + crest;
+  }
+  /// r~ of the front when the crest's excess falls to the cut c.
+  double r_cr(double c) const {
+    const double A = c / (1.0 - c) * P_p;
+    const double t = (L0 - A / A0 * L0) / dV;
+    return V_BW * t;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("profile catch-up: a crest worn down by a faster TEW_t is caught where its excess reaches the cut",
+          "[diag][catch_up]") {
+  const WornCrest crest;
+  const auto field = planted(crest, 2.1);  // the front leaves the ring at t~ = 2
+  const auto waves = diag::track_waves(field);
+  diag::ProfileCatchUpOptions o;
+  o.smoothing_bands = 1;  // the planted profile has no noise: read it band by band
+  const auto c = diag::profile_catch_up(field, waves.bands, o);
+  REQUIRE(std::isfinite(c.r_cr));
+  // Closed form: r~_cr = 0.684 at the cut 0.15. The front band lags the front by up to one band
+  // (0.01), during which the crest is up to 0.01 shorter: that can put the caught-up test up to
+  // (0.01 + A/A0 L0) / dV t~ earlier, r~ 0.634 (WornCrest with L0 - 0.01); the persistence of 3
+  // samples can put it up to 0.015 later.
+  const double exact = crest.r_cr(0.15);
+  CHECK(exact == Approx(0.6838).margin(1e-4));
+  CHECK(c.r_cr >= 0.634 - 1e-9);
+  CHECK(c.r_cr <= exact + 0.015 + 1e-9);
+  REQUIRE(c.caught_fraction_after);
+  CHECK(*c.caught_fraction_after == Approx(1.0));  // the crest never grows back
+  // The excess is at most the triangle's A/(P_p + A) (the front band lags the front); where the
+  // plateau's stretch (40-90 % of the way back, bands from r~ 0.005) lies clear of the triangle,
+  // the plateau is P_p itself. Early profiles, whose decline reaches into that stretch, are not
+  // judged: none is caught before the closed form allows.
+  REQUIRE(c.samples.size() > 100);
+  for (const auto& s : c.samples) {
+    const double A = crest.A0 * crest.length(s.t) / crest.L0;
+    CHECK(s.excess <= A / (crest.P_p + A) + 1e-12);
+    if (0.4 * (s.r_crest - 0.005) > crest.length(s.t) + 0.02)
+      CHECK(s.P_plateau_Pa == Approx(crest.P_p).epsilon(1e-12));
+    if (s.caught_up) CHECK(s.r_front >= 0.634 - 1e-9);
+  }
+  // With the default 3-band smoothing the crest is lower, so the catch-up comes earlier, by less
+  // than the smoothing's reach of one band on each side (0.02 of crest length: 0.1 t~, 0.05 r~).
+  const auto smoothed = diag::profile_catch_up(field, waves.bands);
+  REQUIRE(std::isfinite(smoothed.r_cr));
+  CHECK(smoothed.r_cr <= c.r_cr + 1e-9);
+  CHECK(smoothed.r_cr >= c.r_cr - 0.05 - 1e-9);
+}
+
+TEST_CASE("profile catch-up: a crest that keeps its height is never caught", "[diag][catch_up]") {
+  WornCrest crest;
+  crest.dV = 0.0;  // the TEW_t runs at the BW's speed
+  const auto field = planted(crest, 2.1);
+  const auto waves = diag::track_waves(field);
+  const auto c = diag::profile_catch_up(field, waves.bands);
+  CHECK(std::isinf(c.r_cr));
+  CHECK_FALSE(c.t_cr);
+  CHECK_FALSE(c.caught_fraction_after);
+  // Every judged profile: the fronts short of the outer surface's 2 bands, with a flat plateau
+  // (the decline may reach a tenth of the crest into its stretch); the excess is the triangle's
+  // 2/3, less the front band's lag (0.01 of 0.15), the 3-band smoothing and that tenth.
+  REQUIRE(c.samples.size() > 100);
+  for (const auto& s : c.samples) {
+    CHECK(s.r_front <= 0.98 + 1e-9);
+    CHECK(s.excess > 0.5);
+    CHECK(s.excess < 2.0 / 3.0 + 1e-12);
+  }
+  // The caught-up cut is the band histories' one: at 0.9 even this crest counts as caught.
+  diag::WaveTrackingOptions loose;
+  loose.distinct_peak_fraction = 0.9;
+  CHECK(std::isfinite(diag::analyze_field(field, loose).catch_up.r_cr));
+  CHECK(std::isinf(diag::analyze_field(field).catch_up.r_cr));
+}
+
+TEST_CASE("profile catch-up: a wave that weakens as it spreads is caught in space, not in time",
+          "[diag][catch_up]") {
+  // A flat step behind the front whose level falls with time (the wave spreads and compacts the
+  // ring): every profile is a jump onto a plateau, caught up from the first judged sample, while
+  // each band's history rises to the level at its arrival and then falls, a distinct peak.
+  const auto field =
+      planted([](double r, double t) { return r > V_BW * t ? 0.0 : 1e7 * std::exp(-t / 0.8); }, 2.1);
+  const auto waves = diag::track_waves(field);
+  const auto c = diag::profile_catch_up(field, waves.bands);
+  REQUIRE(std::isfinite(c.r_cr));
+  // The first judged front: 6 bands behind the crest, which sits in the front band.
+  CHECK(c.r_cr <= 0.085 + 1e-9);
+  CHECK(*c.caught_fraction_after == Approx(1.0));
+  int distinct_in_time = 0, caught_in_time = 0;
+  for (const auto& b : waves.bands) {
+    if (!b.valid || b.r > 0.8) continue;  // bands whose histories hold a full plateau window
+    distinct_in_time += !b.caught_up;
+    caught_in_time += b.caught_up;
+  }
+  CHECK(caught_in_time == 0);
+  CHECK(distinct_in_time > 50);
+  CHECK(diag::analyze_field(field).catch_up.r_cr == Approx(c.r_cr));  // a run's analysis carries it
+}
+
+TEST_CASE("profile catch-up: options out of range are refused", "[diag][catch_up]") {
+  const auto field = planted(WornCrest{}, 0.5);
+  const auto waves = diag::track_waves(field);
+  diag::ProfileCatchUpOptions o;
+  o.smoothing_bands = 2;
+  CHECK_THROWS_WITH(diag::profile_catch_up(field, waves.bands, o), Catch::Contains("must be odd"));
+  o = {};
+  o.distinct_peak_fraction = 1.0;
+  CHECK_THROWS_WITH(diag::profile_catch_up(field, waves.bands, o), Catch::Contains("(0, 1)"));
+  o = {};
+  o.persistence = 0;
+  CHECK_THROWS_WITH(diag::profile_catch_up(field, waves.bands, o), Catch::Contains("persistence 0"));
+  CHECK_THROWS_WITH(diag::profile_catch_up(field, std::vector<diag::BandWaveTimes>(3)),
+                    Catch::Contains("3 band arrivals for 100 bands"));
+}
