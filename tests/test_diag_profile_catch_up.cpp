@@ -124,6 +124,32 @@ TEST_CASE("profile catch-up: a crest that keeps its height is never caught", "[d
   CHECK(std::isinf(diag::analyze_field(field).catch_up.r_cr));
 }
 
+TEST_CASE("profile catch-up: a short flat stretch followed by distinct crests is not the catch-up",
+          "[diag][catch_up]") {
+  // The kept crest of the previous case, flattened for t~ in [0.8, 0.9) (11 samples, the front at
+  // r~ 0.40-0.45), distinct again for the 1.1 t~ after: the share caught up from the blip on is
+  // about 11 of 120 judged samples, below one half.
+  const WornCrest kept{1e6, 2e6, 0.15, 0.0};
+  const auto field = planted(
+      [&](double r, double t) {
+        const double p = kept(r, t);
+        return t >= 0.8 - 1e-9 && t < 0.9 - 1e-9 && p > 0.0 ? kept.P_p : p;
+      },
+      2.1);
+  const auto waves = diag::track_waves(field);
+  const auto c = diag::profile_catch_up(field, waves.bands);
+  CHECK(std::isinf(c.r_cr));
+  REQUIRE(std::count_if(c.samples.begin(), c.samples.end(), [](const auto& s) { return s.caught_up; }) >= 3);
+  diag::ProfileCatchUpOptions any;
+  any.min_caught_after = 0.01;  // any run of 3 counts: the blip
+  const auto blip = diag::profile_catch_up(field, waves.bands, any);
+  REQUIRE(std::isfinite(blip.r_cr));
+  // The front at the blip's start is r~ 0.40; the bands just behind it lose their arrival peak to
+  // the blip (their history peaks after it), so the front band can lag by a band more: 0.38-0.40.
+  CHECK(blip.r_cr == Approx(0.39).margin(0.011));
+  CHECK(*blip.caught_fraction_after < 0.2);
+}
+
 TEST_CASE("profile catch-up: a wave that weakens as it spreads is caught in space, not in time",
           "[diag][catch_up]") {
   // A flat step behind the front whose level falls with time (the wave spreads and compacts the
@@ -160,6 +186,9 @@ TEST_CASE("profile catch-up: options out of range are refused", "[diag][catch_up
   o = {};
   o.persistence = 0;
   CHECK_THROWS_WITH(diag::profile_catch_up(field, waves.bands, o), Catch::Contains("persistence 0"));
+  o = {};
+  o.min_caught_after = 0.0;
+  CHECK_THROWS_WITH(diag::profile_catch_up(field, waves.bands, o), Catch::Contains("share 0 must lie"));
   CHECK_THROWS_WITH(diag::profile_catch_up(field, std::vector<diag::BandWaveTimes>(3)),
                     Catch::Contains("3 band arrivals for 100 bands"));
 }

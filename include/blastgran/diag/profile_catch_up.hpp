@@ -24,9 +24,11 @@
 //  * the profile is caught up when the crest stands less than `distinct_peak_fraction` of itself
 //    above the plateau (track_waves' cut, so both readings use one criterion).
 // r~_cr,profile is the front band's r~ at the first of `persistence` consecutive caught-up
-// samples; +inf when the TEW_t never catches the BW before the front comes within
-// `surface_reach_bands` bands of the outer surface (where the surface's reflection shapes the
-// profile).
+// samples after which the profiles stay caught up: at least `min_caught_after` of the judged
+// samples from there on. Once the TEW_t has caught the BW nothing builds the crest up again, so a
+// short caught-up stretch followed by distinct crests is noise, not the catch-up. +inf when the
+// TEW_t never catches the BW before the front comes within `surface_reach_bands` bands of the
+// outer surface (where the surface's reflection shapes the profile).
 #include <blastgran/core/error.hpp>
 #include <blastgran/diag/space_time_field.hpp>
 #include <blastgran/diag/wave_tracking.hpp>
@@ -45,6 +47,7 @@ struct ProfileCatchUpOptions {
   int crest_bands = 3;                   // the crest lies within this many bands inward of the front band
   double distinct_peak_fraction = 0.15;  // a crest less than this above the plateau: caught up
   int persistence = 3;                   // caught up in this many consecutive samples
+  double min_caught_after = 0.5;         // ...and in this share of the judged samples from there on
   int min_bands_behind = 6;              // fewer loaded bands behind the crest: not judged
   double plateau_flatness = 0.1;     // the plateau line's change from the inner surface to the crest, / crest
   double surface_reach_bands = 2.0;  // fronts this close to the outer surface: not judged
@@ -58,6 +61,8 @@ struct ProfileCatchUpOptions {
             "profile catch-up: distinct peak fraction {} must lie in (0, 1)", distinct_peak_fraction);
     require(persistence >= 1 && persistence <= 100000,
             "profile catch-up: persistence {} must lie in [1, 100000]", persistence);
+    require(min_caught_after > 0.0 && min_caught_after <= 1.0,
+            "profile catch-up: minimum caught-up share {} must lie in (0, 1]", min_caught_after);
     require(min_bands_behind >= 2 && min_bands_behind <= 100000,
             "profile catch-up: minimum bands behind the crest {} must lie in [2, 100000]", min_bands_behind);
     require(plateau_flatness > 0.0 && plateau_flatness <= 1.0,
@@ -156,16 +161,20 @@ inline ProfileCatchUp profile_catch_up(const SpaceTimeField& field, std::span<co
     s.caught_up = s.excess < o.distinct_peak_fraction;
     out.samples.push_back(s);
   }
+  // Caught-up samples from each sample on (suffix counts), then the first qualifying run.
+  const std::size_t n = out.samples.size();
+  std::vector<std::size_t> caught_from(n + 1, 0);
+  for (std::size_t k = n; k-- > 0;) caught_from[k] = caught_from[k + 1] + (out.samples[k].caught_up ? 1 : 0);
   int run = 0;
-  for (std::size_t k = 0; k < out.samples.size(); ++k) {
+  for (std::size_t k = 0; k < n; ++k) {
     run = out.samples[k].caught_up ? run + 1 : 0;
-    if (run < o.persistence) continue;
+    if (run != o.persistence) continue;  // each run of caught-up samples is tried once, at its start
     const std::size_t start = k + 1 - std::size_t(o.persistence);
+    const double share = double(caught_from[start]) / double(n - start);
+    if (share < o.min_caught_after) continue;
     out.r_cr = out.samples[start].r_front;
     out.t_cr = out.samples[start].t;
-    const auto caught = std::count_if(out.samples.begin() + std::ptrdiff_t(start), out.samples.end(),
-                                      [](const ProfileCatchUpSample& x) { return x.caught_up; });
-    out.caught_fraction_after = double(caught) / double(out.samples.size() - start);
+    out.caught_fraction_after = share;
     break;
   }
   return out;
