@@ -320,3 +320,27 @@ TEST_CASE("the catch-up read off the profiles: counted over the runs that carry 
   CHECK(claim(claims, "rcr-profile-48-0.84").ours.find("no run carries") != std::string::npos);
   CHECK(claim(claims, "rcr-profile-12-220").verdict == Verdict::not_measured);  // not in the sweep
 }
+
+TEST_CASE("tables of a sweep before the profile reading are read in today's layout", "[study][claims]") {
+  // Today's tables of runs without the profile reading, their trailing profile columns cut off
+  // (the older layout), read back: byte for byte today's tables.
+  const auto cut = [](const std::string& text, int fields) {
+    std::string out;
+    for (std::size_t at = 0, end; (end = text.find('\n', at)) != std::string::npos; at = end + 1) {
+      std::string line = text.substr(at, end - at);
+      for (int k = 0; k < fields; ++k) line.erase(line.rfind(','));
+      out += line + "\n";
+    }
+    return out;
+  };
+  const auto table = table_text(example_runs(), example_labels);
+  const auto runs = study::runs_csv(example_runs());
+  CHECK(cut(table, 4).find("r_cr_profile") == std::string::npos);
+  CHECK(study::with_profile_columns(cut(table, 4), true) == table);
+  CHECK(study::with_profile_columns(cut(runs, 1), false) == runs);
+  CHECK(study::with_profile_columns(table, true) == table);  // today's layout: unchanged
+  // Another layout is left to the parser, which names the column.
+  const std::string other = cut(table, 5);
+  CHECK(study::with_profile_columns(other, true) == other);
+  CHECK_THROWS_WITH(study::parse_table2(other, "t.csv"), Catch::Contains("where a sweep's table2.csv has"));
+}

@@ -63,8 +63,11 @@ SweepInput read_sweep(const fs::path& dir) {
                     version_string,
                     {},
                     record.string("scene_fnv1a").value_or("")};
-  in.table_text = io::read_regular_file(dir / "table2.csv", study::max_sweep_table_bytes, "sweep table");
-  in.runs_text = io::read_regular_file(dir / "runs.csv", study::max_sweep_table_bytes, "sweep table");
+  // A sweep's tables from before the profile reading are read in today's layout (with_profile_columns).
+  in.table_text = study::with_profile_columns(
+      io::read_regular_file(dir / "table2.csv", study::max_sweep_table_bytes, "sweep table"), true);
+  in.runs_text = study::with_profile_columns(
+      io::read_regular_file(dir / "runs.csv", study::max_sweep_table_bytes, "sweep table"), false);
   study::parse_table2(in.table_text, (dir / "table2.csv").string());  // checked here, parsed again merged
   study::parse_run_statuses(in.runs_text, (dir / "runs.csv").string());
   return in;

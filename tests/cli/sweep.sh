@@ -98,6 +98,20 @@ same_tables() {
   diff <(strip "$out/a/runs.csv") <(strip "$1/runs.csv") >&2 || { echo "sweep: runs.csv differs after $2" >&2; exit 1; }
 }
 
+# The two readings of the catch-up per system (benchmarks/tew_t/catch_up_readings.py) from the
+# same folder: one row per system, its counts those of table2.csv.
+/usr/bin/python3 "$(dirname "$0")/../../benchmarks/tew_t/catch_up_readings.py" "$out/a" --csv > "$out/readings.csv"
+/usr/bin/python3 - "$out/a" "$out/readings.csv" <<'PY'
+import csv, os, sys
+table = list(csv.DictReader(open(os.path.join(sys.argv[1], "table2.csv"))))
+rows = list(csv.DictReader(open(sys.argv[2])))
+assert [r["system"] for r in rows] == [t["label"] for t in table], rows
+for r, t in zip(rows, table):
+    assert r["history_caught"] == "%s of %s" % (t["r_cr_found"], t["n_runs"]), (r, t["r_cr_found"])
+    assert r["profile_caught"] == "%s of %s" % (t["r_cr_profile_found"], t["r_cr_profile_judged"]), r
+    assert (r["r_cr_profile"] == "-") == (t["r_cr_profile_found"] == "0"), r
+PY
+
 # 2. Killed after its first run completes (SIGTERM to the process group), then restarted.
 mkdir -p "$out/b"
 echo "the user's notes" > "$out/b/notes.txt"

@@ -112,6 +112,33 @@ struct Table2 {
   }
 };
 
+/// The tables of a sweep made before the profile reading of the catch-up (before 5dd11ac) lack its
+/// trailing columns: r_cr_profile in runs.csv, r_cr_profile_mean/_sd/_found/_judged in table2.csv.
+/// Such a text is returned in today's layout, every row with those cells empty (runs.csv) or with
+/// no run judged (table2.csv), so that an older sweep is reported, and merged with a newer one, as
+/// it was; any other text is returned as it is (the parsers judge it).
+inline std::string with_profile_columns(std::string_view text, bool table2) {
+  const std::vector<std::string> now = table2 ? table_columns() : runs_columns();
+  const std::size_t added = table2 ? 4 : 1;
+  const std::string filler = table2 ? ",,,0,0" : ",";
+  std::string before, after;
+  for (std::size_t k = 0; k < now.size(); ++k) (k + added < now.size() ? before : after) += "," + now[k];
+  const std::size_t end = text.find('\n');
+  std::string_view head = text.substr(0, end);
+  if (head.ends_with('\r')) head.remove_suffix(1);
+  if (end == std::string_view::npos || head != std::string_view(before).substr(1)) return std::string(text);
+  std::string out = std::string(head) + after + "\n";
+  for (std::size_t at = end + 1; at < text.size();) {
+    std::size_t next = text.find('\n', at);
+    if (next == std::string_view::npos) next = text.size();
+    std::string_view line = text.substr(at, next - at);
+    if (line.ends_with('\r')) line.remove_suffix(1);
+    if (!line.empty()) out += std::string(line) + filler + "\n";
+    at = next + 1;
+  }
+  return out;
+}
+
 /// Parses table2.csv text: the header must be the writer's (table_columns(), in order), counts
 /// (n_runs, n_incomplete, *_found, *_record_ended, *_absent) non-negative integers with
 /// found + record_ended + absent = n_runs, each label once.
