@@ -6,16 +6,20 @@
 #include <blastgran/core/error.hpp>
 #include <blastgran/study/claims.hpp>
 #include <blastgran/study/paper_comparison.hpp>
+#include <blastgran/study/sweep_folder.hpp>
 #include <blastgran/study/sweep_table.hpp>
 #include <blastgran/study/sweep_table_read.hpp>
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "input_error.hpp"
+#include "scratch_folder.hpp"
 
 using namespace blastgran;
 using study::RunRecord;
@@ -343,4 +347,18 @@ TEST_CASE("tables of a sweep before the profile reading are read in today's layo
   const std::string other = cut(table, 5);
   CHECK(study::with_profile_columns(other, true) == other);
   CHECK_THROWS_WITH(study::parse_table2(other, "t.csv"), Catch::Contains("where a sweep's table2.csv has"));
+}
+
+TEST_CASE("a run whose profiles were too seldom judged is not counted", "[study][claims]") {
+  // summary.json of a run: the reading from 2 judged profiles decides nothing; from 3 it does.
+  const testing::ScratchFolder scratch("profile-judged");
+  const auto dir = scratch("run");
+  std::filesystem::create_directories(dir);
+  for (const auto& [profiles, judged] : {std::pair{2, false}, std::pair{3, true}}) {
+    std::ofstream(dir / "summary.json")
+        << "{\"label\": \"C-12-50-0.84\", \"seed\": 1, \"r_cr_profile\": null, "
+        << "\"catch_up_profiles\": " << profiles << "}";
+    const auto r = study::read_run_record(dir, "C-12-50-0.84", 1, 2, "22.5-mirror", "pending");
+    CHECK(r.profile_judged == judged);
+  }
 }

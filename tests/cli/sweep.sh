@@ -50,9 +50,13 @@ for r in runs:
             assert got is not None and math.isclose(got, want, rel_tol=1e-8, abs_tol=1e-300), (key, got, want)
     for key in ["converged", "BW_record_ended", "RW_record_ended"]:
         assert r[key] == ("1" if s[key] else "0"), (key, r[key], s[key])
-    # The profile reading: the summary's r_cr_profile, inf where it is null (never caught).
+    # The profile reading: the summary's r_cr_profile, inf where it is null (never caught), empty
+    # where fewer than 3 profiles were judged (the reading decides nothing).
     want = s["r_cr_profile"]
-    assert (r["r_cr_profile"] == "inf") if want is None else math.isclose(float(r["r_cr_profile"]), want, rel_tol=1e-8)
+    if s["catch_up_profiles"] < 3:
+        assert r["r_cr_profile"] == "", r["r_cr_profile"]
+    else:
+        assert (r["r_cr_profile"] == "inf") if want is None else math.isclose(float(r["r_cr_profile"]), want, rel_tol=1e-8)
     assert s["t_end_auto"] is True
 
 bw_only = {"V_BW", "t_DW_in", "t_BW_out"}
@@ -76,8 +80,9 @@ for t in table:
             assert math.isclose(float(t[q + "_sd"]), statistics.stdev(values), rel_tol=1e-7, abs_tol=tol), q
         else:
             assert t[q + "_sd"] == "", q
-    caught = [float(r["r_cr_profile"]) for r in mine if r["r_cr_profile"] != "inf"]
-    assert t["r_cr_profile_judged"] == "2" and int(t["r_cr_profile_found"]) == len(caught), t
+    judged = [r for r in mine if r["r_cr_profile"] != ""]
+    caught = [float(r["r_cr_profile"]) for r in judged if r["r_cr_profile"] != "inf"]
+    assert int(t["r_cr_profile_judged"]) == len(judged) and int(t["r_cr_profile_found"]) == len(caught), t
     if caught:
         assert math.isclose(float(t["r_cr_profile_mean"]), statistics.mean(caught), rel_tol=1e-8)
     v = [float(r["V_mean_over_V_G_phi"]) for r in mine]

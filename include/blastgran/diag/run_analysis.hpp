@@ -107,10 +107,12 @@ inline double or_nan(const std::optional<double>& x) {
 
 }  // namespace detail
 
-/// The profile reading's keys: r~_cr,profile and its t~ (null where the TEW_t never catches the BW).
+/// The profile reading's keys: r~_cr,profile and its t~ (null where the TEW_t never catches the BW),
+/// and how many profiles were judged.
 inline void add_catch_up_keys(io::Json& summary, const ProfileCatchUp& c) {
   summary["r_cr_profile"] = std::isfinite(c.r_cr) ? io::Json(c.r_cr) : io::Json();
   summary["t_cr_profile"] = c.t_cr ? io::Json(*c.t_cr) : io::Json();
+  summary["catch_up_profiles"] = c.samples.size();  // judged profiles: fewer than 3 decide nothing
 }
 
 /// Writes waves.json, bands.csv, peaks.csv, fronts.csv and catch_up.csv into `folder` and adds

@@ -171,7 +171,9 @@ inline RunRecord read_run_record(const std::filesystem::path& folder, const std:
   r.values["r_in_REW_h"] = s.number("r_in_REW_h");
   r.values["V_mean_over_V_G_phi"] = s.number("V_mean_over_V_G_phi");
   r.values["r_cr_profile"] = s.number("r_cr_profile");
-  r.profile_judged = s.has("r_cr_profile");
+  // Judged: the summary carries the reading, and enough profiles were judged for it to decide
+  // (diag::ProfileCatchUpOptions::persistence, 3): a thick dense ring can leave one or none.
+  r.profile_judged = s.has("r_cr_profile") && s.number("catch_up_profiles").value_or(0.0) >= 3.0;
   r.converged = s.boolean("converged");
   r.BW_record_ended = s.boolean("BW_record_ended");
   r.RW_record_ended = s.boolean("RW_record_ended");

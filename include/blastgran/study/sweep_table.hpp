@@ -51,7 +51,8 @@ struct RunRecord {
   std::map<std::string, std::optional<double>> values;  // table_quantities, r_in_REW_h, V_mean_over_V_G_phi
   std::optional<bool> converged, BW_record_ended, RW_record_ended;
   // The summary carries the profile reading of the catch-up (values["r_cr_profile"], null where the
-  // profiles never show it); summaries of runs before it do not, and their runs are not counted.
+  // profiles never show it) from at least 3 judged profiles; runs before the reading, or with fewer
+  // judged profiles, are not counted.
   bool profile_judged = false;
 
   bool complete() const { return status == "complete"; }
