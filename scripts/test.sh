@@ -33,7 +33,7 @@ stamp "release tests passed"
 asan_tests=(test_label test_io_files test_io_vtk test_dem_checkpoint test_dem_collision test_dem_symmetry
   test_dem_engine test_dem_history_carry test_dem_ghosts test_dem_contact_list test_dem_contact_law
   test_couple_facet_penalty test_fem_jwl test_fem_mesh test_fem_radial_charge test_pack_size_distribution
-  test_diag_stress test_diag_waves test_model_systems test_scene_option_table test_sweep_table
+  test_diag_stress test_diag_waves test_diag_profile_catch_up test_model_systems test_scene_option_table test_sweep_table
   test_study_claims)
 asan_run="^($(IFS='|'; echo "${asan_tests[*]}")):|^cli:(bad_input|stability_map)$"
 asan_skip='^test_dem_engine:elastic frictionless assembly conserves energy - 3'
