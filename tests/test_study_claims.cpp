@@ -317,9 +317,23 @@ TEST_CASE("the catch-up read off the profiles: counted over the runs that carry 
   const auto claims = study::paper_claims(table);
   const auto& loose = claim(claims, "rcr-profile-48-0.52");
   CHECK(loose.verdict == Verdict::inconclusive);  // 2 of 3
-  CHECK(loose.ours.find("caught in the profiles in 2 of 3 runs (r~_cr,profile 0.4 +- 0.14)") !=
+  CHECK(loose.ours.find(
+            "caught in the profiles in 2 of 3 judged runs (4 complete) (r~_cr,profile 0.4 +- 0.14)") !=
         std::string::npos);
   CHECK(claim(claims, "rcr-profile-12-0.84").verdict == Verdict::agrees);  // 0 of 2: not caught
+  {
+    // Fewer than half of the runs judged: no verdict, whatever they show.
+    auto more = runs;
+    for (int seed = 3; seed <= 5; ++seed) more.push_back(run("C-12-50-0.84", seed, {{"V_BW", 0.5}}));
+    const auto text = table_text(more, {"C-12-50-0.84"});
+    const auto few = study::paper_claims(study::parse_table2(text, "t.csv"));
+    CHECK(claim(few, "rcr-profile-12-0.84").verdict == Verdict::inconclusive);  // 2 judged of 5
+    // A table whose counts contradict each other is refused.
+    auto broken = text;
+    broken.replace(broken.rfind(",0,2"), 4, ",3,2");  // found 3 > judged 2
+    CHECK_THROWS_WITH(study::parse_table2(broken, "t.csv"),
+                      Catch::Contains("r_cr_profile_found 3 <= _judged 2"));
+  }
   CHECK(claim(claims, "rcr-profile-48-0.84").verdict == Verdict::not_measured);
   CHECK(claim(claims, "rcr-profile-48-0.84").ours.find("no run carries") != std::string::npos);
   CHECK(claim(claims, "rcr-profile-12-220").verdict == Verdict::not_measured);  // not in the sweep

@@ -7,6 +7,10 @@
 set -euo pipefail
 src="${1:?usage: persist.sh SWEEP_DIR DEST}"; dest="${2:?usage: persist.sh SWEEP_DIR DEST}"
 [ -f "$src/sweep.json" ] || { echo "persist.sh: '$src' holds no sweep.json (not a sweep folder)" >&2; exit 2; }
+# DEST holds this sweep or nothing: another sweep's folder is never overwritten.
+if [ -f "$dest/sweep.json" ] && ! cmp -s "$src/sweep.json" "$dest/sweep.json"; then
+  echo "persist.sh: '$dest' holds another sweep (its sweep.json differs from '$src/sweep.json')" >&2; exit 2
+fi
 mkdir -p "$dest/runs"
 for f in sweep.json scene.toml runs.csv table2.csv; do
   [ -f "$src/$f" ] && cp -p "$src/$f" "$dest/$f"

@@ -80,7 +80,10 @@ for t in table:
             assert math.isclose(float(t[q + "_sd"]), statistics.stdev(values), rel_tol=1e-7, abs_tol=tol), q
         else:
             assert t[q + "_sd"] == "", q
+    # These thin rings never hold 6 loaded bands behind the crest: no profile is judged, so the
+    # reading is empty everywhere (the counting itself is tested in test_study_claims).
     judged = [r for r in mine if r["r_cr_profile"] != ""]
+    assert judged == [], judged
     caught = [float(r["r_cr_profile"]) for r in judged if r["r_cr_profile"] != "inf"]
     assert int(t["r_cr_profile_judged"]) == len(judged) and int(t["r_cr_profile_found"]) == len(caught), t
     if caught:

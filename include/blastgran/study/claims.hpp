@@ -308,7 +308,8 @@ inline Claim presence_claim(const Table2& table, std::string id, std::string sta
 }
 
 /// The catch-up read off the radial profiles (diag/profile_catch_up.hpp) for one system: caught in
-/// r_cr_profile_found of the r_cr_profile_judged runs; the verdict as presence_claim's.
+/// r_cr_profile_found of the r_cr_profile_judged runs; the verdict as presence_claim's over those,
+/// inconclusive when fewer than half of the system's runs were judged.
 inline Claim profile_catch_up_claim(const Table2& table, std::string id, std::string statement,
                                     std::string source, std::string paper, const std::string& label,
                                     bool expect_caught) {
@@ -332,14 +333,18 @@ inline Claim profile_catch_up_claim(const Table2& table, std::string id, std::st
     c.ours = fmt::format("{}: no run carries the profile reading", label);
     return c;
   }
-  c.ours = fmt::format("{}: caught in the profiles in {} of {} runs", label, caught, n);
+  c.ours = fmt::format("{}: caught in the profiles in {} of {} judged runs ({} complete)", label, caught, n,
+                       row->n_runs());
   if (caught > 0) {
     const auto mean = row->get("r_cr_profile_mean"), sd = row->get("r_cr_profile_sd");
     c.ours += fmt::format(" (r~_cr,profile {}{})", mean ? fmt::format("{:.3g}", *mean) : std::string("none"),
                           sd ? fmt::format(" +- {:.2g}", *sd) : std::string());
   }
   const int agree = expect_caught ? caught : n - caught, contrary = n - agree;
-  c.verdict = agree == n ? Verdict::agrees : contrary == n ? Verdict::opposite : Verdict::inconclusive;
+  c.verdict = 2 * n < row->n_runs() ? Verdict::inconclusive
+              : agree == n          ? Verdict::agrees
+              : contrary == n       ? Verdict::opposite
+                                    : Verdict::inconclusive;
   return c;
 }
 

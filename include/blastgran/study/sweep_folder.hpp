@@ -6,6 +6,7 @@
 // its record for the tables, are read here; nothing in the folder is deleted but the
 // temporaries of our own atomic writes.
 #include <blastgran/core/error.hpp>
+#include <blastgran/diag/profile_catch_up.hpp>
 #include <blastgran/io/json.hpp>
 #include <blastgran/io/json_read.hpp>
 #include <blastgran/model/label.hpp>
@@ -172,8 +173,9 @@ inline RunRecord read_run_record(const std::filesystem::path& folder, const std:
   r.values["V_mean_over_V_G_phi"] = s.number("V_mean_over_V_G_phi");
   r.values["r_cr_profile"] = s.number("r_cr_profile");
   // Judged: the summary carries the reading, and enough profiles were judged for it to decide
-  // (diag::ProfileCatchUpOptions::persistence, 3): a thick dense ring can leave one or none.
-  r.profile_judged = s.has("r_cr_profile") && s.number("catch_up_profiles").value_or(0.0) >= 3.0;
+  // (as many as the catch-up's persistence asks, 3): a thick dense ring can leave one or none.
+  r.profile_judged = s.has("r_cr_profile") && s.number("catch_up_profiles").value_or(0.0) >=
+                                                  double(diag::ProfileCatchUpOptions{}.persistence);
   r.converged = s.boolean("converged");
   r.BW_record_ended = s.boolean("BW_record_ended");
   r.RW_record_ended = s.boolean("RW_record_ended");

@@ -16,7 +16,8 @@
 // Runs that did not complete (failed, interrupted, not yet run) count in n_incomplete only.
 // The catch-up read off the radial profiles (diag/profile_catch_up.hpp) is a second reading of
 // r_cr, kept apart: r_cr_profile_found of r_cr_profile_judged runs (those whose summary carries
-// it; runs by a binary before it are not judged), with the mean and sd of r~_cr,profile.
+// it from at least 3 judged profiles; runs by a binary before it, or with fewer, are not judged),
+// with the mean and sd of r~_cr,profile.
 #include <blastgran/core/error.hpp>
 #include <blastgran/model/label.hpp>
 #include <blastgran/model/system_model.hpp>
@@ -106,7 +107,7 @@ struct SystemRow {
   std::map<std::string, QuantityStats> quantities;
   Spread r_in_REW_h, V_mean_over_V_G_phi;
   Spread r_cr_profile;     // the catch-up read off the profiles, over the runs that found it
-  int profile_judged = 0;  // runs whose summary carries the profile reading
+  int profile_judged = 0;  // runs whose summary carries the profile reading from >= 3 judged profiles
   // Eqs. 6-8 (model/wave_timing.hpp, solved in physical units) and Eqs. 15-17 at r~ = 0.5, from
   // the means of this system's runs; empty where a mean is missing, +inf where never reached.
   std::optional<double> R_out_th_I_m, R_out_th_II_m;

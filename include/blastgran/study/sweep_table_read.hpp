@@ -173,7 +173,8 @@ inline Table2 parse_table2(std::string_view text, const std::string& source) {
       const auto value = parse_cell(row.cells[k], source, row.line, k + 1, header[k]);
       const std::string_view name = header[k];
       const bool is_count = name == "n_runs" || name == "n_incomplete" || name.ends_with("_found") ||
-                            name.ends_with("_record_ended") || name.ends_with("_absent");
+                            name.ends_with("_record_ended") || name.ends_with("_absent") ||
+                            name.ends_with("_judged");
       if (is_count)
         require(value && *value >= 0.0 && *value == std::floor(*value) && *value < 1e9,
                 "table '{}', line {}, column {} ({}): '{}' is not a count (a non-negative integer)", source,
@@ -189,6 +190,11 @@ inline Table2 parse_table2(std::string_view text, const std::string& source) {
           "table '{}', line {}: {}_found + _record_ended + _absent = {}, not n_runs = {} (a corrupted table)",
           source, row.line, base, sum, out.n_runs());
     }
+    require(out.count("r_cr_profile_found") <= out.count("r_cr_profile_judged") &&
+                out.count("r_cr_profile_judged") <= out.n_runs(),
+            "table '{}', line {}: r_cr_profile_found {} <= _judged {} <= n_runs {} fails (a corrupted table)",
+            source, row.line, out.count("r_cr_profile_found"), out.count("r_cr_profile_judged"),
+            out.n_runs());
     table.rows.push_back(std::move(out));
   }
   return table;
