@@ -59,6 +59,7 @@
 #include <blastgran/diag/fits.hpp>
 #include <blastgran/diag/force_chains.hpp>
 #include <blastgran/diag/particle_stress.hpp>
+#include <blastgran/diag/profile_catch_up.hpp>
 #include <blastgran/diag/profiles.hpp>
 #include <blastgran/diag/radial_bands.hpp>
 #include <blastgran/diag/run_analysis.hpp>
