@@ -101,6 +101,15 @@ inline io::Json trajectory_json(const Trajectory& t) {
   return j;
 }
 
+/// One CSV column: `field` of every row.
+template <class Row, class Field>
+std::vector<double> column_of(const std::vector<Row>& rows, Field field) {
+  std::vector<double> out;
+  out.reserve(rows.size());
+  for (const auto& row : rows) out.push_back(field(row));
+  return out;
+}
+
 inline double or_nan(const std::optional<double>& x) {
   return x ? *x : std::numeric_limits<double>::quiet_NaN();
 }
@@ -169,35 +178,22 @@ inline void write_analysis(const std::filesystem::path& folder, const RunAnalysi
   io::write_csv(folder / "peaks.csv", peaks);
 
   io::CsvTable fronts;
-  std::vector<double> ft, fc, fw;
-  for (const auto& f : a.fronts) {
-    ft.push_back(f.t);
-    fc.push_back(f.r_centre);
-    fw.push_back(f.width);
-  }
-  fronts.add_column("t_scaled", ft);
-  fronts.add_column("r_centre_scaled", fc);
-  fronts.add_column("width_scaled", fw);
+  const auto front = [&](auto field) { return detail::column_of(a.fronts, field); };
+  fronts.add_column("t_scaled", front([](const FrontWidthSample& f) { return f.t; }));
+  fronts.add_column("r_centre_scaled", front([](const FrontWidthSample& f) { return f.r_centre; }));
+  fronts.add_column("width_scaled", front([](const FrontWidthSample& f) { return f.width; }));
   io::write_csv(folder / "fronts.csv", fronts);
 
   io::CsvTable catch_up;
-  std::vector<double> ct, cf, cc, cPc, cPp, ce, cu;
-  for (const auto& s : a.catch_up.samples) {
-    ct.push_back(s.t);
-    cf.push_back(s.r_front);
-    cc.push_back(s.r_crest);
-    cPc.push_back(s.P_crest_Pa);
-    cPp.push_back(s.P_plateau_Pa);
-    ce.push_back(s.excess);
-    cu.push_back(s.caught_up ? 1.0 : 0.0);
-  }
-  catch_up.add_column("t_scaled", ct);
-  catch_up.add_column("r_front_scaled", cf);
-  catch_up.add_column("r_crest_scaled", cc);
-  catch_up.add_column("P_crest_Pa", cPc);
-  catch_up.add_column("P_plateau_Pa", cPp);
-  catch_up.add_column("excess", ce);
-  catch_up.add_column("caught_up", cu);
+  using Sample = ProfileCatchUpSample;
+  const auto judged = [&](auto field) { return detail::column_of(a.catch_up.samples, field); };
+  catch_up.add_column("t_scaled", judged([](const Sample& x) { return x.t; }));
+  catch_up.add_column("r_front_scaled", judged([](const Sample& x) { return x.r_front; }));
+  catch_up.add_column("r_crest_scaled", judged([](const Sample& x) { return x.r_crest; }));
+  catch_up.add_column("P_crest_Pa", judged([](const Sample& x) { return x.P_crest_Pa; }));
+  catch_up.add_column("P_plateau_Pa", judged([](const Sample& x) { return x.P_plateau_Pa; }));
+  catch_up.add_column("excess", judged([](const Sample& x) { return x.excess; }));
+  catch_up.add_column("caught_up", judged([](const Sample& x) { return x.caught_up ? 1.0 : 0.0; }));
   io::write_csv(folder / "catch_up.csv", catch_up);
 }
 
