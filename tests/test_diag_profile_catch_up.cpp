@@ -117,6 +117,23 @@ TEST_CASE("profile catch-up: a crest that keeps its height is never caught", "[d
     CHECK(s.excess > 0.5);
     CHECK(s.excess < 2.0 / 3.0 + 1e-12);
   }
+  // Judged out to the outer surface's guard: "never caught" decides.
+  REQUIRE(c.reach);
+  CHECK(*c.reach == Approx(0.975).margin(0.006));
+  CHECK(c.decided);
+  CHECK(c.inverted == 0);
+  // A record that ends with the front at r~ 0.6: the same crest, never caught, decides nothing
+  // about the outer part of the ring, unless the reach asked for is that short.
+  const auto early = planted(crest, 1.2);
+  const auto early_bands = diag::track_waves(early).bands;
+  const auto short_record = diag::profile_catch_up(early, early_bands);
+  CHECK(std::isinf(short_record.r_cr));
+  REQUIRE(short_record.reach);
+  CHECK(*short_record.reach <= 0.6 + 1e-9);
+  CHECK_FALSE(short_record.decided);
+  diag::ProfileCatchUpOptions near;
+  near.min_reach = 0.5;
+  CHECK(diag::profile_catch_up(early, early_bands, near).decided);
   // The caught-up cut is the band histories' one: at 0.9 even this crest counts as caught.
   diag::WaveTrackingOptions loose;
   loose.distinct_peak_fraction = 0.9;
@@ -174,6 +191,65 @@ TEST_CASE("profile catch-up: a wave that weakens as it spreads is caught in spac
   CHECK(diag::analyze_field(field).catch_up.r_cr == Approx(c.r_cr));  // a run's analysis carries it
 }
 
+TEST_CASE("profile catch-up: a profile that rises inward has no crest to wear down: not judged",
+          "[diag][catch_up]") {
+  // Behind the front a low shelf 5 bands deep, and twice its level further in (a stronger wave
+  // behind the front, not yet arrived): the crest at the front stands below the plateau. Counted
+  // as caught up, every such profile would put the catch-up at the first judged front. (Profiles
+  // whose plateau stretch straddles the shelf's edge are not flat: not judged either. From t~
+  // 1.94 on the outermost bands' histories end before their peak, so their arrivals are not
+  // resolved: the front band would stay at r~ 0.945 while the shelf moves on; such profiles,
+  // whose front cannot be placed, are not judged.)
+  const auto field = planted(
+      [](double r, double t) {
+        const double front = V_BW * t;
+        return r > front ? 0.0 : r > front - 0.05 ? 1e6 : 2e6;
+      },
+      2.1);
+  diag::ProfileCatchUpOptions o;
+  o.smoothing_bands = 1;
+  const auto c = diag::profile_catch_up(field, diag::track_waves(field).bands, o);
+  CHECK(std::isinf(c.r_cr));
+  CHECK(c.samples.empty());
+  CHECK(c.inverted > 150);  // every front from r~ 0.13 (a plateau stretch clear of the shelf) to 0.945
+  CHECK_FALSE(c.reach);
+  CHECK_FALSE(c.decided);
+}
+
+TEST_CASE("profile catch-up: the caught-up run is one of consecutive field samples", "[diag][catch_up]") {
+  // The worn crest of the first case, with every odd sample from t~ 1 on made unjudgeable (the
+  // inner part of the plateau a ramp from half its level, below the band peaks, so the arrivals
+  // stay): the caught-up profiles, from r~ 0.68 on, are every other sample, so no 3 follow each
+  // other and the TEW_t is never found to catch the BW; with a persistence of 1 it is, where the
+  // closed form says.
+  const WornCrest crest;
+  const auto field = planted(
+      [&](double r, double t) {
+        const long k = std::lround(t / dt);
+        const double p = crest(r, t), inner = V_BW * t - 0.2;
+        return t >= 1.0 - 1e-9 && k % 2 == 1 && p > 0.0 && r < inner ? crest.P_p * (0.5 + 0.5 * r / inner)
+                                                                     : p;
+      },
+      2.1);
+  const auto bands = diag::track_waves(field).bands;
+  diag::ProfileCatchUpOptions o;
+  o.smoothing_bands = 1;
+  const auto c = diag::profile_catch_up(field, bands, o);
+  CHECK(c.inverted == 0);
+  REQUIRE(std::count_if(c.samples.begin(), c.samples.end(), [](const auto& s) { return s.caught_up; }) >= 20);
+  for (std::size_t k = 1; k < c.samples.size(); ++k) {
+    CHECK(c.samples[k].sample > c.samples[k - 1].sample);
+    if (c.samples[k].t >= 1.0) CHECK(c.samples[k].sample % 2 == 1);  // sample k holds t~ = (k + 1) dt
+  }
+  CHECK(std::isinf(c.r_cr));
+  CHECK(c.decided);  // judged out to the surface, and never 3 caught-up samples in a row
+  o.persistence = 1;
+  const auto single = diag::profile_catch_up(field, bands, o);
+  REQUIRE(std::isfinite(single.r_cr));
+  CHECK(single.r_cr >= 0.634 - 1e-9);
+  CHECK(single.r_cr <= crest.r_cr(0.15) + 0.015 + 1e-9);
+}
+
 TEST_CASE("profile catch-up: options out of range are refused", "[diag][catch_up]") {
   const auto field = planted(WornCrest{}, 0.5);
   const auto waves = diag::track_waves(field);
@@ -189,6 +265,13 @@ TEST_CASE("profile catch-up: options out of range are refused", "[diag][catch_up
   o = {};
   o.min_caught_after = 0.0;
   CHECK_THROWS_WITH(diag::profile_catch_up(field, waves.bands, o), Catch::Contains("share 0 must lie"));
+  o = {};
+  o.plateau_from = 0.9;
+  o.plateau_to = 0.4;
+  CHECK_THROWS_WITH(diag::profile_catch_up(field, waves.bands, o), Catch::Contains("0 <= from < to <= 1"));
+  o = {};
+  o.min_reach = 1.5;
+  CHECK_THROWS_WITH(diag::profile_catch_up(field, waves.bands, o), Catch::Contains("reach r~ 1.5"));
   CHECK_THROWS_WITH(diag::profile_catch_up(field, std::vector<diag::BandWaveTimes>(3)),
                     Catch::Contains("3 band arrivals for 100 bands"));
 }

@@ -318,7 +318,7 @@ TEST_CASE("the catch-up read off the profiles: counted over the runs that carry 
   const auto& loose = claim(claims, "rcr-profile-48-0.52");
   CHECK(loose.verdict == Verdict::inconclusive);  // 2 of 3
   CHECK(loose.ours.find(
-            "caught in the profiles in 2 of 3 judged runs (4 complete) (r~_cr,profile 0.4 +- 0.14)") !=
+            "caught in the profiles in 2 of 3 deciding runs (4 complete) (r~_cr,profile 0.4 +- 0.14)") !=
         std::string::npos);
   CHECK(claim(claims, "rcr-profile-12-0.84").verdict == Verdict::agrees);  // 0 of 2: not caught
   {
@@ -335,7 +335,8 @@ TEST_CASE("the catch-up read off the profiles: counted over the runs that carry 
                       Catch::Contains("r_cr_profile_found 3 <= _judged 2"));
   }
   CHECK(claim(claims, "rcr-profile-48-0.84").verdict == Verdict::not_measured);
-  CHECK(claim(claims, "rcr-profile-48-0.84").ours.find("no run carries") != std::string::npos);
+  CHECK(claim(claims, "rcr-profile-48-0.84").ours.find("no run's profile reading decides") !=
+        std::string::npos);
   CHECK(claim(claims, "rcr-profile-12-220").verdict == Verdict::not_measured);  // not in the sweep
 }
 
@@ -363,15 +364,18 @@ TEST_CASE("tables of a sweep before the profile reading are read in today's layo
   CHECK_THROWS_WITH(study::parse_table2(other, "t.csv"), Catch::Contains("where a sweep's table2.csv has"));
 }
 
-TEST_CASE("a run whose profiles were too seldom judged is not counted", "[study][claims]") {
-  // summary.json of a run: the reading from 2 judged profiles decides nothing; from 3 it does.
+TEST_CASE("a run counts in the profile reading only where its reading decides", "[study][claims]") {
+  // summary.json of a run: catch_up_decided says whether the reading decides; a summary written
+  // before that key (no reach known) is not counted, whatever its profiles showed.
   const testing::ScratchFolder scratch("profile-judged");
   const auto dir = scratch("run");
   std::filesystem::create_directories(dir);
-  for (const auto& [profiles, judged] : {std::pair{2, false}, std::pair{3, true}}) {
+  for (const auto& [decided, judged] :
+       {std::pair{std::string(), false}, std::pair{std::string(", \"catch_up_decided\": false"), false},
+        std::pair{std::string(", \"catch_up_decided\": true"), true}}) {
     std::ofstream(dir / "summary.json")
         << "{\"label\": \"C-12-50-0.84\", \"seed\": 1, \"r_cr_profile\": null, "
-        << "\"catch_up_profiles\": " << profiles << "}";
+        << "\"catch_up_profiles\": 40" << decided << "}";
     const auto r = study::read_run_record(dir, "C-12-50-0.84", 1, 2, "22.5-mirror", "pending");
     CHECK(r.profile_judged == judged);
   }

@@ -177,3 +177,33 @@ TEST_CASE("json reader: the scalar members of what io::Json writes", "[sweep][js
   const std::string deep = "{\"a\": " + std::string(100, '[') + std::string(100, ']') + "}";
   CHECK_THROWS_WITH(io::parse_json_scalars(deep, "deep"), Catch::Contains("nested deeper than 64"));
 }
+
+TEST_CASE("json reader: a whole document reads back to the same text", "[sweep][json]") {
+  // What `analyze --update-summary` relies on: a summary read as a document and written again is
+  // byte for byte what io::Json wrote (members in order, integers integral, -0 and doubles exact).
+  auto j = io::Json::object();
+  j["label"] = "C-12-50-0.84";
+  j["seed"] = 18446744073709551615ull;
+  j["steps"] = -42;
+  j["youngs_modulus_Pa"] = 78e9;  // an integral double: written as an integer, read as one
+  j["V_BW"] = 0.1 + 0.2;
+  j["tiny"] = 1e-300;
+  j["minus_zero"] = -0.0;
+  j["V_RW"] = io::Json();
+  j["converged"] = false;
+  j["quote"] = "a \"b\"\n\\ \u00e9";
+  j["inputs"]["nested"] = io::Json::array({1, io::Json::object(), "x", io::Json::array()});
+  j["inputs"]["empty"] = io::Json::object();
+  const std::string text = j.dump();
+  const auto back = io::parse_json_document(text, "test");
+  CHECK(back.dump() == text);
+  CHECK(io::parse_json_document(j.dump(0), "compact").dump() == text);
+  auto changed = back;
+  changed["V_BW"] = 0.5;  // replaced in place, not appended
+  CHECK(changed.dump().find("\"V_BW\": 0.5,\n  \"tiny\"") != std::string::npos);
+  for (const char* bad : {"", "{", "{\"a\": }", "{\"a\": 1,}", "{\"a\": [1, 2}", "{\"a\": 1} x",
+                          "{\"a\": \"x}", "{\"a\": 1e999}", "{\"a\": tru}", "[1]", "1"})
+    CHECK_THROWS_AS(io::parse_json_document(bad, "bad"), InputError);
+  const std::string deep = "{\"a\": " + std::string(100, '[') + std::string(100, ']') + "}";
+  CHECK_THROWS_WITH(io::parse_json_document(deep, "deep"), Catch::Contains("nested deeper than 64"));
+}

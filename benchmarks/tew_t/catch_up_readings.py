@@ -53,8 +53,8 @@ def main():
             if not os.path.isfile(os.path.join(folder, "summary.json")):
                 continue
             w = json.loads(read_text(os.path.join(folder, "waves.json")))
-            # As the sweep counts it: a reading from at least 3 judged profiles.
-            if w.get("r_cr_profile") is not None and (w.get("catch_up_profiles") or 0) >= 3:
+            # As the sweep counts it: a reading that decides, and found the catch-up.
+            if w.get("catch_up_decided") and w.get("r_cr_profile") is not None:
                 r_cr.append(w["r_cr_profile"])
                 t_cr.append(w["t_cr_profile"])
                 share.append(w["caught_fraction_after_profile"])

@@ -1,11 +1,15 @@
 // blastgran analyze DIR: recomputes the tracked wave quantities (paper section 5.1, Table 2,
 // Appendix II) from a run folder's saved space-time field (DIR/field.csv, written by the run
 // observer), prints them and writes DIR/analysis.json with waves.json, bands.csv, peaks.csv and
-// fronts.csv (diag/run_analysis.hpp).
+// fronts.csv (diag/run_analysis.hpp). With --update-summary it also rewrites the wave keys of
+// DIR/summary.json (the run protocol's reading, by today's tracker; every other member kept as it
+// was), so that a sweep folder's tables can be rebuilt after a tracker fix without rerunning.
 #include <blastgran/diag/run_analysis.hpp>
 #include <blastgran/io/atomic_file.hpp>
 #include <blastgran/io/json.hpp>
+#include <blastgran/io/json_read.hpp>
 #include <blastgran/scene/run_observer.hpp>
+#include <blastgran/version.hpp>
 
 #include <fmt/core.h>
 
@@ -50,6 +54,7 @@ int analyze(const std::vector<std::string>& args) {
   std::string out;
   double r_max = 1.0;
   diag::WaveTrackingOptions o = scene::ObserverOptions::run_tracking_defaults();  // as `blastgran run`
+  diag::ProfileCatchUpOptions p;
   po::options_description described("analyze");
   described.add_options()("dir", po::value(&folder), "run folder holding field.csv")(
       "out", po::value(&out), "where to write the analysis (default: the run folder)")(
@@ -66,7 +71,18 @@ int analyze(const std::vector<std::string>& args) {
       "distinct-peak-fraction", cli::with_default(&o.distinct_peak_fraction),
       "TEW_t caught up: a band's peak stands less than this fraction above its plateau, (0, 1)")(
       "tew-max-misses", cli::with_default(&o.tew_max_misses),
-      "the TEW_t chain ends after more than this many bands in a row without a kink, [0, 100000]");
+      "the TEW_t chain ends after more than this many bands in a row without a kink, [0, 100000]")(
+      "profile-flatness", cli::with_default(&p.plateau_flatness),
+      "profile reading: judge a profile only if its plateau line changes by at most this share of "
+      "the crest, (0, 1]")("profile-plateau-from", cli::with_default(&p.plateau_from),
+                           "profile reading: the plateau stretch starts this share of the way back "
+                           "from the crest to the inner surface, [0, 1)")(
+      "profile-plateau-to", cli::with_default(&p.plateau_to),
+      "profile reading: ...and ends this share of the way back, (from, 1]")(
+      "profile-min-reach", cli::with_default(&p.min_reach),
+      "profile reading: \"never caught\" decides only if judged fronts reach this r~, [0, 1]")(
+      "update-summary", po::bool_switch(),
+      "also rewrite the wave keys of DIR/summary.json (default tracking options only)");
   po::positional_options_description positional;
   positional.add("dir", 1);
   po::variables_map values;
@@ -79,11 +95,26 @@ int analyze(const std::vector<std::string>& args) {
           field_path.string());
   require(r_max > 0.0 && r_max <= 10.0, "analyze: --r-max {} must lie in (0, 10]", r_max);
   o.validate();
+  p.validate();
+  const bool update_summary = values["update-summary"].as<bool>();
+  if (update_summary) {
+    // The summary holds the run protocol's reading: the run's own tracking options, into the run folder.
+    for (const char* flag :
+         {"out", "r-max", "smoothing", "arrival-fraction", "release-fraction", "min-peak-fraction",
+          "distinct-peak-fraction", "tew-max-misses", "profile-flatness", "profile-plateau-from",
+          "profile-plateau-to", "profile-min-reach"})
+      require(values.count(flag) == 0 || values[flag].defaulted(),
+              "analyze: --update-summary keeps the run's own reading: drop --{}", flag);
+  }
+  const fs::path summary_path = fs::path(folder) / "summary.json";
+  // Read (and so checked) before anything is written.
+  const io::Json run_summary =
+      update_summary ? io::read_json_document_file(summary_path, "run summary") : io::Json::object();
   const fs::path target = out.empty() ? fs::path(folder) : fs::path(out);
   io::ensure_folder(target);  // fail on an unwritable folder before the analysis
   const auto field = diag::read_field_csv(field_path.string());
   check_against_field(field, o, r_max);
-  const auto analysis = diag::analyze_field(field, o, r_max);
+  const auto analysis = diag::analyze_field(field, o, r_max, p);
   auto summary = io::Json::object();
   summary["source"] = field_path.string();
   summary["samples"] = double(field.samples());
@@ -93,12 +124,25 @@ int analyze(const std::vector<std::string>& args) {
   summary["R_out0_m"] = field.coordinates.R_out0_m;
   diag::write_analysis(target, analysis, summary);
   io::write_json_file(target / "analysis.json", summary);
+  if (update_summary) {
+    io::Json updated = run_summary;
+    diag::add_summary_keys(updated, analysis.waves);  // the members write_analysis sets, in place
+    diag::add_catch_up_keys(updated, analysis.catch_up);
+    updated["analysis_updated_by"] = fmt::format("blastgran {}", version_string);
+    io::write_json_file(summary_path, updated);
+  }
   fmt::print("blastgran analyze: {} ({} samples x {} bands, t~ up to {:.3g})\n", field_path.string(),
              field.samples(), field.bands(), field.t.empty() ? 0.0 : field.t.back());
   for (const auto& [key, value] : diag::summary_fields(analysis.waves))
     fmt::print("  {:<18} {}\n", key, value ? fmt::format("{:.4g}", *value) : std::string("null"));
   fmt::print("  {:<18} {}\n  {:<18} {}\n", "TEW_t_catches_BW", std::isfinite(analysis.waves.r_cr),
              "RW_reaches_inner_surface", analysis.waves.rw_reaches_inner_surface);
+  const auto& c = analysis.catch_up;
+  fmt::print("  {:<18} {:.4g} ({} profiles judged, {} inverted, fronts out to r~ {}; {})\n", "r_cr_profile",
+             c.r_cr, c.samples.size(), c.inverted,
+             c.reach ? fmt::format("{:.3g}", *c.reach) : std::string("none"),
+             c.decided ? "decides" : "does not decide");
+  if (update_summary) fmt::print("  updated: {}\n", summary_path.string());
   fmt::print("  results: {}\n", (target / "analysis.json").string());
   return 0;
 }

@@ -35,5 +35,25 @@ for k in keys:
 # The BW crosses the ring: DW arrival at R_in/D = 0.53 tau, BW speed between 0.2 and 0.6 varsigma.
 assert run["V_BW"] is not None and 0.2 < run["V_BW"] < 0.6, run["V_BW"]
 assert 0.35 < run["t_DW_in"] < 0.7 < run["t_BW_out"], (run["t_DW_in"], run["t_BW_out"])
-print("analyze_run: ok")
 PY
+# --update-summary: refused with a tracking option (the summary holds the run's own reading), and
+# on a summary that is not JSON (nothing rewritten); otherwise the summary is rewritten with the
+# same reading by the same code: the text unchanged but for the appended analysis_updated_by, its
+# nested members and integers included, so the JSON document reads and writes back exactly.
+cp "$out/run/summary.json" "$out/summary.before"
+if "$exe" analyze "$out/run" --update-summary --profile-min-reach 0.5 > "$out/bad.log" 2>&1; then echo "--update-summary with an option succeeded"; exit 1; fi
+[ "$(wc -l < "$out/bad.log")" -eq 1 ] && grep -q -- "--profile-min-reach" "$out/bad.log" || { cat "$out/bad.log"; exit 1; }
+mkdir -p "$out/broken"; cp "$out/run/field.csv" "$out/broken/"; printf '{"label": "x", ' > "$out/broken/summary.json"
+if "$exe" analyze "$out/broken" --update-summary > "$out/bad.log" 2>&1; then echo "--update-summary of broken JSON succeeded"; exit 1; fi
+[ "$(wc -l < "$out/bad.log")" -eq 1 ] && grep -q "malformed JSON" "$out/bad.log" || { cat "$out/bad.log"; exit 1; }
+[ "$(cat "$out/broken/summary.json")" = '{"label": "x", ' ] && [ ! -e "$out/broken/waves.json" ] || { echo "a refused update wrote"; exit 1; }
+"$exe" analyze "$out/run" --update-summary > "$out/update.log" 2>&1 || { cat "$out/update.log"; exit 1; }
+grep -q "updated: .*summary.json" "$out/update.log" || { cat "$out/update.log"; exit 1; }
+/usr/bin/python3 - "$out/summary.before" "$out/run/summary.json" <<'PY'
+import sys
+before, after = (open(p).read().splitlines() for p in sys.argv[1:3])
+assert after[:-3] == before[:-2], [(a, b) for a, b in zip(before, after) if a != b][:3]
+assert before[-2] + "," == after[-3] and after[-2].startswith('  "analysis_updated_by": "blastgran '), after[-3:]
+assert after[-1] == "}" == before[-1]
+PY
+echo "analyze_run: ok"

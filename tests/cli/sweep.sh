@@ -51,9 +51,11 @@ for r in runs:
     for key in ["converged", "BW_record_ended", "RW_record_ended"]:
         assert r[key] == ("1" if s[key] else "0"), (key, r[key], s[key])
     # The profile reading: the summary's r_cr_profile, inf where it is null (never caught), empty
-    # where fewer than 3 profiles were judged (the reading decides nothing).
+    # where the reading does not decide (too few profiles judged, or none far enough out).
     want = s["r_cr_profile"]
-    if s["catch_up_profiles"] < 3:
+    assert s["catch_up_decided"] == (want is not None or (
+        s["catch_up_profiles"] >= 3 and s["catch_up_reach"] is not None and s["catch_up_reach"] >= 0.75)), s
+    if not s["catch_up_decided"]:
         assert r["r_cr_profile"] == "", r["r_cr_profile"]
     else:
         assert (r["r_cr_profile"] == "inf") if want is None else math.isclose(float(r["r_cr_profile"]), want, rel_tol=1e-8)
@@ -119,6 +121,30 @@ for r, t in zip(rows, table):
     assert r["profile_caught"] == "%s of %s" % (t["r_cr_profile_found"], t["r_cr_profile_judged"]), r
     assert (r["r_cr_profile"] == "-") == (t["r_cr_profile_found"] == "0"), r
 PY
+
+# The reading's sensitivity (benchmarks/tew_t/profile_sensitivity.py): its default column is the
+# table's count; the sweep folder is only read.
+before=$(find "$out/a" -type f -newer "$out/a/table2.csv" | wc -l)
+/usr/bin/python3 "$(dirname "$0")/../../benchmarks/tew_t/profile_sensitivity.py" "$exe" "$out/a" --csv > "$out/sensitivity.csv"
+[ "$(find "$out/a" -type f -newer "$out/a/table2.csv" | wc -l)" -eq "$before" ] || { echo "sweep: the sensitivity scan wrote into the sweep" >&2; exit 1; }
+/usr/bin/python3 - "$out/a" "$out/sensitivity.csv" <<'PY'
+import csv, os, sys
+table = {t["label"]: t for t in csv.DictReader(open(os.path.join(sys.argv[1], "table2.csv")))}
+rows = list(csv.DictReader(open(sys.argv[2])))
+assert len(rows) == 10 * len(table), len(rows)
+for r in rows:
+    if r["setting"] == "default":
+        t = table[r["system"]]
+        assert (r["found"], r["decided"]) == (t["r_cr_profile_found"], t["r_cr_profile_judged"]), (r, t)
+PY
+# Re-read with `analyze --update-summary` (what a tracker fix does to a finished sweep), run by run
+# in a copy, then the same sweep command again: nothing reruns, and the tables are the same.
+cp -r "$out/a" "$out/reread"
+for run in "$out"/reread/runs/*/; do "$exe" analyze "$run" --update-summary > /dev/null; done
+"$exe" sweep "${args[@]}" --out "$out/reread" > "$out/reread.txt" 2>&1 || { cat "$out/reread.txt" >&2; exit 1; }
+grep -q "0 to run" "$out/reread.txt" || { cat "$out/reread.txt" >&2; exit 1; }
+cmp "$out/a/table2.csv" "$out/reread/table2.csv" || { echo "sweep: table2.csv differs after the re-read" >&2; exit 1; }
+cmp "$out/a/runs.csv" "$out/reread/runs.csv" || { echo "sweep: runs.csv differs after the re-read" >&2; exit 1; }
 
 # 2. Killed after its first run completes (SIGTERM to the process group), then restarted.
 mkdir -p "$out/b"

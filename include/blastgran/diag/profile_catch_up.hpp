@@ -12,23 +12,30 @@
 //
 // At each sample whose BW front lies inside the ring:
 //  * the front band is the outermost band whose BW has arrived (t~_BW <= t~, from the band
-//    histories' half-maximum crossings);
+//    histories' half-maximum crossings). Where the band beyond it has no resolved arrival (its
+//    history ends before its peak, or holds none), the front cannot be placed: not judged;
 //  * the profile is averaged over `smoothing_bands` neighbouring loaded bands (grain-scale noise);
 //  * the crest is the profile's highest value within `crest_bands` bands inward of the front band;
-//  * the plateau is the median of the profile over 40-90 % of the way from the crest back to the
-//    inner surface (the innermost tenth is pressed by the gas). The profile is judged only if
-//    the plateau is flat there: the line fitted to it, carried across the whole way from the
-//    inner surface to the crest, changes by at most `plateau_flatness` of the crest. Early on, before the
-//    TEW_t has left the inner surface, the decline behind the crest fills the whole stretch and there is no
-//    plateau to compare with;
+//  * the plateau is the median of the profile over `plateau_from`-`plateau_to` (40-90 %) of the
+//    way from the crest back to the inner surface (the innermost tenth is pressed by the gas).
+//    The profile is judged only if the plateau is flat there: the line fitted to it, carried
+//    across the whole way from the inner surface to the crest, changes by at most
+//    `plateau_flatness` of the crest. Early on, before the TEW_t has left the inner surface, the
+//    decline behind the crest fills the whole stretch and there is no plateau to compare with;
 //  * the profile is caught up when the crest stands less than `distinct_peak_fraction` of itself
-//    above the plateau (track_waves' cut, so both readings use one criterion).
-// r~_cr,profile is the front band's r~ at the first of `persistence` consecutive caught-up
-// samples after which the profiles stay caught up: at least `min_caught_after` of the judged
-// samples from there on. Once the TEW_t has caught the BW nothing builds the crest up again, so a
-// short caught-up stretch followed by distinct crests is noise, not the catch-up. +inf when the
-// TEW_t never catches the BW before the front comes within `surface_reach_bands` bands of the
-// outer surface (where the surface's reflection shapes the profile).
+//    above the plateau (track_waves' cut, so both readings use one criterion). A plateau that
+//    stands that much above the crest (the profile rises inward: a stronger wave behind the
+//    front, not yet arrived) has no crest to wear down: such an inverted profile is not judged.
+// r~_cr,profile is the front band's r~ at the first of `persistence` caught-up profiles of
+// consecutive field samples after which the profiles stay caught up: at least `min_caught_after`
+// of the judged samples from there on. Once the TEW_t has caught the BW nothing builds the crest
+// up again, so a short caught-up stretch followed by distinct crests is noise, not the catch-up.
+// +inf when the TEW_t never catches the BW before the front comes within `surface_reach_bands`
+// bands of the outer surface (where the surface's reflection shapes the profile; r~ = 1 is the
+// ring's initial outer surface, the last band tracked).
+// A reading decides only if it finds the catch-up, or if its judged fronts reach r~ >=
+// `min_reach`: a run whose judged profiles all lie near the inner surface (a short record, or a
+// dense thick ring whose profiles decline all the way back) says nothing about the outer part.
 #include <blastgran/core/error.hpp>
 #include <blastgran/diag/space_time_field.hpp>
 #include <blastgran/diag/wave_tracking.hpp>
@@ -50,7 +57,10 @@ struct ProfileCatchUpOptions {
   double min_caught_after = 0.5;         // ...and in this share of the judged samples from there on
   int min_bands_behind = 6;              // fewer loaded bands behind the crest: not judged
   double plateau_flatness = 0.1;     // the plateau line's change from the inner surface to the crest, / crest
+  double plateau_from = 0.4;         // the plateau stretch, as shares of the way back from the crest
+  double plateau_to = 0.9;           // ...to the inner surface
   double surface_reach_bands = 2.0;  // fronts this close to the outer surface: not judged
+  double min_reach = 0.75;           // r~ the judged fronts must reach for "never caught" to decide
 
   void validate() const {
     require(smoothing_bands >= 1 && smoothing_bands % 2 == 1 && smoothing_bands <= 101,
@@ -67,6 +77,11 @@ struct ProfileCatchUpOptions {
             "profile catch-up: minimum bands behind the crest {} must lie in [2, 100000]", min_bands_behind);
     require(plateau_flatness > 0.0 && plateau_flatness <= 1.0,
             "profile catch-up: plateau flatness {} must lie in (0, 1]", plateau_flatness);
+    require(plateau_from >= 0.0 && plateau_from < plateau_to && plateau_to <= 1.0,
+            "profile catch-up: plateau stretch {}-{} of the way back must satisfy 0 <= from < to <= 1",
+            plateau_from, plateau_to);
+    require(min_reach >= 0.0 && min_reach <= 1.0, "profile catch-up: minimum reach r~ {} must lie in [0, 1]",
+            min_reach);
     require(surface_reach_bands >= 0.0 && surface_reach_bands <= 100.0,
             "profile catch-up: surface reach {} bands must lie in [0, 100]", surface_reach_bands);
   }
@@ -74,9 +89,10 @@ struct ProfileCatchUpOptions {
 
 /// One judged profile.
 struct ProfileCatchUpSample {
-  double t = 0.0;        // t~
-  double r_front = 0.0;  // r~ of the front band
-  double r_crest = 0.0;  // r~ of the crest
+  std::size_t sample = 0;  // index of the field sample
+  double t = 0.0;          // t~
+  double r_front = 0.0;    // r~ of the front band
+  double r_crest = 0.0;    // r~ of the crest
   double P_crest_Pa = 0.0;
   double P_plateau_Pa = 0.0;
   double excess = 0.0;  // (crest - plateau) / crest
@@ -88,6 +104,9 @@ struct ProfileCatchUp {
   double r_cr = std::numeric_limits<double>::infinity();  // r~_cr,profile
   std::optional<double> t_cr;                             // t~ of that sample
   std::optional<double> caught_fraction_after;            // share of judged samples from t~_cr on caught up
+  std::optional<double> reach;                            // largest judged front r~
+  int inverted = 0;                                       // profiles rising inward, not judged
+  bool decided = false;  // found the catch-up, or judged fronts out to r~ >= min_reach without it
 };
 
 namespace detail {
@@ -142,23 +161,30 @@ inline ProfileCatchUp profile_catch_up(const SpaceTimeField& field, std::span<co
     std::vector<double> plateau, plateau_r;
     for (std::size_t i = first; i < crest; ++i) {
       const double back = field.r[crest] - field.r[i];
-      if (back >= 0.4 * span - 1e-12 && back <= 0.9 * span + 1e-12) {
+      if (back >= o.plateau_from * span - 1e-12 && back <= o.plateau_to * span + 1e-12) {
         plateau.push_back(h[i - first]);
         plateau_r.push_back(field.r[i]);
       }
     }
     const double P_crest = h[crest - first];
     if (plateau.size() < 2 || !(P_crest > 0.0)) continue;
+    if (*front + 1 < bands.size() && !bands[*front + 1].valid) continue;  // the front's place unknown
     const LineFit level = fit_line(plateau_r, plateau);
     if (!level.valid() || std::abs(level.slope) * span > o.plateau_flatness * P_crest) continue;
     ProfileCatchUpSample s;
+    s.sample = it;
     s.t = t;
     s.r_front = field.r[*front];
     s.r_crest = field.r[crest];
     s.P_crest_Pa = P_crest;
     s.P_plateau_Pa = detail::median(std::move(plateau));
     s.excess = (P_crest - s.P_plateau_Pa) / P_crest;
+    if (s.excess <= -o.distinct_peak_fraction) {
+      ++out.inverted;
+      continue;
+    }
     s.caught_up = s.excess < o.distinct_peak_fraction;
+    out.reach = std::max(out.reach.value_or(s.r_front), s.r_front);
     out.samples.push_back(s);
   }
   // Caught-up samples from each sample on (suffix counts), then the first qualifying run.
@@ -167,7 +193,8 @@ inline ProfileCatchUp profile_catch_up(const SpaceTimeField& field, std::span<co
   for (std::size_t k = n; k-- > 0;) caught_from[k] = caught_from[k + 1] + (out.samples[k].caught_up ? 1 : 0);
   int run = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    run = out.samples[k].caught_up ? run + 1 : 0;
+    const bool follows = k > 0 && out.samples[k].sample == out.samples[k - 1].sample + 1;
+    run = !out.samples[k].caught_up ? 0 : follows ? run + 1 : 1;
     if (run != o.persistence) continue;  // each run of caught-up samples is tried once, at its start
     const std::size_t start = k + 1 - std::size_t(o.persistence);
     const double share = double(caught_from[start]) / double(n - start);
@@ -177,6 +204,8 @@ inline ProfileCatchUp profile_catch_up(const SpaceTimeField& field, std::span<co
     out.caught_fraction_after = share;
     break;
   }
+  out.decided = std::isfinite(out.r_cr) ||
+                (n >= std::size_t(o.persistence) && out.reach && *out.reach >= o.min_reach - 1e-12);
   return out;
 }
 

@@ -66,17 +66,17 @@ struct RunAnalysis {
   ProfileCatchUp catch_up;                                // the TEW_t's catch-up read off the profiles
 };
 
-/// Tracks the waves on the bands r~ <= r_max_tracking and evaluates the other diagnostics.
+/// Tracks the waves on the bands r~ <= r_max_tracking and evaluates the other diagnostics. The
+/// profile reading takes its caught-up cut from `options` (one criterion for both readings).
 inline RunAnalysis analyze_field(const SpaceTimeField& field, const WaveTrackingOptions& options = {},
-                                 double r_max_tracking = 1.0) {
+                                 double r_max_tracking = 1.0, ProfileCatchUpOptions catch_up = {}) {
   const SpaceTimeField inside = restrict_bands(field, r_max_tracking);
   RunAnalysis out;
   out.waves = track_waves(inside, options);
   out.peaks = peak_decay(inside, options.smoothing_samples);
   out.fronts = front_width_history(inside);
   for (const auto& b : out.waves.bands) out.histories.push_back(history_characteristics(b));
-  ProfileCatchUpOptions catch_up;
-  catch_up.distinct_peak_fraction = options.distinct_peak_fraction;  // one caught-up cut for both readings
+  catch_up.distinct_peak_fraction = options.distinct_peak_fraction;
   out.catch_up = profile_catch_up(inside, out.waves.bands, catch_up);
   return out;
 }
@@ -117,11 +117,15 @@ inline double or_nan(const std::optional<double>& x) {
 }  // namespace detail
 
 /// The profile reading's keys: r~_cr,profile and its t~ (null where the TEW_t never catches the BW),
-/// and how many profiles were judged.
+/// how many profiles were judged (and how many inverted ones were not), how far out the judged
+/// fronts reached, and whether the reading decides (catch_up_decided: the sweep counts only those).
 inline void add_catch_up_keys(io::Json& summary, const ProfileCatchUp& c) {
   summary["r_cr_profile"] = std::isfinite(c.r_cr) ? io::Json(c.r_cr) : io::Json();
   summary["t_cr_profile"] = c.t_cr ? io::Json(*c.t_cr) : io::Json();
-  summary["catch_up_profiles"] = c.samples.size();  // judged profiles: fewer than 3 decide nothing
+  summary["catch_up_profiles"] = c.samples.size();
+  summary["catch_up_inverted"] = c.inverted;
+  summary["catch_up_reach"] = c.reach ? io::Json(*c.reach) : io::Json();
+  summary["catch_up_decided"] = c.decided;
 }
 
 /// Writes waves.json, bands.csv, peaks.csv, fronts.csv and catch_up.csv into `folder` and adds
@@ -187,6 +191,7 @@ inline void write_analysis(const std::filesystem::path& folder, const RunAnalysi
   io::CsvTable catch_up;
   using Sample = ProfileCatchUpSample;
   const auto judged = [&](auto field) { return detail::column_of(a.catch_up.samples, field); };
+  catch_up.add_column("sample", judged([](const Sample& x) { return double(x.sample); }));
   catch_up.add_column("t_scaled", judged([](const Sample& x) { return x.t; }));
   catch_up.add_column("r_front_scaled", judged([](const Sample& x) { return x.r_front; }));
   catch_up.add_column("r_crest_scaled", judged([](const Sample& x) { return x.r_crest; }));

@@ -1,11 +1,14 @@
 #pragma once
 // Reading back the JSON files blastgran writes (summary.json, status.json, a sweep's sweep.json):
-// the scalar members of the top-level object (null, booleans, numbers, strings). Nested objects
-// and arrays are checked for syntax and skipped (at most max_json_depth deep). Numbers are read
+// the scalar members of the top-level object (null, booleans, numbers, strings), nested objects
+// and arrays checked for syntax and skipped (at most max_json_depth deep); or, for a file to be
+// rewritten with a few members changed (`blastgran analyze --update-summary`), the whole document
+// as an io::Json that dumps back to the same text (integers stay integers). Numbers are read
 // with from_chars, so the shortest round-trip form io::Json writes reads back to the same bits.
 // Every error is an InputError naming the source and the byte offset; the text is bounded by the
 // caller (read_json_scalars_file: io::read_regular_file with a size limit).
 #include <blastgran/core/error.hpp>
+#include <blastgran/io/json.hpp>
 #include <blastgran/io/printable.hpp>
 #include <blastgran/io/read_file.hpp>
 
@@ -90,7 +93,76 @@ class JsonScanner {
     return out;
   }
 
+  /// The whole document (an object at the top), members in file order.
+  Json document() {
+    skip_space();
+    if (peek() != '{') bad("expected '{'");
+    Json out = tree(1);
+    skip_space();
+    require(pos_ == text_.size(), "{}: unexpected text after the JSON object at byte {}", source_, pos_);
+    return out;
+  }
+
  private:
+  /// The object or array at pos_ (nesting `depth`), or a scalar: a number without a fraction or an
+  /// exponent that fits 64 bits stays an integer, so that the document dumps back unchanged.
+  Json tree(int depth) {
+    if (depth > max_json_depth) bad("nested deeper than 64 levels");
+    const char open = peek();
+    if (open != '{' && open != '[') {
+      if (open == '-' || (open >= '0' && open <= '9')) return integer_or_number();
+      const JsonScalar s = scalar();
+      if (const bool* b = std::get_if<bool>(&s)) return Json(*b);
+      if (const std::string* text = std::get_if<std::string>(&s)) return Json(*text);
+      return Json();
+    }
+    const char close = open == '{' ? '}' : ']';
+    Json out = open == '{' ? Json::object() : Json::array();
+    ++pos_;
+    skip_space();
+    if (peek() == close) {
+      ++pos_;
+      return out;
+    }
+    for (;;) {
+      skip_space();
+      if (open == '{') {
+        std::string key = string();
+        skip_space();
+        expect(':');
+        skip_space();
+        out[key] = tree(depth + 1);
+      } else {
+        out.push_back(tree(depth + 1));
+      }
+      skip_space();
+      if (peek() == ',') {
+        ++pos_;
+        continue;
+      }
+      if (peek() != close) bad(open == '{' ? "expected '}' or ','" : "expected ']' or ','");
+      ++pos_;
+      return out;
+    }
+  }
+
+  Json integer_or_number() {
+    const std::size_t start = pos_;
+    const double value = number();
+    const std::string_view token = text_.substr(start, pos_ - start);
+    if (token.find_first_of(".eE") == std::string_view::npos) {
+      std::int64_t i = 0;
+      const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), i);
+      // "-0" stays the double -0 (io::Json writes -0.0 so); every other integer stays integral.
+      if (error == std::errc() && end == token.data() + token.size() && !(i == 0 && token[0] == '-'))
+        return Json(i);
+      std::uint64_t u = 0;
+      const auto [uend, uerror] = std::from_chars(token.data(), token.data() + token.size(), u);
+      if (uerror == std::errc() && uend == token.data() + token.size()) return Json(u);
+    }
+    return Json(value);
+  }
+
   [[noreturn]] void bad(const char* what) const {
     fail("{}: malformed JSON at byte {}: {}", source_, pos_, what);
   }
@@ -253,6 +325,16 @@ inline constexpr std::uint64_t max_json_bytes = 16 * mib;
 /// Reads `path` (a regular file of at most max_json_bytes) and parses its scalar members.
 inline JsonScalars read_json_scalars_file(const std::filesystem::path& path, const std::string& what) {
   return parse_json_scalars(read_regular_file(path, max_json_bytes, what), path.string());
+}
+
+/// The whole JSON object `text` as an io::Json; InputError naming `source` if malformed.
+inline Json parse_json_document(std::string_view text, const std::string& source) {
+  return detail::JsonScanner(text, source).document();
+}
+
+/// Reads `path` (a regular file of at most max_json_bytes) as a whole JSON object.
+inline Json read_json_document_file(const std::filesystem::path& path, const std::string& what) {
+  return parse_json_document(read_regular_file(path, max_json_bytes, what), path.string());
 }
 
 }  // namespace blastgran::io

@@ -308,8 +308,8 @@ inline Claim presence_claim(const Table2& table, std::string id, std::string sta
 }
 
 /// The catch-up read off the radial profiles (diag/profile_catch_up.hpp) for one system: caught in
-/// r_cr_profile_found of the r_cr_profile_judged runs; the verdict as presence_claim's over those,
-/// inconclusive when fewer than half of the system's runs were judged.
+/// r_cr_profile_found of the r_cr_profile_judged runs (those whose reading decides); the verdict as
+/// presence_claim's over those, inconclusive when fewer than half of the system's runs decide.
 inline Claim profile_catch_up_claim(const Table2& table, std::string id, std::string statement,
                                     std::string source, std::string paper, const std::string& label,
                                     bool expect_caught) {
@@ -330,10 +330,10 @@ inline Claim profile_catch_up_claim(const Table2& table, std::string id, std::st
   }
   const int n = row->count("r_cr_profile_judged"), caught = row->count("r_cr_profile_found");
   if (n == 0) {
-    c.ours = fmt::format("{}: no run carries the profile reading", label);
+    c.ours = fmt::format("{}: no run's profile reading decides", label);
     return c;
   }
-  c.ours = fmt::format("{}: caught in the profiles in {} of {} judged runs ({} complete)", label, caught, n,
+  c.ours = fmt::format("{}: caught in the profiles in {} of {} deciding runs ({} complete)", label, caught, n,
                        row->n_runs());
   if (caught > 0) {
     const auto mean = row->get("r_cr_profile_mean"), sd = row->get("r_cr_profile_sd");

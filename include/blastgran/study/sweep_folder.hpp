@@ -6,7 +6,6 @@
 // its record for the tables, are read here; nothing in the folder is deleted but the
 // temporaries of our own atomic writes.
 #include <blastgran/core/error.hpp>
-#include <blastgran/diag/profile_catch_up.hpp>
 #include <blastgran/io/json.hpp>
 #include <blastgran/io/json_read.hpp>
 #include <blastgran/model/label.hpp>
@@ -172,10 +171,10 @@ inline RunRecord read_run_record(const std::filesystem::path& folder, const std:
   r.values["r_in_REW_h"] = s.number("r_in_REW_h");
   r.values["V_mean_over_V_G_phi"] = s.number("V_mean_over_V_G_phi");
   r.values["r_cr_profile"] = s.number("r_cr_profile");
-  // Judged: the summary carries the reading, and enough profiles were judged for it to decide
-  // (as many as the catch-up's persistence asks, 3): a thick dense ring can leave one or none.
-  r.profile_judged = s.has("r_cr_profile") && s.number("catch_up_profiles").value_or(0.0) >=
-                                                  double(diag::ProfileCatchUpOptions{}.persistence);
+  // Judged: the reading decides (it found the catch-up, or its judged fronts reached far enough
+  // out for "never caught" to mean something; catch_up_decided). Summaries written before that
+  // key existed lack the reach, so their readings are not counted.
+  r.profile_judged = s.boolean("catch_up_decided").value_or(false);
   r.converged = s.boolean("converged");
   r.BW_record_ended = s.boolean("BW_record_ended");
   r.RW_record_ended = s.boolean("RW_record_ended");

@@ -15,9 +15,9 @@
 //    catch the BW inside the ring (r_cr), or the tracker found no such wave (V_TEW_t of a thin ring).
 // Runs that did not complete (failed, interrupted, not yet run) count in n_incomplete only.
 // The catch-up read off the radial profiles (diag/profile_catch_up.hpp) is a second reading of
-// r_cr, kept apart: r_cr_profile_found of r_cr_profile_judged runs (those whose summary carries
-// it from at least 3 judged profiles; runs by a binary before it, or with fewer, are not judged),
-// with the mean and sd of r~_cr,profile.
+// r_cr, kept apart: r_cr_profile_found of r_cr_profile_judged runs (those whose reading decides:
+// summary key catch_up_decided; runs by a binary before it are not judged), with the mean and sd
+// of r~_cr,profile.
 #include <blastgran/core/error.hpp>
 #include <blastgran/model/label.hpp>
 #include <blastgran/model/system_model.hpp>
@@ -51,9 +51,8 @@ struct RunRecord {
   std::optional<double> t_end_over_tau, wall_s, particle_steps_per_s, steps, particles;
   std::map<std::string, std::optional<double>> values;  // table_quantities, r_in_REW_h, V_mean_over_V_G_phi
   std::optional<bool> converged, BW_record_ended, RW_record_ended;
-  // The summary carries the profile reading of the catch-up (values["r_cr_profile"], null where the
-  // profiles never show it) from at least 3 judged profiles; runs before the reading, or with fewer
-  // judged profiles, are not counted.
+  // The profile reading of the catch-up decides (values["r_cr_profile"], null where the profiles
+  // never show it; summary key catch_up_decided); runs before that key are not counted.
   bool profile_judged = false;
 
   bool complete() const { return status == "complete"; }
@@ -107,7 +106,7 @@ struct SystemRow {
   std::map<std::string, QuantityStats> quantities;
   Spread r_in_REW_h, V_mean_over_V_G_phi;
   Spread r_cr_profile;     // the catch-up read off the profiles, over the runs that found it
-  int profile_judged = 0;  // runs whose summary carries the profile reading from >= 3 judged profiles
+  int profile_judged = 0;  // runs whose profile reading decides (catch_up_decided)
   // Eqs. 6-8 (model/wave_timing.hpp, solved in physical units) and Eqs. 15-17 at r~ = 0.5, from
   // the means of this system's runs; empty where a mean is missing, +inf where never reached.
   std::optional<double> R_out_th_I_m, R_out_th_II_m;
