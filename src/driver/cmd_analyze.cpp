@@ -86,8 +86,8 @@ int analyze(const std::vector<std::string>& args) {
   po::positional_options_description positional;
   positional.add("dir", 1);
   po::variables_map values;
-  if (!cli::parse_options("analyze", "DIR [--out DIR] [--r-max R] [tracking options]", described, args,
-                          values, &positional))
+  if (!cli::parse_options("analyze", "DIR [--out DIR] [--r-max R] [tracking options] [--update-summary]",
+                          described, args, values, &positional))
     return 0;
   require(!folder.empty(), "analyze: give the run folder (DIR holding field.csv)");
   const fs::path field_path = fs::path(folder) / "field.csv";
