@@ -1,12 +1,15 @@
 // libFuzzer target: the JSON reader that reads back summary.json, status.json and sweep.json
 // (io/json_read.hpp). Any input must parse or throw InputError; what parses holds only the
-// scalar kinds, and what io::Json writes of it parses back to the same members.
+// scalar kinds, and what io::Json writes of it parses back to the same members. The document
+// reader (analyze --update-summary) on the same input: what it parses dumps to a text that
+// parses back to the same text.
 #include <blastgran/io/json.hpp>
 #include <blastgran/io/json_read.hpp>
 
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <string>
 #include <string_view>
 #include <variant>
 
@@ -32,6 +35,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (round.members.size() != parsed.members.size()) std::abort();
     for (const auto& [key, value] : parsed.members)
       if (round.members.at(key) != value) std::abort();
+  } catch (const InputError&) {
+  }
+  try {
+    const std::string dumped = io::parse_json_document(text, "fuzz").dump();
+    if (io::parse_json_document(dumped, "fuzz document round trip").dump() != dumped) std::abort();
   } catch (const InputError&) {
   }
   return 0;
