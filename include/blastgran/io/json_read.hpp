@@ -273,7 +273,9 @@ class JsonScanner {
     bad("expected a value");
   }
 
-  /// Skips the object or array at pos_ (its syntax checked) at nesting `depth`.
+  /// Skips the object or array at pos_ (its syntax checked) at nesting `depth`. The walk of
+  /// tree() without building anything: the scalar reader's memory stays flat, where a 16 MiB file
+  /// of empty arrays would take hundreds of MB as a tree.
   void skip_nested(int depth) {
     if (depth > max_json_depth) bad("nested deeper than 64 levels");
     const char open = peek();
