@@ -2,7 +2,7 @@
 // (io/json_read.hpp). Any input must parse or throw InputError; what parses holds only the
 // scalar kinds, and what io::Json writes of it parses back to the same members. The document
 // reader (analyze --update-summary) on the same input: what it parses dumps to a text that
-// parses back to the same text.
+// parses back to the same text, and the scalar reader accepts it too.
 #include <blastgran/io/json.hpp>
 #include <blastgran/io/json_read.hpp>
 
@@ -37,10 +37,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (round.members.at(key) != value) std::abort();
   } catch (const InputError&) {
   }
+  bool document = false;
   try {
     const std::string dumped = io::parse_json_document(text, "fuzz").dump();
+    document = true;
     if (io::parse_json_document(dumped, "fuzz document round trip").dump() != dumped) std::abort();
   } catch (const InputError&) {
+    if (document) std::abort();  // what the document reader wrote, it must read
+  }
+  // The document reader is the stricter one (duplicate keys): what it reads, the scalar reader
+  // reads too (same nesting limit, same strings and numbers).
+  if (document) {
+    try {
+      (void)io::parse_json_scalars(text, "fuzz");
+    } catch (const InputError&) {
+      std::abort();
+    }
   }
   return 0;
 }

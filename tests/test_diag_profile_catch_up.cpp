@@ -130,6 +130,9 @@ TEST_CASE("profile catch-up: a crest that keeps its height is never caught", "[d
   CHECK(std::isinf(short_record.r_cr));
   REQUIRE(short_record.reach);
   CHECK(*short_record.reach <= 0.6 + 1e-9);
+  // Judged to near the record's end; the last bands' histories end before their peaks, so the
+  // fronts behind them are not judged.
+  CHECK(*short_record.reach >= 0.5);
   CHECK_FALSE(short_record.decided);
   diag::ProfileCatchUpOptions near;
   near.min_reach = 0.5;
@@ -214,6 +217,19 @@ TEST_CASE("profile catch-up: a profile that rises inward has no crest to wear do
   CHECK(c.inverted > 150);  // every front from r~ 0.13 (a plateau stretch clear of the shelf) to 0.945
   CHECK_FALSE(c.reach);
   CHECK_FALSE(c.decided);
+  // A profile that rises inward by less than the cut (plateau 1.1 x the shelf: excess -0.1) is the
+  // jump onto a plateau within the cut: judged, and caught up.
+  const auto mild = planted(
+      [](double r, double t) {
+        const double front = V_BW * t;
+        return r > front ? 0.0 : r > front - 0.05 ? 1e6 : 1.1e6;
+      },
+      2.1);
+  const auto m = diag::profile_catch_up(mild, diag::track_waves(mild).bands, o);
+  CHECK(m.inverted == 0);
+  REQUIRE(m.samples.size() > 100);
+  for (const auto& s : m.samples) CHECK(s.caught_up);
+  CHECK(std::isfinite(m.r_cr));
 }
 
 TEST_CASE("profile catch-up: the caught-up run is one of consecutive field samples", "[diag][catch_up]") {
@@ -242,7 +258,8 @@ TEST_CASE("profile catch-up: the caught-up run is one of consecutive field sampl
     if (c.samples[k].t >= 1.0) CHECK(c.samples[k].sample % 2 == 1);  // sample k holds t~ = (k + 1) dt
   }
   CHECK(std::isinf(c.r_cr));
-  CHECK(c.decided);  // judged out to the surface, and never 3 caught-up samples in a row
+  // Never 3 caught-up samples in a row, but the outer profiles are caught up: that decides nothing.
+  CHECK_FALSE(c.decided);
   o.persistence = 1;
   const auto single = diag::profile_catch_up(field, bands, o);
   REQUIRE(std::isfinite(single.r_cr));

@@ -202,8 +202,21 @@ TEST_CASE("json reader: a whole document reads back to the same text", "[sweep][
   changed["V_BW"] = 0.5;  // replaced in place, not appended
   CHECK(changed.dump().find("\"V_BW\": 0.5,\n  \"tiny\"") != std::string::npos);
   for (const char* bad : {"", "{", "{\"a\": }", "{\"a\": 1,}", "{\"a\": [1, 2}", "{\"a\": 1} x",
-                          "{\"a\": \"x}", "{\"a\": 1e999}", "{\"a\": tru}", "[1]", "1"})
+                          "{\"a\": \"x}", "{\"a\": 1e999}", "{\"a\": tru}", "[1]", "1",
+                          "{\"a\": \"\\ud83d\"}", "{\"a\": \"\\ude00\"}", "{\"a\": \"\\ud83d\\u0041\"}"})
     CHECK_THROWS_AS(io::parse_json_document(bad, "bad"), InputError);
-  const std::string deep = "{\"a\": " + std::string(100, '[') + std::string(100, ']') + "}";
-  CHECK_THROWS_WITH(io::parse_json_document(deep, "deep"), Catch::Contains("nested deeper than 64"));
+  // A key twice: refused (a rewrite would keep one of them silently); the scalar reader keeps the last.
+  CHECK_THROWS_WITH(io::parse_json_document("{\"a\": 1, \"b\": {\"c\": 1, \"c\": 2}}", "dup"),
+                    Catch::Contains("a key twice"));
+  // Escapes: a surrogate pair is one 4-byte UTF-8 character, written back as its bytes.
+  const auto escaped = io::parse_json_document("{\"s\": \"\\u00e9\\ud83d\\ude00\\n\\/\"}", "escapes");
+  CHECK(escaped.dump(0) == "{\"s\":\"\u00e9\xf0\x9f\x98\x80\\n/\"}");
+  // Nesting: 64 levels below the top object read by both readers, 65 by neither.
+  const auto nest = [](int levels) {
+    return "{\"a\": " + std::string(std::size_t(levels), '[') + std::string(std::size_t(levels), ']') + "}";
+  };
+  CHECK_NOTHROW(io::parse_json_document(nest(64), "64"));
+  CHECK_NOTHROW(io::parse_json_scalars(nest(64), "64"));
+  CHECK_THROWS_WITH(io::parse_json_document(nest(65), "65"), Catch::Contains("nested deeper than 64"));
+  CHECK_THROWS_WITH(io::parse_json_scalars(nest(65), "65"), Catch::Contains("nested deeper than 64"));
 }

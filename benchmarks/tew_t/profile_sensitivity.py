@@ -67,7 +67,7 @@ def main():
         for k, (name, options) in enumerate(SETTINGS):
             for j, (label, folder) in enumerate(runs):
                 out = os.path.join(scratch, "%d-%d" % (k, j))
-                done = subprocess.run([a.blastgran, "analyze", folder, "--out", out] + options,
+                done = subprocess.run([a.blastgran, "analyze", "--dir", folder, "--out", out] + options,
                                       stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
                 if done.returncode != 0:
                     sys.exit("profile_sensitivity: analyze %s %s failed: %s" % (folder, " ".join(options), done.stderr.strip()))

@@ -98,12 +98,11 @@ int analyze(const std::vector<std::string>& args) {
   p.validate();
   const bool update_summary = values["update-summary"].as<bool>();
   if (update_summary) {
-    // The summary holds the run protocol's reading: the run's own tracking options, into the run folder.
-    for (const char* flag :
-         {"out", "r-max", "smoothing", "arrival-fraction", "release-fraction", "min-peak-fraction",
-          "distinct-peak-fraction", "tew-max-misses", "profile-flatness", "profile-plateau-from",
-          "profile-plateau-to", "profile-min-reach"})
-      require(values.count(flag) == 0 || values[flag].defaulted(),
+    // The summary holds the run protocol's reading: the run's own tracking options, into the run
+    // folder. Every option given (on the command line or in --config) other than these is refused,
+    // so that an option added later cannot slip into a summary.
+    for (const auto& [flag, value] : values)
+      require(flag == "dir" || flag == "update-summary" || flag == "config" || value.defaulted(),
               "analyze: --update-summary keeps the run's own reading: drop --{}", flag);
   }
   const fs::path summary_path = fs::path(folder) / "summary.json";

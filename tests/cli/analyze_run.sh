@@ -41,8 +41,12 @@ PY
 # same reading by the same code: the text unchanged but for the appended analysis_updated_by, its
 # nested members and integers included, so the JSON document reads and writes back exactly.
 cp "$out/run/summary.json" "$out/summary.before"
-if "$exe" analyze "$out/run" --update-summary --profile-min-reach 0.5 > "$out/bad.log" 2>&1; then echo "--update-summary with an option succeeded"; exit 1; fi
-[ "$(wc -l < "$out/bad.log")" -eq 1 ] && grep -q -- "--profile-min-reach" "$out/bad.log" || { cat "$out/bad.log"; exit 1; }
+for option in "--profile-min-reach 0.5" "--out $out/elsewhere" "--r-max 0.9" "--smoothing 3"; do
+  # shellcheck disable=SC2086  # an option and its value
+  if "$exe" analyze "$out/run" --update-summary $option > "$out/bad.log" 2>&1; then echo "--update-summary $option succeeded"; exit 1; fi
+  [ "$(wc -l < "$out/bad.log")" -eq 1 ] && grep -q -- "drop ${option%% *}" "$out/bad.log" || { cat "$out/bad.log"; exit 1; }
+done
+cmp "$out/run/summary.json" "$out/summary.before" || { echo "a refused update changed summary.json"; exit 1; }
 mkdir -p "$out/broken"; cp "$out/run/field.csv" "$out/broken/"; printf '{"label": "x", ' > "$out/broken/summary.json"
 if "$exe" analyze "$out/broken" --update-summary > "$out/bad.log" 2>&1; then echo "--update-summary of broken JSON succeeded"; exit 1; fi
 [ "$(wc -l < "$out/bad.log")" -eq 1 ] && grep -q "malformed JSON" "$out/bad.log" || { cat "$out/bad.log"; exit 1; }

@@ -12,8 +12,9 @@
 //
 // At each sample whose BW front lies inside the ring:
 //  * the front band is the outermost band whose BW has arrived (t~_BW <= t~, from the band
-//    histories' half-maximum crossings). Where the band beyond it has no resolved arrival (its
-//    history ends before its peak, or holds none), the front cannot be placed: not judged;
+//    histories' half-maximum crossings). Where the band beyond it has no valid arrival (its
+//    history ends before its peak, holds none above the noise, or was loaded from the start),
+//    the front cannot be placed: not judged;
 //  * the profile is averaged over `smoothing_bands` neighbouring loaded bands (grain-scale noise);
 //  * the crest is the profile's highest value within `crest_bands` bands inward of the front band;
 //  * the plateau is the median of the profile over `plateau_from`-`plateau_to` (40-90 %) of the
@@ -25,7 +26,9 @@
 //  * the profile is caught up when the crest stands less than `distinct_peak_fraction` of itself
 //    above the plateau (track_waves' cut, so both readings use one criterion). A plateau that
 //    stands that much above the crest (the profile rises inward: a stronger wave behind the
-//    front, not yet arrived) has no crest to wear down: such an inverted profile is not judged.
+//    front, or a front band ahead of the jump) is not the jump-crest-plateau form this test reads:
+//    such an inverted profile is not judged, neither caught up nor distinct, and the shares below
+//    count judged profiles only.
 // r~_cr,profile is the front band's r~ at the first of `persistence` caught-up profiles of
 // consecutive field samples after which the profiles stay caught up: at least `min_caught_after`
 // of the judged samples from there on. Once the TEW_t has caught the BW nothing builds the crest
@@ -33,9 +36,12 @@
 // +inf when the TEW_t never catches the BW before the front comes within `surface_reach_bands`
 // bands of the outer surface (where the surface's reflection shapes the profile; r~ = 1 is the
 // ring's initial outer surface, the last band tracked).
-// A reading decides only if it finds the catch-up, or if its judged fronts reach r~ >=
-// `min_reach`: a run whose judged profiles all lie near the inner surface (a short record, or a
-// dense thick ring whose profiles decline all the way back) says nothing about the outer part.
+// A reading decides only if it finds the catch-up, or if at least `persistence` of its judged
+// profiles have the front at r~ >= `min_reach` and fewer than `min_caught_after` of those are
+// caught up: a run whose judged profiles all lie near the inner surface (a short record, or a
+// dense thick ring whose profiles decline all the way back) says nothing about the outer part,
+// and neither do caught-up outer profiles that never follow each other. `min_reach` must lie
+// below the outer guard (1 less `surface_reach_bands` bands), or "never caught" cannot decide.
 #include <blastgran/core/error.hpp>
 #include <blastgran/diag/space_time_field.hpp>
 #include <blastgran/diag/wave_tracking.hpp>
@@ -104,9 +110,9 @@ struct ProfileCatchUp {
   double r_cr = std::numeric_limits<double>::infinity();  // r~_cr,profile
   std::optional<double> t_cr;                             // t~ of that sample
   std::optional<double> caught_fraction_after;            // share of judged samples from t~_cr on caught up
-  std::optional<double> reach;                            // largest judged front r~
+  std::optional<double> reach;                            // largest judged front r~ (reported)
   int inverted = 0;                                       // profiles rising inward, not judged
-  bool decided = false;  // found the catch-up, or judged fronts out to r~ >= min_reach without it
+  bool decided = false;  // found the catch-up, or enough judged outer profiles without it
 };
 
 namespace detail {
@@ -204,8 +210,17 @@ inline ProfileCatchUp profile_catch_up(const SpaceTimeField& field, std::span<co
     out.caught_fraction_after = share;
     break;
   }
-  out.decided = std::isfinite(out.r_cr) ||
-                (n >= std::size_t(o.persistence) && out.reach && *out.reach >= o.min_reach - 1e-12);
+  // "Never caught" decides only on the outer part of the ring: at least `persistence` judged
+  // profiles with the front at r~ >= min_reach, fewer than `min_caught_after` of them caught up
+  // (caught-up profiles out there that merely fail to follow each other decide nothing).
+  std::size_t outer = 0, outer_caught = 0;
+  for (const auto& s : out.samples) {
+    if (s.r_front < o.min_reach - 1e-12) continue;
+    ++outer;
+    outer_caught += s.caught_up ? 1 : 0;
+  }
+  out.decided = std::isfinite(out.r_cr) || (outer >= std::size_t(o.persistence) &&
+                                            double(outer_caught) < o.min_caught_after * double(outer));
   return out;
 }
 

@@ -75,6 +75,14 @@ class Json {
     return members.back().second;
   }
 
+  /// Appends a member to an object without looking for `key` among the members (a reader that
+  /// has checked for duplicates itself; operator[] searches). A null value becomes an object.
+  void append_member(std::string key, Json value) {
+    if (is_null()) value_ = Object{};
+    require(is_object(), "json: member '{}' appended to a value that is not an object", key);
+    std::get<Object>(value_).emplace_back(std::move(key), std::move(value));
+  }
+
   /// Appends to an array (a null value becomes an array).
   void push_back(Json value) {
     if (is_null()) value_ = Array{};

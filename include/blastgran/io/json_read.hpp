@@ -19,6 +19,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_set>
 #include <variant>
 
 namespace blastgran::io {
@@ -93,21 +94,22 @@ class JsonScanner {
     return out;
   }
 
-  /// The whole document (an object at the top), members in file order.
+  /// The whole document (an object at the top), members in file order; a key twice in one object
+  /// is an error (which of the two would a rewrite keep?).
   Json document() {
     skip_space();
     if (peek() != '{') bad("expected '{'");
-    Json out = tree(1);
+    Json out = tree(0);
     skip_space();
     require(pos_ == text_.size(), "{}: unexpected text after the JSON object at byte {}", source_, pos_);
     return out;
   }
 
  private:
-  /// The object or array at pos_ (nesting `depth`), or a scalar: a number without a fraction or an
-  /// exponent that fits 64 bits stays an integer, so that the document dumps back unchanged.
+  /// The object or array at pos_ (nested `depth` levels inside the top object, as skip_nested
+  /// counts), or a scalar: a number without a fraction or an exponent that fits 64 bits stays an
+  /// integer, so that the document dumps back unchanged.
   Json tree(int depth) {
-    if (depth > max_json_depth) bad("nested deeper than 64 levels");
     const char open = peek();
     if (open != '{' && open != '[') {
       if (open == '-' || (open >= '0' && open <= '9')) return integer_or_number();
@@ -116,7 +118,9 @@ class JsonScanner {
       if (const std::string* text = std::get_if<std::string>(&s)) return Json(*text);
       return Json();
     }
+    if (depth > max_json_depth) bad("nested deeper than 64 levels");
     const char close = open == '{' ? '}' : ']';
+    std::unordered_set<std::string> keys;
     Json out = open == '{' ? Json::object() : Json::array();
     ++pos_;
     skip_space();
@@ -127,11 +131,17 @@ class JsonScanner {
     for (;;) {
       skip_space();
       if (open == '{') {
+        const std::size_t key_at = pos_;
         std::string key = string();
+        if (!keys.insert(key).second) {
+          pos_ = key_at;
+          bad("a key twice in one object");
+        }
         skip_space();
         expect(':');
         skip_space();
-        out[key] = tree(depth + 1);
+        Json value = tree(depth + 1);
+        out.append_member(std::move(key), std::move(value));
       } else {
         out.push_back(tree(depth + 1));
       }
@@ -189,8 +199,13 @@ class JsonScanner {
     } else if (code < 0x800) {
       out += char(0xC0 | (code >> 6));
       out += char(0x80 | (code & 0x3F));
-    } else {
+    } else if (code < 0x10000) {
       out += char(0xE0 | (code >> 12));
+      out += char(0x80 | ((code >> 6) & 0x3F));
+      out += char(0x80 | (code & 0x3F));
+    } else {
+      out += char(0xF0 | (code >> 18));
+      out += char(0x80 | ((code >> 12) & 0x3F));
       out += char(0x80 | ((code >> 6) & 0x3F));
       out += char(0x80 | (code & 0x3F));
     }
@@ -240,7 +255,20 @@ class JsonScanner {
           const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), code, 16);
           if (digits.size() != 4 || error != std::errc() || end != digits.data() + 4) bad("bad \\u escape");
           pos_ += 4;
-          append_utf8(out, code);  // surrogate pairs are not written by io::Json; kept as is
+          if (code >= 0xDC00 && code <= 0xDFFF) bad("a \\u escape of a lone low surrogate");
+          if (code >= 0xD800 && code <= 0xDBFF) {  // a high surrogate: its low half must follow
+            std::uint32_t low = 0;
+            const auto pair = text_.substr(pos_, 6);
+            const auto [low_end, low_error] =
+                pair.size() == 6 && pair.substr(0, 2) == "\\u"
+                    ? std::from_chars(pair.data() + 2, pair.data() + 6, low, 16)
+                    : std::from_chars_result{pair.data(), std::errc::invalid_argument};
+            if (low_error != std::errc() || low_end != pair.data() + 6 || low < 0xDC00 || low > 0xDFFF)
+              bad("a \\u escape of a lone high surrogate");
+            pos_ += 6;
+            code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
+          }
+          append_utf8(out, code);
           break;
         }
         default:
@@ -334,9 +362,13 @@ inline Json parse_json_document(std::string_view text, const std::string& source
   return detail::JsonScanner(text, source).document();
 }
 
-/// Reads `path` (a regular file of at most max_json_bytes) as a whole JSON object.
+/// Largest JSON file read back whole [bytes]: a summary is a few kB, and a tree takes tens of
+/// bytes a value.
+inline constexpr std::uint64_t max_json_document_bytes = 1 * mib;
+
+/// Reads `path` (a regular file of at most max_json_document_bytes) as a whole JSON object.
 inline Json read_json_document_file(const std::filesystem::path& path, const std::string& what) {
-  return parse_json_document(read_regular_file(path, max_json_bytes, what), path.string());
+  return parse_json_document(read_regular_file(path, max_json_document_bytes, what), path.string());
 }
 
 }  // namespace blastgran::io
