@@ -4,9 +4,11 @@
 Re-reads every complete run of SWEEP_DIR (its field.csv) with `BLASTGRAN analyze --out TMP ...`
 under each setting below, one changed from the defaults at a time, and tabulates per system how
 many runs found the catch-up of how many whose reading decides, and the mean r~_cr,profile. The
-sweep folder is only read. Markdown to stdout, or CSV with --csv.
+sweep folder is only read. Markdown to stdout.
 
-  profile_sensitivity.py BLASTGRAN SWEEP_DIR [--csv]
+  profile_sensitivity.py BLASTGRAN SWEEP_DIR [--csv FILE]
+
+--csv FILE also writes the table as CSV (one row per system and setting) to FILE.
 """
 import argparse
 import csv
@@ -56,7 +58,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("blastgran")
     p.add_argument("sweep")
-    p.add_argument("--csv", action="store_true")
+    p.add_argument("--csv", metavar="FILE", help="also write the table as CSV to FILE")
     a = p.parse_args()
     runs = list(complete_runs(a.sweep))
     if not runs:
@@ -85,13 +87,13 @@ def main():
 
     names = [name for name, _ in SETTINGS]
     if a.csv:
-        w = csv.writer(sys.stdout, lineterminator="\n")
-        w.writerow(["system", "setting", "found", "decided", "r_cr_profile_mean"])
-        for label in labels:
-            for name in names:
-                found, decided, r = cells.get((label, name), [0, 0, []])
-                w.writerow([label, name, found, decided, ("%.4g" % (sum(r) / len(r))) if r else ""])
-        return
+        with open(a.csv, "w", newline="") as f:
+            w = csv.writer(f, lineterminator="\n")
+            w.writerow(["system", "setting", "found", "decided", "r_cr_profile_mean"])
+            for label in labels:
+                for name in names:
+                    found, decided, r = cells.get((label, name), [0, 0, []])
+                    w.writerow([label, name, found, decided, ("%.4g" % (sum(r) / len(r))) if r else ""])
     print("| system | " + " | ".join(names) + " |")
     print("|---|" + "---|" * len(names))
     for label in labels:

@@ -125,7 +125,8 @@ PY
 # The reading's sensitivity (benchmarks/tew_t/profile_sensitivity.py): its default column is the
 # table's count; the sweep folder is only read.
 before=$(find "$out/a" -type f -newer "$out/a/table2.csv" | wc -l)
-/usr/bin/python3 "$(dirname "$0")/../../benchmarks/tew_t/profile_sensitivity.py" "$exe" "$out/a" --csv > "$out/sensitivity.csv"
+/usr/bin/python3 "$(dirname "$0")/../../benchmarks/tew_t/profile_sensitivity.py" "$exe" "$out/a" --csv "$out/sensitivity.csv" > "$out/sensitivity.md"
+grep -q "^| system | default | cut 0.10 |" "$out/sensitivity.md" || { echo "sweep: no sensitivity table" >&2; cat "$out/sensitivity.md" >&2; exit 1; }
 [ "$(find "$out/a" -type f -newer "$out/a/table2.csv" | wc -l)" -eq "$before" ] || { echo "sweep: the sensitivity scan wrote into the sweep" >&2; exit 1; }
 /usr/bin/python3 - "$out/a" "$out/sensitivity.csv" <<'PY'
 import csv, os, sys
