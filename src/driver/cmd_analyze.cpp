@@ -125,8 +125,7 @@ int analyze(const std::vector<std::string>& args) {
   io::write_json_file(target / "analysis.json", summary);
   if (update_summary) {
     io::Json updated = run_summary;
-    diag::add_summary_keys(updated, analysis.waves);  // the members write_analysis sets, in place
-    diag::add_catch_up_keys(updated, analysis.catch_up);
+    diag::add_analysis_keys(updated, analysis);  // the members write_analysis sets, in place
     updated["analysis_updated_by"] = fmt::format("blastgran {}", version_string);
     io::write_json_file(summary_path, updated);
   }

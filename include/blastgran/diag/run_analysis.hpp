@@ -128,12 +128,18 @@ inline void add_catch_up_keys(io::Json& summary, const ProfileCatchUp& c) {
   summary["catch_up_decided"] = c.decided;
 }
 
+/// Every summary key of a run's analysis: the tracked waves' and the profile reading's (what
+/// write_analysis adds, and what `analyze --update-summary` replaces).
+inline void add_analysis_keys(io::Json& summary, const RunAnalysis& a) {
+  add_summary_keys(summary, a.waves);
+  add_catch_up_keys(summary, a.catch_up);
+}
+
 /// Writes waves.json, bands.csv, peaks.csv, fronts.csv and catch_up.csv into `folder` and adds
 /// the summary keys to `summary`.
 inline void write_analysis(const std::filesystem::path& folder, const RunAnalysis& a, io::Json& summary) {
   io::ensure_folder(folder);
-  add_summary_keys(summary, a.waves);
-  add_catch_up_keys(summary, a.catch_up);
+  add_analysis_keys(summary, a);
   auto waves = io::Json::object();
   add_summary_keys(waves, a.waves);
   add_catch_up_keys(waves, a.catch_up);

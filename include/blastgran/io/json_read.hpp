@@ -77,7 +77,7 @@ class JsonScanner {
         expect(':');
         skip_space();
         if (peek() == '{' || peek() == '[')
-          skip_nested(1);
+          (void)tree(1, /*keep=*/false);
         else
           out.members[std::move(key)] = scalar();
         skip_space();
@@ -106,12 +106,18 @@ class JsonScanner {
   }
 
  private:
-  /// The object or array at pos_ (nested `depth` levels inside the top object, as skip_nested
-  /// counts), or a scalar: a number without a fraction or an exponent that fits 64 bits stays an
-  /// integer, so that the document dumps back unchanged.
-  Json tree(int depth) {
+  /// The object or array at pos_ (nested `depth` levels inside the top object), or a scalar: a
+  /// number without a fraction or an exponent that fits 64 bits stays an integer, so that the
+  /// document dumps back unchanged. With `keep` false the value is only checked for syntax and
+  /// nothing is built (the scalar reader skips nested values so: its memory stays flat, where a
+  /// 16 MiB file of empty arrays would take hundreds of MB as a tree), and a key twice is allowed.
+  Json tree(int depth, bool keep = true) {
     const char open = peek();
     if (open != '{' && open != '[') {
+      if (!keep) {
+        (void)scalar();
+        return Json();
+      }
       if (open == '-' || (open >= '0' && open <= '9')) return integer_or_number();
       const JsonScalar s = scalar();
       if (const bool* b = std::get_if<bool>(&s)) return Json(*b);
@@ -133,17 +139,18 @@ class JsonScanner {
       if (open == '{') {
         const std::size_t key_at = pos_;
         std::string key = string();
-        if (!keys.insert(key).second) {
+        if (keep && !keys.insert(key).second) {
           pos_ = key_at;
           bad("a key twice in one object");
         }
         skip_space();
         expect(':');
         skip_space();
-        Json value = tree(depth + 1);
-        out.append_member(std::move(key), std::move(value));
+        Json value = tree(depth + 1, keep);
+        if (keep) out.append_member(std::move(key), std::move(value));
       } else {
-        out.push_back(tree(depth + 1));
+        Json value = tree(depth + 1, keep);
+        if (keep) out.push_back(std::move(value));
       }
       skip_space();
       if (peek() == ',') {
@@ -299,42 +306,6 @@ class JsonScanner {
     if (literal("false")) return false;
     if (c == '-' || (c >= '0' && c <= '9')) return number();
     bad("expected a value");
-  }
-
-  /// Skips the object or array at pos_ (its syntax checked) at nesting `depth`. The walk of
-  /// tree() without building anything: the scalar reader's memory stays flat, where a 16 MiB file
-  /// of empty arrays would take hundreds of MB as a tree.
-  void skip_nested(int depth) {
-    if (depth > max_json_depth) bad("nested deeper than 64 levels");
-    const char open = peek();
-    const char close = open == '{' ? '}' : ']';
-    ++pos_;
-    skip_space();
-    if (peek() == close) {
-      ++pos_;
-      return;
-    }
-    for (;;) {
-      skip_space();
-      if (open == '{') {
-        string();
-        skip_space();
-        expect(':');
-        skip_space();
-      }
-      if (peek() == '{' || peek() == '[')
-        skip_nested(depth + 1);
-      else
-        scalar();
-      skip_space();
-      if (peek() == ',') {
-        ++pos_;
-        continue;
-      }
-      if (peek() != close) bad(open == '{' ? "expected '}' or ','" : "expected ']' or ','");
-      ++pos_;
-      return;
-    }
   }
 
   std::string_view text_;
