@@ -3,11 +3,13 @@
 // composed law integrated for an isolated pair, and the Coulomb cap.
 // Single evaluations are a few roundings of O(1) numbers: 1e-14 relative (some 50 ulp) is the
 // tolerance; a wrong factor or sign is an error of order 1.
+#include <blastgran/dem/contact/stored_history.hpp>
 #include <blastgran/dem/contact_law.hpp>
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 using namespace blastgran;
@@ -284,4 +286,100 @@ TEST_CASE("composed law with the Hertz spring, isolated pair: Hertz's largest ov
   CHECK(hit.contact_s == Approx(t_c).epsilon(5e-4));         // +- two steps of 4000
   CHECK(hit.e == Approx(1.0).epsilon(1e-6));                 // undamped: elastic
   CHECK(delta_max > 2.0 * p.hertz_match_overlap * 0.5 * r);  // past delta_ref: the stiff branch is tested
+}
+
+namespace {
+
+/// One pair evaluated as the engine's force rows do (dem/engine.hpp, force_rows): the normal,
+/// overlap and relative velocity from the two grains' state, seen from grain a.
+template <int D, class Law>
+ContactForce<D> pair_from(const Law& law, const Vec<D>& x_a, const Vec<D>& v_a, double r_a, double inv_m_a,
+                          const Vec<D>& x_b, const Vec<D>& v_b, double r_b, double inv_m_b,
+                          StoredHistory<D>& history, double dt) {
+  const Vec<D> d = x_a - x_b;
+  const double dist = std::sqrt(d.squaredNorm());
+  const Vec<D> normal = d * (1.0 / dist);
+  return law.evaluate(normal, r_a + r_b - dist, Vec<D>(v_a - v_b), r_a, r_b, inv_m_a + inv_m_b, history, dt);
+}
+
+/// Random touching pairs of a polydisperse packing, each stepped `steps` times from both sides:
+/// the force seen from j must be exactly minus the force seen from i, and the two stored
+/// histories exact negatives, at every step. A halo without a reverse message (each rank
+/// evaluates a pair it shares and keeps its own side; docs/design_mpi_scene.md) relies on it.
+template <int D>
+void check_antisymmetric(const LinearContactParams& params) {
+  const LinearSpringDashpot<D> law(params);
+  std::uint64_t state = 0x9E3779B97F4A7C15ull;
+  const auto uniform = [&state](double lo, double hi) {  // splitmix64: the same pairs on every platform
+    state += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return lo + (hi - lo) * double(z >> 11) * 0x1.0p-53;
+  };
+  const double dt = 2e-9;  // s
+  std::size_t slid = 0, evaluations = 0;
+  for (int pair = 0; pair < 200; ++pair) {
+    const double r_i = uniform(2.0e-4, 3.5e-4), r_j = uniform(2.0e-4, 3.5e-4);  // m
+    const double rho = 2500.0;  // kg/m^3; masses in kg, per m of depth in 2D
+    const auto mass = [rho](double r) { return rho * std::pow(r, D) * (D == 2 ? 3.14159 : 4.18879); };
+    const double inv_m_i = 1.0 / mass(r_i), inv_m_j = 1.0 / mass(r_j);
+    Vec<D> x_i, x_j, v_i, v_j, direction;
+    for (int c = 0; c < D; ++c) {
+      x_i[c] = uniform(-0.05, 0.05);
+      direction[c] = uniform(-1.0, 1.0);
+      v_i[c] = uniform(-40.0, 40.0);  // m/s: blast-wave grain speeds
+      v_j[c] = uniform(-40.0, 40.0);
+    }
+    x_j = x_i + direction.normalized() * ((r_i + r_j) * uniform(0.985, 0.999));
+    StoredHistory<D> h_ij = StoredHistory<D>::Zero(), h_ji = StoredHistory<D>::Zero();
+    for (int step = 0; step < 50; ++step) {
+      const Vec<D> d = x_i - x_j;
+      if (d.norm() >= r_i + r_j) break;
+      const auto f_ij = pair_from<D>(law, x_i, v_i, r_i, inv_m_i, x_j, v_j, r_j, inv_m_j, h_ij, dt);
+      const auto f_ji = pair_from<D>(law, x_j, v_j, r_j, inv_m_j, x_i, v_i, r_i, inv_m_i, h_ji, dt);
+      ++evaluations;
+      for (int c = 0; c < D; ++c) {
+        if (f_ij.force[c] != -f_ji.force[c] || h_ij[c] != -h_ji[c]) {
+          FAIL("pair " << pair << " step " << step << " component " << c << ": F_ij " << f_ij.force[c]
+                       << " F_ji " << f_ji.force[c] << ", history " << h_ij[c] << " / " << h_ji[c]);
+        }
+      }
+      REQUIRE(f_ij.damping_power == f_ji.damping_power);
+      REQUIRE(f_ij.friction_loss == f_ji.friction_loss);
+      if (f_ij.friction_loss > 0.0) ++slid;
+      // Move the pair as a step would, so that the history grows and slides.
+      v_i += f_ij.force * (dt * inv_m_i);
+      v_j += f_ji.force * (dt * inv_m_j);
+      x_i += v_i * dt;
+      x_j += v_j * dt;
+    }
+  }
+  INFO(evaluations << " evaluations, " << slid << " sliding");
+  CHECK(evaluations > 2000);  // the pairs stay in contact for most of their steps
+  CHECK(slid > 0);            // the Coulomb cap is exercised
+}
+
+}  // namespace
+
+TEST_CASE("the law is exactly antisymmetric: F(j, i) == -F(i, j) and the histories negate, bit for bit") {
+  LinearContactParams moduli;  // the paper's law: k_n, k_t from Y and G, ratio damping
+  moduli.friction = 0.3;
+  SECTION("discs, from the moduli") {
+    check_antisymmetric<2>(moduli);
+  }
+  SECTION("spheres, from the moduli (k ∝ r_i r_j / (r_i + r_j))") {
+    check_antisymmetric<3>(moduli);
+  }
+  SECTION("spheres, YR convention and the Hertz spring") {
+    LinearContactParams p = moduli;
+    p.modulus_convention = LinearContactParams::ModulusConvention::YR;
+    p.normal_law = LinearContactParams::NormalLaw::hertz;
+    check_antisymmetric<3>(p);
+  }
+  SECTION("spheres, the peers' given springs and per-mass damping") {
+    LinearContactParams p = LinearContactParams::peer_benchmark();
+    check_antisymmetric<3>(p);
+  }
 }

@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -254,4 +255,44 @@ TEST_CASE("the progress callback reports, can cancel and leaves the packing bit-
   } catch (const Interrupted& stop) {
     CHECK(stop.exit_code() == 143);
   }
+}
+
+TEST_CASE("the relaxation on two threads: valid, reproducible, the same grains as on one") {
+  // A 90-degree periodic sector of a 12-40 mm ring at 0.70 (about 3,400 discs, threaded from
+  // 1,000 on instead of 20,000), with images on both seams and the two circular walls.
+  const auto sector = Domain<2>::ring_sector(12 * mm, 40 * mm, 90 * deg);
+  const auto pack_on = [&](int threads) {
+    pack::PackingOptions options;
+    options.phi_target = 0.70;
+    options.seed = 5;
+    options.threads = threads;
+    options.min_threaded_grains = 1000;
+    return pack::pack_radius_expansion<2>(sector, pack::SizeDistribution::paper(), options);
+  };
+  const auto one = pack_on(1), two = pack_on(2), again = pack_on(2);
+  REQUIRE(two.size() >= 1000);
+  for (const auto* p : {&one, &two}) {
+    INFO("N = " << p->size() << ", phi = " << p->phi_achieved << ", " << p->wall_s << " s");
+    CHECK(std::abs(p->phi_achieved - 0.70) <= 0.005);
+    // An overlap check of its own (cell search of pack/overlap.hpp, images and walls included).
+    CHECK(pack::max_overlap<2>(sector, p->position, p->radius) <= 1e-6 * p->d_mean_m);
+    for (const auto& x : p->position) CHECK(sector.contains_point(x));
+  }
+  // Deterministic for a given thread count.
+  REQUIRE(again.size() == two.size());
+  bool identical = true;
+  for (std::size_t i = 0; i < two.size(); ++i)
+    identical = identical && two.position[i] == again.position[i] && two.radius[i] == again.radius[i];
+  CHECK(identical);
+  // The sizes are drawn before any relaxation: the same grains, placed by other roundings (the
+  // final shrink takes at most the overlap left, relax_tolerance = 1e-4 d_mean, off a radius).
+  REQUIRE(one.size() == two.size());
+  auto sizes_one = one.radius, sizes_two = two.radius;
+  std::sort(sizes_one.begin(), sizes_one.end());
+  std::sort(sizes_two.begin(), sizes_two.end());
+  double largest_difference = 0.0;
+  for (std::size_t i = 0; i < sizes_one.size(); ++i)
+    largest_difference = std::max(largest_difference, std::abs(sizes_one[i] - sizes_two[i]));
+  CHECK(largest_difference <= 1e-4 * one.d_mean_m);
+  CHECK(one.phi_achieved == Approx(two.phi_achieved).margin(2e-3));
 }

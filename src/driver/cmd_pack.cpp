@@ -104,6 +104,9 @@ int run_pack(const SystemLabel& s, const std::string& label, const po::variables
       values.count("careful") ? pack::PackingOptions::careful(s.phi0, seed) : pack::PackingOptions{};
   options.phi_target = s.phi0;
   options.seed = seed;
+  options.threads = values["threads"].as<int>();
+  require(options.threads >= 0 && options.threads <= 1024, "pack: --threads {} must lie in [0, 1024]",
+          options.threads);
   options.phi_tolerance = phi_tolerance;
   options.wall_allowance = pack::mirror_wall_allowance(domain, s.phi0, sizes.mean());
   const auto route = values["packing-route"].as<std::string>();
@@ -150,6 +153,7 @@ int run_pack(const SystemLabel& s, const std::string& label, const po::variables
   summary["domain"] = domain.describe();
   summary["copies_in_full_body"] = domain.copies();
   summary["seed"] = options.seed;
+  summary["threads"] = options.threads;
   summary["preset"] = values.count("careful") ? "careful" : "fast";
   summary["size_distribution"] = sizes.describe();
   summary["phi0_target"] = s.phi0;
@@ -189,7 +193,10 @@ int pack_command(const std::vector<std::string>& args) {
       "pack a rotationally periodic sector of 360/n deg, n in [1, 64] (360 the whole body; 3D: about z)")(
       "mirror", "with --sector (2D): bound the sector by mirror lines instead (180/n deg, n in [1, 64])")(
       "domain", po::value<std::string>()->default_value("full"), "full | octant | 1/48 (shells)")(
-      "seed", po::value<std::uint64_t>()->default_value(1), "random seed (same seed, same packing)")(
+      "seed", po::value<std::uint64_t>()->default_value(1),
+      "random seed (same seed and threads, same packing)")(
+      "threads", po::value<int>()->default_value(0),
+      "OpenMP threads of the relaxation, from 20,000 grains on (0: all cores; 1: the serial packer)")(
       "sigma-um", po::value<double>()->default_value(50.0, "50.0"),
       "std. deviation of the Gaussian sizes [um]")(
       "phi-tolerance", po::value<double>()->default_value(0.005, "0.005"), "accepted shortfall of phi0")(

@@ -43,6 +43,7 @@
 // Contacts include symmetry images (symmetry_images.hpp), so periodic and mirror boundaries are
 // exactly those of the DEM engine; periodic grains wrap. Everything is sequential and uses
 // blastgran::Rng, so one seed gives one packing, bit for bit.
+#include <blastgran/core/blocks.hpp>
 #include <blastgran/core/error.hpp>
 #include <blastgran/core/rng.hpp>
 #include <blastgran/core/timer.hpp>
@@ -59,6 +60,10 @@
 #include <cstdint>
 #include <functional>
 #include <vector>
+
+#ifdef BLASTGRAN_HAVE_OPENMP
+#include <omp.h>
+#endif
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -96,6 +101,12 @@ struct PackingOptions {
   // step stable: omega^2 = 16 + z with z ~ 6 contacts, dt_max 0.3 < 2 / omega = 0.43.
   double overlap_wall_stiffness = 16.0;
   std::uint64_t seed = 1;
+  // OpenMP threads of the relaxation (0: all cores), used from min_threaded_grains grains on. A
+  // packing is reproducible for a given seed and thread count; on one thread it is the serial
+  // packer's, bit for bit (its forces are summed in another order on more). Below 20,000 grains a
+  // sweep (about 30 ns a grain) is too short to pay for the threads' start and two barriers.
+  int threads = 1;
+  std::size_t min_threaded_grains = 20'000;
   double phi_start = 0.25;          // fraction of the initial small grains
   double stage_tolerance = 5e-3;    // overlap left between expansion steps [d_mean]
   double relax_tolerance = 1e-4;    // overlap left before the final shrink [d_mean]
@@ -221,6 +232,8 @@ class RadiusExpansion {
  public:
   RadiusExpansion(const Domain<D>& domain, const SizeDistribution& sizes, const PackingOptions& options)
       : domain_(domain), options_(options), rng_(options.seed) {
+    require(options.threads >= 0 && options.threads <= 1024, "packing threads = {} must lie in [0, 1024]",
+            options.threads);
     draw_sizes(sizes);
     place();
   }
@@ -383,22 +396,43 @@ class RadiusExpansion {
     build_grid<D>(grid_, points, cutoff);
     // Real pairs (i, j > i) as rows of partners j per grain i: 4 bytes a pair in the
     // memory-bound force loop. Image pairs keep their transform, also in order of i.
+    // Rows are searched in blocks on the threads and joined in block order: the lists of the
+    // serial search, whatever the thread count.
     const std::size_t n = x_.size();
+    struct Rows {
+      std::vector<std::uint32_t> partner, count;  // partners of the block's rows; per row
+      std::vector<Pair> image_pairs;
+    };
+    const auto blocks = map_blocks<Rows>(n, sweep_threads(), [&](std::size_t begin, std::size_t end) {
+      Rows rows;
+      rows.count.reserve(end - begin);
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::size_t before = rows.partner.size();
+        grid_.for_each_near(x_[i], [&](std::uint32_t p) {
+          if (p < n && p <= i) return;
+          const std::uint32_t j = p < n ? p : images_[p - n].source;
+          const double reach = radius_[i] + radius_[j] + skin;
+          if ((points[p] - x_[i]).squaredNorm() >= reach * reach) return;
+          if (p < n)
+            rows.partner.push_back(j);
+          else
+            rows.image_pairs.push_back({std::uint32_t(i), j, images_[p - n].transform});
+        });
+        rows.count.push_back(std::uint32_t(rows.partner.size() - before));
+      }
+      return rows;
+    });
     pair_start_.assign(n + 1, 0);
     partner_.clear();
     image_pairs_.clear();
-    for (std::size_t i = 0; i < n; ++i) {
-      grid_.for_each_near(x_[i], [&](std::uint32_t p) {
-        if (p < n && p <= i) return;
-        const std::uint32_t j = p < n ? p : images_[p - n].source;
-        const double reach = radius_[i] + radius_[j] + skin;
-        if ((points[p] - x_[i]).squaredNorm() >= reach * reach) return;
-        if (p < n)
-          partner_.push_back(j);
-        else
-          image_pairs_.push_back({std::uint32_t(i), j, images_[p - n].transform});
-      });
-      pair_start_[i + 1] = std::uint32_t(partner_.size());
+    std::size_t row = 0;
+    for (const auto& rows : blocks) {
+      partner_.insert(partner_.end(), rows.partner.begin(), rows.partner.end());
+      image_pairs_.insert(image_pairs_.end(), rows.image_pairs.begin(), rows.image_pairs.end());
+      for (const std::uint32_t count : rows.count) {
+        pair_start_[row + 1] = pair_start_[row] + count;
+        ++row;
+      }
     }
     // Grains that can touch a wall before the next rebuild.
     wall_grains_.clear();
@@ -464,17 +498,166 @@ class RadiusExpansion {
     double worst;          // largest overlap [m]
     double power, f2, v2;  // sums of f.v, |f|^2, |v|^2 over the grains
   };
+  /// What a block of rows adds up in a sweep (one block: the whole list, on one thread).
+  struct RowSums {
+    double worst = 0.0, energy2 = 0.0;  // largest overlap [m]; real pairs' sum of overlap^2 [m^2]
+    double power = 0.0, f2 = 0.0, v2 = 0.0, moved2 = 0.0;
+    std::vector<double> image_energy2, wall_energy2;  // the image and wall terms of E [m^2], in row order
+  };
+  /// Reactions of a block's rows on the grains [first, first + force.size()) past its last row.
+  struct Overflow {
+    std::size_t first = 0;
+    std::vector<Vec<D>> force;
+  };
 
-  /// One pass over the grains in index order that fills force_ = -grad E (unit stiffness),
-  /// energy2_ and the FIRE sums. With `Moving` it first applies `move` with the forces left by
-  /// the last pass, each grain just before a pair needs it (the partners j > i of grain i lie
-  /// within about a row of grid cells): a relaxation step then streams the arrays once
-  /// instead of six times, which is what a memory-bound 531 thousand grains need. Every force,
-  /// sum and move is computed with the same operations in the same order as separate loops
-  /// would, so the packing is bit for bit that of the unfused loops. force_ must be zero
-  /// before a pass without `Moving`; a moving pass clears each force after using it.
+  /// The move of one grain; returns its squared displacement since the list was built [m^2].
+  static double move_grain(Vec<D>& x, Vec<D>& v, Vec<D>& force, const Vec<D>& built, const Move& move) {
+    v = move.keep * v + move.mix * force + move.dt * force;
+    x += move.dt * v;
+    force.setZero();
+    return (x - built).squaredNorm();
+  }
+
+  /// Threads of a sweep: the option's count (0: all cores), one for a packing too small to share.
+  int sweep_threads() const {
+#ifdef BLASTGRAN_HAVE_OPENMP
+    if (x_.size() < options_.min_threaded_grains) return 1;
+    return options_.threads > 0 ? options_.threads : std::max(1, omp_get_max_threads());
+#else
+    return 1;
+#endif
+  }
+
+  /// One pass over the grains that fills force_ = -grad E (unit stiffness), energy2_ and the FIRE
+  /// sums: serial_rows on one thread, blocked_sweep on more.
   template <bool Moving>
   Sweep sweep(const Move& move) {
+    const int threads = sweep_threads();
+    if (threads > 1) return blocked_sweep<Moving>(move, threads);
+    block_sums_.resize(1);
+    RowSums& sums = block_sums_[0];
+    rows<Moving, false>(0, x_.size(), move, sums, nullptr);
+    if constexpr (Moving) moved2_ = sums.moved2;
+    energy2_ = sums.energy2;
+    for (const double e : sums.image_energy2) energy2_ += e;
+    for (const double e : sums.wall_energy2) energy2_ += e;
+    return {sums.worst, sums.power, sums.f2, sums.v2};
+  }
+
+  /// The sweep on `threads`: the rows split into contiguous blocks of about equal pairs, and
+  ///  1. (Moving) every block makes the move;
+  ///  2. each block sums its rows' pair forces, its reactions on later blocks' grains going to
+  ///     its overflow (the half list names partners j > i only);
+  ///  3. each block adds the earlier blocks' overflows in block order, then its FIRE sums.
+  /// The blocks' sums join in block order: deterministic for a given thread count.
+  template <bool Moving>
+  Sweep blocked_sweep(const Move& move, int threads) {
+    plan_blocks(threads);
+    block_sums_.resize(std::size_t(threads));
+#pragma omp parallel num_threads(threads)
+    {
+      // OpenMP may grant fewer threads than asked: a thread then takes every team-th block, and
+      // what a block computes does not depend on the thread that runs it.
+      const int team = team_size(), me = team_rank();
+      if constexpr (Moving) {
+        for (int t = me; t < threads; t += team) {
+          double moved2 = 0.0;
+          for (std::size_t u = block_[std::size_t(t)]; u < block_[std::size_t(t) + 1]; ++u)
+            moved2 = std::max(moved2, move_grain(x_[u], v_[u], force_[u], x_built_[u], move));
+          block_sums_[std::size_t(t)].moved2 = moved2;
+        }
+#pragma omp barrier
+      }
+      for (int t = me; t < threads; t += team)
+        rows<false, true>(block_[std::size_t(t)], block_[std::size_t(t) + 1], move,
+                          block_sums_[std::size_t(t)], overflow_[std::size_t(t)].force.data());
+#pragma omp barrier
+      for (int t = me; t < threads; t += team) {
+        const std::size_t begin = block_[std::size_t(t)], end = block_[std::size_t(t) + 1];
+        for (int b = 0; b < t; ++b) {  // the earlier blocks' reactions on this block
+          auto& from = overflow_[std::size_t(b)];
+          const std::size_t lo = std::max(begin, from.first),
+                            hi = std::min(end, from.first + from.force.size());
+          for (std::size_t i = lo; i < hi; ++i) {
+            force_[i] += from.force[i - from.first];
+            from.force[i - from.first].setZero();
+          }
+        }
+        double power = 0.0, f2 = 0.0, v2 = 0.0;
+        for (std::size_t i = begin; i < end; ++i) {
+          power += force_[i].dot(v_[i]);
+          f2 += force_[i].squaredNorm();
+          v2 += v_[i].squaredNorm();
+        }
+        auto& sums = block_sums_[std::size_t(t)];
+        sums.power = power, sums.f2 = f2, sums.v2 = v2;
+      }
+    }
+    Sweep total{0.0, 0.0, 0.0, 0.0};
+    double energy2 = 0.0, moved2 = 0.0;
+    for (const auto& sums : block_sums_) {
+      total.worst = std::max(total.worst, sums.worst);
+      total.power += sums.power, total.f2 += sums.f2, total.v2 += sums.v2;
+      energy2 += sums.energy2;
+      moved2 = std::max(moved2, sums.moved2);
+    }
+    for (const auto& sums : block_sums_)
+      for (const double e : sums.image_energy2) energy2 += e;
+    for (const auto& sums : block_sums_)
+      for (const double e : sums.wall_energy2) energy2 += e;
+    energy2_ = energy2;
+    if constexpr (Moving) moved2_ = moved2;
+    return total;
+  }
+
+  static int team_size() {
+#ifdef BLASTGRAN_HAVE_OPENMP
+    return omp_get_num_threads();
+#else
+    return 1;
+#endif
+  }
+  static int team_rank() {
+#ifdef BLASTGRAN_HAVE_OPENMP
+    return omp_get_thread_num();
+#else
+    return 0;
+#endif
+  }
+
+  /// Blocks of about equal pair counts for the list just built, and each block's overflow over
+  /// the partners its rows reach past its end.
+  void plan_blocks(int threads) {
+    if (planned_build_ == builds_ && block_.size() == std::size_t(threads) + 1) return;
+    const std::size_t n = x_.size();
+    std::vector<double> cost(n);
+    for (std::size_t i = 0; i < n; ++i) cost[i] = 1.0 + double(pair_start_[i + 1] - pair_start_[i]);
+    block_ = balanced_blocks(cost, threads);
+    overflow_.resize(std::size_t(threads));
+    for (int t = 0; t < threads; ++t) {
+      const std::size_t end = block_[std::size_t(t) + 1];
+      std::size_t reach = end;
+      for (std::size_t k = pair_start_[block_[std::size_t(t)]]; k < pair_start_[end]; ++k)
+        reach = std::max<std::size_t>(reach, partner_[k] + 1);
+      overflow_[std::size_t(t)].first = end;
+      overflow_[std::size_t(t)].force.assign(reach - end, Vec<D>::Zero());
+    }
+    planned_build_ = builds_;
+  }
+
+  /// The rows [begin, end) in index order: their forces -grad E (unit stiffness) and their terms
+  /// of E into `sums`. With `Moving` (the whole list on one thread) it first applies `move`
+  /// with the forces left by the last pass, each grain just before a pair needs it (the partners
+  /// j > i of grain i lie within about a row of grid cells): a relaxation step then streams the
+  /// arrays once instead of six times, which is what a memory-bound 531 thousand grains need.
+  /// Every force, sum and move is computed with the same operations in the same order as
+  /// separate loops would, so the packing is bit for bit that of the unfused loops. force_ must
+  /// be zero before a pass without `Moving`; a moving pass clears each force after using it.
+  /// `Blocked` (a block of blocked_sweep): reactions on grains from `end` on go to `overflow`
+  /// (indexed from `end`), and the FIRE sums are left to the caller, which completes the forces.
+  template <bool Moving, bool Blocked>
+  void rows(std::size_t begin, std::size_t end, const Move& move, RowSums& sums, Vec<D>* overflow) {
+    static_assert(!(Moving && Blocked), "a block cannot move grains that later blocks read");
     const std::size_t n = x_.size();
     // Local pointers: the compiler cannot tell the force stores from the member vectors.
     Vec<D>* x = x_.data();
@@ -490,21 +673,29 @@ class RadiusExpansion {
     std::size_t moved = 0;  // grains [0, moved) have made the move
     double moved2 = 0.0;
     [[maybe_unused]] const auto move_through = [&](std::size_t last) {
-      for (; moved <= last; ++moved) {
-        const std::size_t u = moved;
-        v[u] = move.keep * v[u] + move.mix * force[u] + move.dt * force[u];
-        x[u] += move.dt * v[u];
-        moved2 = std::max(moved2, (x[u] - built[u]).squaredNorm());
-        force[u].setZero();
-      }
+      for (; moved <= last; ++moved)
+        moved2 = std::max(moved2, move_grain(x[moved], v[moved], force[moved], built[moved], move));
     };
-    // Sums in locals (not the returned struct, which the compiler keeps in memory).
+    // Where a pair's reaction on its partner j > i goes.
+    [[maybe_unused]] const auto reaction = [&](std::uint32_t j) -> Vec<D>& {
+      if constexpr (Blocked)
+        return j < end ? force[j] : overflow[j - end];
+      else
+        return force[j];
+    };
+    // Sums in locals (not the struct, which the compiler keeps in memory).
     double worst = 0.0, power = 0.0, f2 = 0.0, v2 = 0.0, energy2 = 0.0;
     // Image and wall terms of E, added after the real pairs' sum as separate loops would.
-    image_energy2_.clear();
-    wall_energy2_.clear();
-    std::size_t image = 0, wall = 0;
-    for (std::size_t i = 0; i < n; ++i) {
+    auto& image_energy2 = sums.image_energy2;
+    auto& wall_energy2 = sums.wall_energy2;
+    image_energy2.clear();
+    wall_energy2.clear();
+    std::size_t image = std::size_t(std::lower_bound(image_pairs, image_pairs + images, begin,
+                                                     [](const Pair& p, std::size_t i) { return p.i < i; }) -
+                                    image_pairs);
+    std::size_t wall =
+        std::size_t(std::lower_bound(wall_grains_.begin(), wall_grains_.end(), begin) - wall_grains_.begin());
+    for (std::size_t i = begin; i < end; ++i) {
       const std::uint32_t first = start[i], last = start[i + 1];
       std::size_t image_end = image;
       while (image_end < images && image_pairs[image_end].i == i) ++image_end;
@@ -548,9 +739,11 @@ class RadiusExpansion {
           const __m128d fa = _mm_mul_pd(_mm_unpacklo_pd(scale, scale), da);
           const __m128d fb = _mm_mul_pd(_mm_unpackhi_pd(scale, scale), db);
           fi2 = _mm_sub_pd(fi2, fa);
-          _mm_storeu_pd(force[ja].data(), _mm_add_pd(_mm_loadu_pd(force[ja].data()), fa));
+          Vec<D>& f_ja = reaction(ja);
+          _mm_storeu_pd(f_ja.data(), _mm_add_pd(_mm_loadu_pd(f_ja.data()), fa));
           fi2 = _mm_sub_pd(fi2, fb);
-          _mm_storeu_pd(force[jb].data(), _mm_add_pd(_mm_loadu_pd(force[jb].data()), fb));
+          Vec<D>& f_jb = reaction(jb);
+          _mm_storeu_pd(f_jb.data(), _mm_add_pd(_mm_loadu_pd(f_jb.data()), fb));
         }
         _mm_storeu_pd(fi.data(), fi2);
       }
@@ -564,7 +757,7 @@ class RadiusExpansion {
         energy2 += overlap * overlap;
         const Vec<D> f = (overlap / dist) * d;
         fi -= f;
-        force[j] += f;
+        reaction(j) += f;
       }
       // An image pair is listed from both sides, so it pushes grain i only.
       for (; image < image_end; ++image) {
@@ -575,7 +768,7 @@ class RadiusExpansion {
         if (dist2 >= contact * contact || dist2 == 0.0) continue;
         const double dist = std::sqrt(dist2);
         worst = std::max(worst, contact - dist);
-        image_energy2_.push_back((contact - dist) * (contact - dist));
+        image_energy2.push_back((contact - dist) * (contact - dist));
         fi -= ((contact - dist) / dist) * d;
       }
       if (wall < walls && wall_grains_[wall] == i) {
@@ -587,25 +780,25 @@ class RadiusExpansion {
           const double overlap = ri - distance;
           if (overlap <= 0.0) return;
           worst_wall = std::max(worst_wall, overlap);
-          wall_energy2_.push_back(overlap * overlap);
+          wall_energy2.push_back(overlap * overlap);
           fw += (wall_stiffness_ * overlap) * inward;  // x 1.0 (default route): the same bits
         });
         fi = fw;
         worst = worst_wall;
       }
       force[i] = fi;
-      power += fi.dot(v[i]);
-      f2 += fi.squaredNorm();
-      v2 += v[i].squaredNorm();
+      if constexpr (!Blocked) {
+        power += fi.dot(v[i]);
+        f2 += fi.squaredNorm();
+        v2 += v[i].squaredNorm();
+      }
     }
     if constexpr (Moving) {
       if (n > 0) move_through(n - 1);
-      moved2_ = moved2;
+      sums.moved2 = moved2;
     }
-    energy2_ = energy2;
-    for (const double e : image_energy2_) energy2_ += e;
-    for (const double e : wall_energy2_) energy2_ += e;
-    return {worst, power, f2, v2};
+    sums.worst = worst, sums.energy2 = energy2;
+    sums.power = power, sums.f2 = f2, sums.v2 = v2;
   }
 
   // ---- FIRE relaxation --------------------------------------------------------------------
@@ -827,9 +1020,12 @@ class RadiusExpansion {
   std::vector<double> target_radius_, radius_;
   std::vector<Vec<D>> x_, v_, force_, x_built_;
   std::vector<ImagePoint<D>> images_;
-  std::vector<std::uint32_t> pair_start_, partner_;   // real pairs (i, partner_[k]), k in row i
-  std::vector<Pair> image_pairs_;                     // by grain i
-  std::vector<double> image_energy2_, wall_energy2_;  // terms of E in the last sweep [m^2]
+  std::vector<std::uint32_t> pair_start_, partner_;  // real pairs (i, partner_[k]), k in row i
+  std::vector<Pair> image_pairs_;                    // by grain i
+  std::vector<RowSums> block_sums_;                  // of the last sweep, per block of rows
+  std::vector<std::size_t> block_;                   // blocked_sweep's row blocks [block_[t], block_[t + 1])
+  std::vector<Overflow> overflow_;                   // and their reactions past their ends
+  std::size_t planned_build_ = ~std::size_t(0);      // the list build the blocks were planned for
   std::vector<std::uint32_t> wall_grains_;
   dem::CellGrid<D> grid_;
   double scale_ = 1.0, scale_built_ = 0.0, moved2_ = 0.0;

@@ -58,7 +58,9 @@ struct LinearContactParams {
   template <int D>
   double from_modulus(double modulus_Pa, double r_i, double r_j) const {
     if constexpr (D == 3) {
-      const double k = 4.0 * modulus_Pa * r_i * r_j / (r_i + r_j);
+      // r_i r_j first: the spring is then symmetric in i and j to the last bit, which makes the
+      // law exactly antisymmetric (a halo evaluates a shared pair on both of its ranks).
+      const double k = 4.0 * modulus_Pa * (r_i * r_j) / (r_i + r_j);
       return modulus_convention == ModulusConvention::Yd ? k : 0.5 * k;
     } else {
       return modulus_convention == ModulusConvention::Yd ? modulus_Pa : 0.5 * modulus_Pa;
