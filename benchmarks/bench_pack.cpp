@@ -16,9 +16,10 @@ namespace {
 constexpr double mm = 1e-3;
 
 template <int D>
-void run(benchmark::State& state, const pack::Domain<D>& domain, double phi) {
+void run(benchmark::State& state, const pack::Domain<D>& domain, double phi, int threads = 1) {
   pack::PackingOptions options;
   options.phi_target = phi;
+  options.threads = threads;
   pack::Packing<D> p;
   for (auto _ : state) {
     try {
@@ -34,6 +35,7 @@ void run(benchmark::State& state, const pack::Domain<D>& domain, double phi) {
   state.counters["phi0"] = p.phi_achieved;
   state.counters["steps"] = double(p.iterations);
   state.counters["wall_s"] = p.wall_s;
+  state.counters["threads"] = threads;
   state.counters["ns_per_particle_step"] = 1e9 * p.wall_s / (double(p.size()) * double(p.iterations));
 }
 
@@ -74,6 +76,19 @@ void shell_48(benchmark::State& state) {
   run<3>(state, pack::Domain<3>::shell_fundamental_48(12 * mm, state.range(0) * mm), 0.60);
 }
 BENCHMARK(shell_48)->Arg(18)->Arg(24)->Arg(30)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+/// The relaxation on 1 and 2 threads (arg 1): S-12-48-0.61 in the 1/48 domain (about 65 thousand
+/// spheres) and the full ring C-12-120-0.84 (about 125 thousand discs). Same seed: on each thread
+/// count its own packing, in about the same relaxation steps.
+void shell_48_threads(benchmark::State& state) {
+  run<3>(state, pack::Domain<3>::shell_fundamental_48(12 * mm, double(state.range(0)) * mm), 0.61,
+         int(state.range(1)));
+}
+BENCHMARK(shell_48_threads)->ArgsProduct({{48}, {1, 2}})->Unit(benchmark::kSecond)->Iterations(1);
+void ring_full_threads(benchmark::State& state) {
+  run<2>(state, pack::Domain<2>::annulus(12 * mm, double(state.range(0)) * mm), 0.84, int(state.range(1)));
+}
+BENCHMARK(ring_full_threads)->ArgsProduct({{120}, {1, 2}})->Unit(benchmark::kSecond)->Iterations(1);
 
 /// Local volume fraction of a packed C-12-50-0.84 sector (2D Boost.Polygon Voronoi).
 void voronoi_2d(benchmark::State& state) {

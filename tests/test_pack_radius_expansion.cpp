@@ -257,42 +257,108 @@ TEST_CASE("the progress callback reports, can cancel and leaves the packing bit-
   }
 }
 
-TEST_CASE("the relaxation on two threads: valid, reproducible, the same grains as on one") {
-  // A 90-degree periodic sector of a 12-40 mm ring at 0.70 (about 3,400 discs, threaded from
-  // 1,000 on instead of 20,000), with images on both seams and the two circular walls.
+namespace {
+
+/// The blocked sweep against the serial rows, from the random start of `domain` (N of a few
+/// thousand, blocked from 1,000 grains on): the same lists; forces, sums and moves the same up to
+/// the order of the sums (1e-12 of the largest; a lost or misrouted reaction is an error of
+/// order 1); and bit for bit the same on 1, 2, 3 and 7 threads.
+template <int D>
+void check_blocked_sweep(const Domain<D>& domain, double phi) {
+  const auto check = [&](std::size_t min_blocked, int threads) {
+    pack::PackingOptions options;
+    options.phi_target = phi;
+    options.seed = 3;
+    options.min_blocked_grains = min_blocked;
+    options.threads = threads;
+    pack::detail::RadiusExpansion<D> packer(domain, pack::SizeDistribution::paper(), options);
+    return packer.check_sweep(0.9, 0.05, 0.2);
+  };
+  const auto serial = check(std::size_t(-1), 1), blocked = check(1000, 1);
+  REQUIRE(serial.force.size() >= 2000);
+  CHECK(blocked.pair_start == serial.pair_start);
+  CHECK(blocked.partner == serial.partner);
+  CHECK(blocked.image_pairs == serial.image_pairs);
+  REQUIRE(serial.image_pairs > 0);  // the symmetry images take part
+  double largest = 0.0, force_error = 0.0, moved_error = 0.0, place_error = 0.0;
+  for (std::size_t i = 0; i < serial.force.size(); ++i) {
+    largest = std::max(largest, serial.force[i].norm());
+    force_error = std::max(force_error, (blocked.force[i] - serial.force[i]).norm());
+    moved_error = std::max(moved_error, (blocked.moved_force[i] - serial.moved_force[i]).norm());
+    place_error = std::max(place_error, (blocked.moved_x[i] - serial.moved_x[i]).norm());
+  }
+  INFO("N = " << serial.force.size() << ", largest force " << largest << ", E2 " << serial.energy2);
+  REQUIRE(largest > 0.0);  // the random start overlaps
+  CHECK(force_error <= 1e-12 * largest);
+  CHECK(moved_error <= 1e-12 * largest);
+  CHECK(place_error <= 1e-12 * 0.2 * 0.2 * largest);  // dt^2 f: the move's own size
+  CHECK(blocked.energy2 == Approx(serial.energy2).epsilon(1e-12));
+  CHECK(blocked.moved_energy2 == Approx(serial.moved_energy2).epsilon(1e-12));
+  CHECK(blocked.power == Approx(serial.power).epsilon(1e-10));
+  CHECK(blocked.f2 == Approx(serial.f2).epsilon(1e-12));
+  CHECK(blocked.v2 == Approx(serial.v2).epsilon(1e-12));
+  CHECK(blocked.worst == serial.worst);  // a maximum does not depend on the order
+  for (const int threads : {2, 3, 7}) {
+    INFO(threads << " threads");
+    const auto other = check(1000, threads);
+    CHECK(other.force == blocked.force);
+    CHECK(other.moved_force == blocked.moved_force);
+    CHECK(other.moved_x == blocked.moved_x);
+    CHECK(other.energy2 == blocked.energy2);
+    CHECK(other.moved_energy2 == blocked.moved_energy2);
+    CHECK(other.power == blocked.power);
+    CHECK(other.f2 == blocked.f2);
+    CHECK(other.moved2 == blocked.moved2);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the blocked relaxation sweep: the serial forces, on any thread count") {
+  SECTION("discs, a periodic 90-degree sector with two walls") {
+    check_blocked_sweep<2>(Domain<2>::ring_sector(12 * mm, 40 * mm, 90 * deg), 0.70);
+  }
+  SECTION("spheres, the 1/48 domain (three mirror planes, two walls)") {
+    check_blocked_sweep<3>(Domain<3>::shell_fundamental_48(12 * mm, 20 * mm), 0.60);
+  }
+}
+
+TEST_CASE("a blocked packing: valid, and the same on one and two threads") {
+  // A 90-degree periodic sector of a 12-40 mm ring at 0.70 (about 3,400 discs, blocked from
+  // 1,000 on instead of 20,000).
   const auto sector = Domain<2>::ring_sector(12 * mm, 40 * mm, 90 * deg);
-  const auto pack_on = [&](int threads) {
+  const auto pack_with = [&](std::size_t min_blocked, int threads) {
     pack::PackingOptions options;
     options.phi_target = 0.70;
     options.seed = 5;
     options.threads = threads;
-    options.min_threaded_grains = 1000;
+    options.min_blocked_grains = min_blocked;
     return pack::pack_radius_expansion<2>(sector, pack::SizeDistribution::paper(), options);
   };
-  const auto one = pack_on(1), two = pack_on(2), again = pack_on(2);
-  REQUIRE(two.size() >= 1000);
-  for (const auto* p : {&one, &two}) {
+  const auto serial = pack_with(std::size_t(-1), 1), one = pack_with(1000, 1), two = pack_with(1000, 2);
+  REQUIRE(one.size() >= 1000);
+  for (const auto* p : {&serial, &one}) {
     INFO("N = " << p->size() << ", phi = " << p->phi_achieved << ", " << p->wall_s << " s");
     CHECK(std::abs(p->phi_achieved - 0.70) <= 0.005);
     // An overlap check of its own (cell search of pack/overlap.hpp, images and walls included).
     CHECK(pack::max_overlap<2>(sector, p->position, p->radius) <= 1e-6 * p->d_mean_m);
     for (const auto& x : p->position) CHECK(sector.contains_point(x));
   }
-  // Deterministic for a given thread count.
-  REQUIRE(again.size() == two.size());
-  bool identical = true;
-  for (std::size_t i = 0; i < two.size(); ++i)
-    identical = identical && two.position[i] == again.position[i] && two.radius[i] == again.radius[i];
-  CHECK(identical);
-  // The sizes are drawn before any relaxation: the same grains, placed by other roundings (the
-  // final shrink takes at most the overlap left, relax_tolerance = 1e-4 d_mean, off a radius).
-  REQUIRE(one.size() == two.size());
-  auto sizes_one = one.radius, sizes_two = two.radius;
+  // The thread count does not change the packing.
+  REQUIRE(two.size() == one.size());
+  CHECK(two.position == one.position);
+  CHECK(two.radius == one.radius);
+  CHECK(two.iterations == one.iterations);
+  // The blocks did run: their sums' order gives another packing than the serial rows', of the
+  // same grains (drawn before any relaxation; the final shrink takes at most the overlap left,
+  // relax_tolerance = 1e-4 d_mean, off a radius).
+  REQUIRE(serial.size() == one.size());
+  CHECK(serial.position != one.position);
+  auto sizes_serial = serial.radius, sizes_one = one.radius;
+  std::sort(sizes_serial.begin(), sizes_serial.end());
   std::sort(sizes_one.begin(), sizes_one.end());
-  std::sort(sizes_two.begin(), sizes_two.end());
   double largest_difference = 0.0;
   for (std::size_t i = 0; i < sizes_one.size(); ++i)
-    largest_difference = std::max(largest_difference, std::abs(sizes_one[i] - sizes_two[i]));
+    largest_difference = std::max(largest_difference, std::abs(sizes_one[i] - sizes_serial[i]));
   CHECK(largest_difference <= 1e-4 * one.d_mean_m);
-  CHECK(one.phi_achieved == Approx(two.phi_achieved).margin(2e-3));
 }

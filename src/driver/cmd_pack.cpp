@@ -193,10 +193,9 @@ int pack_command(const std::vector<std::string>& args) {
       "pack a rotationally periodic sector of 360/n deg, n in [1, 64] (360 the whole body; 3D: about z)")(
       "mirror", "with --sector (2D): bound the sector by mirror lines instead (180/n deg, n in [1, 64])")(
       "domain", po::value<std::string>()->default_value("full"), "full | octant | 1/48 (shells)")(
-      "seed", po::value<std::uint64_t>()->default_value(1),
-      "random seed (same seed and threads, same packing)")(
+      "seed", po::value<std::uint64_t>()->default_value(1), "random seed (same seed, same packing)")(
       "threads", po::value<int>()->default_value(0),
-      "OpenMP threads of the relaxation, from 20,000 grains on (0: all cores; 1: the serial packer)")(
+      "OpenMP threads of the relaxation from 20,000 grains on (0: all cores); they never change the packing")(
       "sigma-um", po::value<double>()->default_value(50.0, "50.0"),
       "std. deviation of the Gaussian sizes [um]")(
       "phi-tolerance", po::value<double>()->default_value(0.005, "0.005"), "accepted shortfall of phi0")(

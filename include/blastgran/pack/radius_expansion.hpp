@@ -41,8 +41,9 @@
 // ends as the default one does, minus the pair shrink. overlap_statistics.hpp reports what it leaves.
 //
 // Contacts include symmetry images (symmetry_images.hpp), so periodic and mirror boundaries are
-// exactly those of the DEM engine; periodic grains wrap. Everything is sequential and uses
-// blastgran::Rng, so one seed gives one packing, bit for bit.
+// exactly those of the DEM engine; periodic grains wrap. The random draws are sequential
+// (blastgran::Rng) and the relaxation's sums have a fixed order on any thread count
+// (PackingOptions::threads), so one seed gives one packing, bit for bit.
 #include <blastgran/core/blocks.hpp>
 #include <blastgran/core/error.hpp>
 #include <blastgran/core/rng.hpp>
@@ -58,6 +59,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <vector>
 
@@ -91,6 +93,10 @@ enum class PackingRoute { overlap_free, overlap };
 /// Largest pair overlap [d_mean] the overlap route may be asked to leave (its bound's upper limit).
 inline constexpr double largest_residual_overlap = 0.2;
 
+/// Blocks of rows of a large packing's relaxation (PackingOptions::min_blocked_grains): the most
+/// threads it can use.
+inline constexpr int packing_blocks = 16;
+
 struct PackingOptions {
   double phi_target = 0.6;  // grain volume / domain volume
   PackingRoute route = PackingRoute::overlap_free;
@@ -101,12 +107,13 @@ struct PackingOptions {
   // step stable: omega^2 = 16 + z with z ~ 6 contacts, dt_max 0.3 < 2 / omega = 0.43.
   double overlap_wall_stiffness = 16.0;
   std::uint64_t seed = 1;
-  // OpenMP threads of the relaxation (0: all cores), used from min_threaded_grains grains on. A
-  // packing is reproducible for a given seed and thread count; on one thread it is the serial
-  // packer's, bit for bit (its forces are summed in another order on more). Below 20,000 grains a
-  // sweep (about 30 ns a grain) is too short to pay for the threads' start and two barriers.
+  // OpenMP threads of the relaxation (0: all cores). They never change the packing: from
+  // min_blocked_grains grains on the relaxation runs in packing_blocks blocks of rows, whose
+  // partial sums join in block order on any thread count; below it, on one thread, as the serial
+  // packer always did (a sweep of fewer grains, about 30 ns each, would not pay for the threads'
+  // start and two barriers).
   int threads = 1;
-  std::size_t min_threaded_grains = 20'000;
+  std::size_t min_blocked_grains = 20'000;
   double phi_start = 0.25;          // fraction of the initial small grains
   double stage_tolerance = 5e-3;    // overlap left between expansion steps [d_mean]
   double relax_tolerance = 1e-4;    // overlap left before the final shrink [d_mean]
@@ -236,6 +243,30 @@ class RadiusExpansion {
             options.threads);
     draw_sizes(sizes);
     place();
+  }
+
+  /// What one sweep and the moving sweep after it give (SweepCheck).
+  struct SweepCheck {
+    std::vector<std::uint32_t> pair_start, partner;  // the real pairs' rows
+    std::size_t image_pairs = 0;
+    std::vector<Vec<D>> force, moved_x, moved_force;  // N (unit stiffness), m, N
+    double energy2 = 0.0, moved_energy2 = 0.0;        // m^2
+    double worst = 0.0, power = 0.0, f2 = 0.0, v2 = 0.0, moved2 = 0.0;
+  };
+  /// For the tests of the blocked sweep against the serial rows: from the grains as they are
+  /// (after construction: the random start, full of overlaps), a fresh list, one sweep, then a
+  /// moving sweep with the FIRE move (keep, mix, dt).
+  SweepCheck check_sweep(double keep, double mix, double dt) {
+    rebuild();
+    for (auto& f : force_) f.setZero();
+    SweepCheck c{pair_start_, partner_, image_pairs_.size(), {}, {}, {}, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    sweep<false>(Move{});
+    c.force = force_;
+    c.energy2 = energy2_;
+    const Sweep moved = sweep<true>(Move{keep, mix, dt});
+    c.moved_x = x_, c.moved_force = force_, c.moved_energy2 = energy2_, c.moved2 = moved2_;
+    c.worst = moved.worst, c.power = moved.power, c.f2 = moved.f2, c.v2 = moved.v2;
+    return c;
   }
 
   Packing<D> run() {
@@ -390,7 +421,7 @@ class RadiusExpansion {
     std::vector<std::uint32_t> order(real_grid.order().begin(), real_grid.order().end());
     permute(order);
 
-    images_ = symmetry_images(domain_.symmetry(), std::span<const Vec<D>>(x_), cutoff);
+    images_ = symmetry_images(domain_.symmetry(), std::span<const Vec<D>>(x_), cutoff, list_threads());
     std::vector<Vec<D>> points(x_);
     for (const auto& image : images_) points.push_back(image.position);
     build_grid<D>(grid_, points, cutoff);
@@ -403,7 +434,7 @@ class RadiusExpansion {
       std::vector<std::uint32_t> partner, count;  // partners of the block's rows; per row
       std::vector<Pair> image_pairs;
     };
-    const auto blocks = map_blocks<Rows>(n, sweep_threads(), [&](std::size_t begin, std::size_t end) {
+    auto blocks = map_blocks<Rows>(n, list_threads(), [&](std::size_t begin, std::size_t end) {
       Rows rows;
       rows.count.reserve(end - begin);
       for (std::size_t i = begin; i < end; ++i) {
@@ -426,9 +457,14 @@ class RadiusExpansion {
     partner_.clear();
     image_pairs_.clear();
     std::size_t row = 0;
-    for (const auto& rows : blocks) {
-      partner_.insert(partner_.end(), rows.partner.begin(), rows.partner.end());
-      image_pairs_.insert(image_pairs_.end(), rows.image_pairs.begin(), rows.image_pairs.end());
+    for (auto& rows : blocks) {
+      if (blocks.size() == 1) {  // one block: its lists are the lists
+        partner_.swap(rows.partner);
+        image_pairs_.swap(rows.image_pairs);
+      } else {
+        partner_.insert(partner_.end(), rows.partner.begin(), rows.partner.end());
+        image_pairs_.insert(image_pairs_.end(), rows.image_pairs.begin(), rows.image_pairs.end());
+      }
       for (const std::uint32_t count : rows.count) {
         pair_start_[row + 1] = pair_start_[row] + count;
         ++row;
@@ -518,22 +554,28 @@ class RadiusExpansion {
     return (x - built).squaredNorm();
   }
 
-  /// Threads of a sweep: the option's count (0: all cores), one for a packing too small to share.
-  int sweep_threads() const {
+  /// Threads of the list builds (the same lists on any count): the relaxation's, above the blocked size.
+  int list_threads() const {
+    return blocked() ? relax_threads() : 1;
+  }
+  /// Threads of the relaxation: the option's count (0: all cores); never more than the blocks.
+  int relax_threads() const {
 #ifdef BLASTGRAN_HAVE_OPENMP
-    if (x_.size() < options_.min_threaded_grains) return 1;
-    return options_.threads > 0 ? options_.threads : std::max(1, omp_get_max_threads());
+    const int threads = options_.threads > 0 ? options_.threads : std::max(1, omp_get_max_threads());
+    return std::min(threads, packing_blocks);
 #else
     return 1;
 #endif
   }
+  bool blocked() const {
+    return x_.size() >= options_.min_blocked_grains;
+  }
 
   /// One pass over the grains that fills force_ = -grad E (unit stiffness), energy2_ and the FIRE
-  /// sums: serial_rows on one thread, blocked_sweep on more.
+  /// sums: the serial rows below min_blocked_grains, blocked_sweep from there on.
   template <bool Moving>
   Sweep sweep(const Move& move) {
-    const int threads = sweep_threads();
-    if (threads > 1) return blocked_sweep<Moving>(move, threads);
+    if (blocked()) return blocked_sweep<Moving>(move);
     block_sums_.resize(1);
     RowSums& sums = block_sums_[0];
     rows<Moving, false>(0, x_.size(), move, sums, nullptr);
@@ -544,38 +586,50 @@ class RadiusExpansion {
     return {sums.worst, sums.power, sums.f2, sums.v2};
   }
 
-  /// The sweep on `threads`: the rows split into contiguous blocks of about equal pairs, and
+  /// The sweep in packing_blocks contiguous blocks of rows of about equal pairs, shared by the
+  /// threads:
   ///  1. (Moving) every block makes the move;
   ///  2. each block sums its rows' pair forces, its reactions on later blocks' grains going to
   ///     its overflow (the half list names partners j > i only);
   ///  3. each block adds the earlier blocks' overflows in block order, then its FIRE sums.
-  /// The blocks' sums join in block order: deterministic for a given thread count.
+  /// The blocks' sums join in block order. The blocks, not the threads, fix every sum's order,
+  /// so the packing is the same on any thread count.
   template <bool Moving>
-  Sweep blocked_sweep(const Move& move, int threads) {
-    plan_blocks(threads);
-    block_sums_.resize(std::size_t(threads));
-#pragma omp parallel num_threads(threads)
+  Sweep blocked_sweep(const Move& move) {
+    plan_blocks();
+    constexpr std::size_t blocks = packing_blocks;
+    block_sums_.resize(blocks);
+    std::vector<std::exception_ptr> errors(blocks);  // an exception must not leave the region
+    const auto guarded = [&errors](std::size_t t, auto&& work) {
+      try {
+        work();
+      } catch (...) {
+        errors[t] = std::current_exception();
+      }
+    };
+    [[maybe_unused]] const int threads = relax_threads();
+#pragma omp parallel num_threads(threads) if (threads > 1)
     {
-      // OpenMP may grant fewer threads than asked: a thread then takes every team-th block, and
-      // what a block computes does not depend on the thread that runs it.
-      const int team = team_size(), me = team_rank();
+      // A thread takes every team-th block; what a block computes does not depend on the thread.
+      const std::size_t team = std::size_t(team_size()), me = std::size_t(team_rank());
       if constexpr (Moving) {
-        for (int t = me; t < threads; t += team) {
+        for (std::size_t t = me; t < blocks; t += team) {
           double moved2 = 0.0;
-          for (std::size_t u = block_[std::size_t(t)]; u < block_[std::size_t(t) + 1]; ++u)
+          for (std::size_t u = block_[t]; u < block_[t + 1]; ++u)
             moved2 = std::max(moved2, move_grain(x_[u], v_[u], force_[u], x_built_[u], move));
-          block_sums_[std::size_t(t)].moved2 = moved2;
+          block_sums_[t].moved2 = moved2;
         }
 #pragma omp barrier
       }
-      for (int t = me; t < threads; t += team)
-        rows<false, true>(block_[std::size_t(t)], block_[std::size_t(t) + 1], move,
-                          block_sums_[std::size_t(t)], overflow_[std::size_t(t)].force.data());
+      for (std::size_t t = me; t < blocks; t += team)
+        guarded(t, [&] {
+          rows<false, true>(block_[t], block_[t + 1], move, block_sums_[t], overflow_[t].force.data());
+        });
 #pragma omp barrier
-      for (int t = me; t < threads; t += team) {
-        const std::size_t begin = block_[std::size_t(t)], end = block_[std::size_t(t) + 1];
-        for (int b = 0; b < t; ++b) {  // the earlier blocks' reactions on this block
-          auto& from = overflow_[std::size_t(b)];
+      for (std::size_t t = me; t < blocks; t += team) {
+        const std::size_t begin = block_[t], end = block_[t + 1];
+        for (std::size_t b = 0; b < t; ++b) {  // the earlier blocks' reactions on this block
+          auto& from = overflow_[b];
           const std::size_t lo = std::max(begin, from.first),
                             hi = std::min(end, from.first + from.force.size());
           for (std::size_t i = lo; i < hi; ++i) {
@@ -589,10 +643,12 @@ class RadiusExpansion {
           f2 += force_[i].squaredNorm();
           v2 += v_[i].squaredNorm();
         }
-        auto& sums = block_sums_[std::size_t(t)];
+        auto& sums = block_sums_[t];
         sums.power = power, sums.f2 = f2, sums.v2 = v2;
       }
     }
+    for (const auto& error : errors)
+      if (error) std::rethrow_exception(error);
     Sweep total{0.0, 0.0, 0.0, 0.0};
     double energy2 = 0.0, moved2 = 0.0;
     for (const auto& sums : block_sums_) {
@@ -626,21 +682,21 @@ class RadiusExpansion {
   }
 
   /// Blocks of about equal pair counts for the list just built, and each block's overflow over
-  /// the partners its rows reach past its end.
-  void plan_blocks(int threads) {
-    if (planned_build_ == builds_ && block_.size() == std::size_t(threads) + 1) return;
+  /// the partners its rows reach past its end (zero: phase 3 clears what it adds).
+  void plan_blocks() {
+    if (planned_build_ == builds_) return;
     const std::size_t n = x_.size();
     std::vector<double> cost(n);
     for (std::size_t i = 0; i < n; ++i) cost[i] = 1.0 + double(pair_start_[i + 1] - pair_start_[i]);
-    block_ = balanced_blocks(cost, threads);
-    overflow_.resize(std::size_t(threads));
-    for (int t = 0; t < threads; ++t) {
-      const std::size_t end = block_[std::size_t(t) + 1];
+    block_ = balanced_blocks(cost, packing_blocks);
+    overflow_.resize(std::size_t(packing_blocks));
+    for (std::size_t t = 0; t < std::size_t(packing_blocks); ++t) {
+      const std::size_t end = block_[t + 1];
       std::size_t reach = end;
-      for (std::size_t k = pair_start_[block_[std::size_t(t)]]; k < pair_start_[end]; ++k)
+      for (std::size_t k = pair_start_[block_[t]]; k < pair_start_[end]; ++k)
         reach = std::max<std::size_t>(reach, partner_[k] + 1);
-      overflow_[std::size_t(t)].first = end;
-      overflow_[std::size_t(t)].force.assign(reach - end, Vec<D>::Zero());
+      overflow_[t].first = end;
+      overflow_[t].force.assign(reach - end, Vec<D>::Zero());
     }
     planned_build_ = builds_;
   }

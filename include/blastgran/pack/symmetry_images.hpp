@@ -2,12 +2,14 @@
 // Symmetry images ("ghosts") of the grains near the boundaries of a reduced domain: the packer,
 // its overlap check and the diagnostics see periodic and mirror boundaries exactly as the DEM
 // engine does. Neighbours are found with the engine's own cell grid (dem/cell_grid.hpp).
+#include <blastgran/core/blocks.hpp>
 #include <blastgran/core/vec.hpp>
 #include <blastgran/dem/cell_grid.hpp>
 #include <blastgran/dem/symmetry.hpp>
 
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace blastgran::pack {
@@ -28,21 +30,30 @@ struct ImagePoint {
 };
 
 /// Images of the grains that land within `reach_m` of the reduced domain: the only ones a grain
-/// inside can touch when reach >= the largest contact distance.
+/// inside can touch when reach >= the largest contact distance. In grain order, on `threads`
+/// blocks of grains joined in block order: the same list on any thread count.
 template <int D>
 std::vector<ImagePoint<D>> symmetry_images(const dem::Symmetry<D>& symmetry,
-                                           std::span<const Vec<D>> positions, double reach_m) {
-  std::vector<ImagePoint<D>> images;
+                                           std::span<const Vec<D>> positions, double reach_m,
+                                           int threads = 1) {
   const auto& table = symmetry.transforms();
-  for (std::size_t j = 0; j < positions.size(); ++j) {
-    // A grain deeper inside than the reach has no relevant image under any transform that maps
-    // the domain to a disjoint copy, which is every transform here.
-    if (symmetry.depth_inside(positions[j]) > reach_m) continue;
-    for (std::size_t k = 1; k < table.size(); ++k) {
-      const Vec<D> y = table[k].apply(positions[j]);
-      if (symmetry.near_domain(y, reach_m)) images.push_back({y, std::uint32_t(j), std::uint32_t(k)});
-    }
-  }
+  auto blocks = map_blocks<std::vector<ImagePoint<D>>>(
+      positions.size(), threads, [&](std::size_t begin, std::size_t end) {
+        std::vector<ImagePoint<D>> images;
+        for (std::size_t j = begin; j < end; ++j) {
+          // A grain deeper inside than the reach has no relevant image under any transform that
+          // maps the domain to a disjoint copy, which is every transform here.
+          if (symmetry.depth_inside(positions[j]) > reach_m) continue;
+          for (std::size_t k = 1; k < table.size(); ++k) {
+            const Vec<D> y = table[k].apply(positions[j]);
+            if (symmetry.near_domain(y, reach_m)) images.push_back({y, std::uint32_t(j), std::uint32_t(k)});
+          }
+        }
+        return images;
+      });
+  if (blocks.size() == 1) return std::move(blocks.front());
+  std::vector<ImagePoint<D>> images;
+  for (const auto& block : blocks) images.insert(images.end(), block.begin(), block.end());
   return images;
 }
 

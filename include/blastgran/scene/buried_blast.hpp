@@ -673,7 +673,7 @@ class BuriedBlast {
     p.phi_target = o.geometry().phi0;
     p.phi_tolerance = o.phi_tolerance;
     p.seed = o.seed;
-    p.threads = o.threads;  // the run's threads (0: all cores) relax its packing too
+    p.threads = o.threads;  // the run's threads (0: all cores) relax the packing; they never change it
     p.route = o.packing_route == "overlap" ? pack::PackingRoute::overlap : pack::PackingRoute::overlap_free;
     p.max_residual_overlap = o.packing_max_overlap;
     p.progress = std::move(progress);
