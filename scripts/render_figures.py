@@ -3,11 +3,12 @@
 
     render_figures.py --out D [--bin BIN] [--note FILE] SWEEP_DIR [SWEEP_DIR ...]
 
-- `blastgran report SWEEP_DIR... --out-dir D`: the merged Table 2, paper_comparison.md and the
-  sweep figures (D/figures/);
 - each wave study (examples fig07-fig16, table2_waves) with `--from-runs` every SWEEP_DIR: its
   PNG, its tables and the plot script's CSVs into D/wave_studies/<study>/ (the copied run files it
   reads are in a scratch folder D/wave_studies/.runs, removed at the end);
+- `blastgran report SWEEP_DIR... --out-dir D --studies D/wave_studies`: the merged Table 2,
+  paper_comparison.md (the Fig. 12-13 statements from the studies' per-run tables) and the sweep
+  figures (D/figures/);
 - fig17_durations and fig19_compaction on the sweeps' finished runs of their systems, into
   D/fig17_durations/ and D/fig19_compaction/.
 
@@ -28,7 +29,8 @@ WAVE_STUDIES = ("fig07_rt_diagram", "fig08_wave_system", "fig09_trajectories", "
                 "table2_waves")
 # What a wave study writes that is worth keeping (its copied run files are not).
 KEEP = ("table.csv", "table_stats.csv", "table_stats.md", "systems.csv", "trajectories.csv", "inner_surface.csv",
-        "histories.csv", "durations.csv", "table2.md", "study.log")
+        "histories.csv", "durations.csv", "table2.md", "study.log", "peak_decay_metrics.csv",
+        "inner_surface_metrics.csv")
 # The runs fig17 and fig19 read (docs/results/fig17_durations, fig19_compaction).
 FIG17_SYSTEMS = ["C-12-%d-0.84" % x for x in (50, 84, 118, 152, 186, 220)] + ["C-48-150-0.84", "C-48-150-0.52"]
 FIG19_SYSTEMS = (["C-48-150-%s" % p for p in ("0.4", "0.52", "0.69", "0.84")]
@@ -78,11 +80,6 @@ def main():
             sys.exit("render_figures: '%s' is not a sweep folder (no sweep.json)" % sweep)
     os.makedirs(a.out, exist_ok=True)
 
-    report = [exe, "report"] + a.sweeps + ["--out-dir", a.out] + (["--note", a.note] if a.note else [])
-    if run(report, os.path.join(a.out, "report.log")) != 0:
-        sys.exit("render_figures: report failed:\n" + open(os.path.join(a.out, "report.log")).read())
-    print("report: %s" % os.path.join(a.out, "paper_comparison.md"))
-
     studies_out = os.path.join(a.out, "wave_studies")
     scratch = os.path.join(studies_out, ".runs")
     if os.path.exists(scratch):
@@ -117,6 +114,15 @@ def main():
             print("%s: %s" % (study, os.path.join(keep, study + ".png")))
     finally:
         shutil.rmtree(scratch)
+
+    # The report last: its Fig. 12-13 statements read the studies' per-run tables.
+    report = [exe, "report"] + a.sweeps + ["--out-dir", a.out] + (["--note", a.note] if a.note else [])
+    if any(os.path.isfile(os.path.join(studies_out, name)) for name in
+           ("fig12_peak_decay/peak_decay_metrics.csv", "fig13_inner_surface/inner_surface_metrics.csv")):
+        report += ["--studies", studies_out]
+    if run(report, os.path.join(a.out, "report.log")) != 0:
+        sys.exit("render_figures: report failed:\n" + open(os.path.join(a.out, "report.log")).read())
+    print("report: %s" % os.path.join(a.out, "paper_comparison.md"))
 
     for study, systems in (("fig17_durations", FIG17_SYSTEMS), ("fig19_compaction", FIG19_SYSTEMS)):
         program = os.path.join(examples, study)

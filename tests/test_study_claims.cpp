@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "input_error.hpp"
@@ -378,5 +379,148 @@ TEST_CASE("a run counts in the profile reading only where its reading decides", 
         << "\"catch_up_profiles\": 40" << decided << "}";
     const auto r = study::read_run_record(dir, "C-12-50-0.84", 1, 2, "22.5-mirror", "pending");
     CHECK(r.profile_judged == judged);
+  }
+}
+
+namespace {
+
+const study::Claim& claim_of(const std::vector<study::Claim>& claims, const std::string& id) {
+  for (const auto& c : claims)
+    if (c.id == id) return c;
+  FAIL("no claim " << id);
+  return claims.front();
+}
+
+/// A metrics table as the plot scripts write it, from (label, seed, values) rows.
+std::string metrics_csv(const std::string& header, const std::vector<std::string>& rows) {
+  std::string text = header + "\n";
+  for (const auto& r : rows) text += r + "\n";
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("the wave studies' per-run tables: read strictly, summarised per system", "[study][claims]") {
+  study::StudyMetrics m;
+  study::parse_study_metrics(
+      metrics_csv("label,seed,P_peak_decay_rate,Pd_peak_decay_rate,Pd_over_P",
+                  {"C-12-50-0.84,1,1.0,0.5,0.10", "C-12-50-0.84,2,3.0,,0.12", "C-12-50-0.520,1,2.0,0.4,0.2"}),
+      "a.csv", m);
+  // An empty cell is a run without the quantity; labels are read in any accepted spelling.
+  CHECK(m.runs("C-12-50-0.84", "P_peak_decay_rate") == std::vector<double>{1.0, 3.0});
+  CHECK(m.runs("C-12-50-0.84", "Pd_peak_decay_rate") == std::vector<double>{0.5});
+  CHECK(m.runs("C-12-50-0.52", "Pd_over_P") == std::vector<double>{0.2});
+  CHECK(m.runs("C-48-150-0.84", "Pd_over_P").empty());
+  const auto e = study::summarise(m.runs("C-12-50-0.84", "P_peak_decay_rate"));
+  CHECK(*e.mean == Approx(2.0));
+  CHECK(*e.sd == Approx(std::sqrt(2.0)));  // ((1 - 2)^2 + (3 - 2)^2) / (2 - 1)
+  CHECK(e.n == 2);
+  CHECK_FALSE(study::summarise({4.0}).sd);  // one run: no spread
+  CHECK_THAT(blastgran::testing::error_of([&] {
+               study::parse_study_metrics(
+                   metrics_csv("label,seed,x", {"C-12-50-0.84,1,1", "C-12-50-0.84,1,2"}), "b.csv", m);
+             }),
+             Catch::Contains("run C-12-50-0.84 seed 1 appears twice"));
+  CHECK_THAT(blastgran::testing::error_of(
+                 [&] { study::parse_study_metrics(metrics_csv("label,x", {"C-12-50-0.84,1"}), "c.csv", m); }),
+             Catch::Contains("starts 'label,seed,'"));
+  CHECK_THAT(blastgran::testing::error_of([&] {
+               study::parse_study_metrics(metrics_csv("label,seed,x", {"C-12-50-0.84,1,nan"}), "d.csv", m);
+             }),
+             Catch::Contains("'nan' is not a number"));
+  CHECK_THAT(blastgran::testing::error_of([&] {
+               study::parse_study_metrics(metrics_csv("label,seed,x", {"Q-1-2-0.5,1,1"}), "e.csv", m);
+             }),
+             Catch::Contains("column 1 (label)"));
+  study::StudyMetrics twice;
+  study::parse_study_metrics(metrics_csv("label,seed,x", {"C-12-50-0.84,1,1"}), "f.csv", twice);
+  CHECK_THAT(blastgran::testing::error_of([&] {
+               study::parse_study_metrics(metrics_csv("label,seed,x", {"C-12-50-0.84,2,1"}), "g.csv", twice);
+             }),
+             Catch::Contains("x of C-12-50-0.84 is given by another study metrics file too"));
+}
+
+TEST_CASE("the Fig. 12-13 orderings from the studies' per-run tables", "[study][claims]") {
+  SECTION("without the studies' tables the statements need a study") {
+    const auto claims = study::paper_claims(study::Table2{});
+    for (const char* id : {"ppeak-decay", "pdpeak-decay", "pd-order", "vin-phi0", "vin-sphere"})
+      CHECK(claim_of(claims, id).verdict == Verdict::needs_study);
+  }
+  // Three runs a system; rates 3 +- 0.1 (loosest) ... : every ordering clear by > 2 se.
+  const auto rows = [](const std::string& label, double rate, double rate_d, double ratio) {
+    std::vector<std::string> out;
+    for (int seed = 1; seed <= 3; ++seed) {
+      const double wobble = 0.01 * (seed - 2);
+      out.push_back(
+          fmt::format("{},{},{},{},{}", label, seed, rate + wobble, rate_d + wobble, ratio + wobble));
+    }
+    return out;
+  };
+  std::vector<std::string> decay;
+  for (const auto& [label, rate, rate_d] :
+       std::vector<std::tuple<std::string, double, double>>{{"C-12-50-0.52", 3.0, 0.5},
+                                                            {"C-12-50-0.69", 2.0, 0.8},
+                                                            {"C-12-50-0.84", 1.0, 1.1},
+                                                            {"C-48-150-0.52", 2.5, 0.6},
+                                                            {"C-48-150-0.84", 0.5, 1.2}})
+    for (const auto& r : rows(label, rate, rate_d, 0.12)) decay.push_back(r);
+  study::StudyMetrics m;
+  study::parse_study_metrics(metrics_csv("label,seed,P_peak_decay_rate,Pd_peak_decay_rate,Pd_over_P", decay),
+                             "decay.csv", m);
+  {
+    const auto claims = study::paper_claims(study::Table2{}, m);
+    // Faster <P_peak> decay with smaller phi0: the series' ends 0.52 > 0.84 (C-12-50 and C-48-150);
+    // with smaller R_in,0 at 0.52 and 0.84: 4 orderings, all agree; the means along the series shown.
+    const auto& p = claim_of(claims, "ppeak-decay");
+    CHECK(p.verdict == Verdict::agrees);
+    CHECK_THAT(p.ours, Catch::StartsWith("4 of 4 orderings agree, 0 opposite"));
+    CHECK_THAT(p.ours, Catch::Contains("along C-12-50-X (phi0 0.52 ... 0.84): 3.00, 2.00, 1.00 (falling)"));
+    // <P_d,peak>: slower with smaller phi0 (0.5 < 1.1; 0.6 < 1.2), and with smaller R_in,0 (0.5 <
+    // 0.6 at 0.52, 1.1 < 1.2 at 0.84): all four agree too.
+    CHECK(claim_of(claims, "pdpeak-decay").verdict == Verdict::agrees);
+    CHECK(claim_of(claims, "pd-order").verdict == Verdict::agrees);       // 0.12 within [0.032, 0.32]
+    CHECK(claim_of(claims, "vin-phi0").verdict == Verdict::needs_study);  // no fig13 table
+  }
+  {
+    // Reversed <P_peak> rates: every ordering opposite; a ratio of 0.5 is not an order below.
+    std::vector<std::string> reversed;
+    for (const auto& [label, rate] :
+         std::vector<std::pair<std::string, double>>{{"C-12-50-0.52", 1.0}, {"C-12-50-0.84", 3.0}})
+      for (const auto& r : rows(label, rate, 1.0, 0.5)) reversed.push_back(r);
+    study::StudyMetrics r;
+    study::parse_study_metrics(
+        metrics_csv("label,seed,P_peak_decay_rate,Pd_peak_decay_rate,Pd_over_P", reversed), "r.csv", r);
+    const auto claims = study::paper_claims(study::Table2{}, r);
+    CHECK(claim_of(claims, "ppeak-decay").verdict == Verdict::opposite);
+    CHECK(claim_of(claims, "pdpeak-decay").verdict == Verdict::inconclusive);  // equal rates: within 2 se
+    CHECK(claim_of(claims, "pd-order").verdict == Verdict::differs);
+  }
+  {
+    // Fig. 13: V~_in larger and Dt~_1/2 shorter for looser rings; the shell at 0.61 stands in for
+    // the paper's S-12-60-0.68 and has the largest V~_in but not the fastest decay of one ring.
+    std::vector<std::string> inner;
+    for (const auto& [label, v, half] :
+         std::vector<std::tuple<std::string, double, double>>{{"C-12-50-0.4", 0.20, 0.08},
+                                                              {"C-12-50-0.6", 0.15, 0.14},
+                                                              {"C-12-50-0.84", 0.10, 0.22},
+                                                              {"C-48-150-0.84", 0.11, 0.10},
+                                                              {"S-12-60-0.61", 0.21, 0.14}})
+      for (int seed = 1; seed <= 3; ++seed)
+        inner.push_back(
+            fmt::format("{},{},{},{}", label, seed, v + 0.001 * (seed - 2), half + 0.001 * (seed - 2)));
+    study::StudyMetrics f;
+    study::parse_study_metrics(metrics_csv("label,seed,V_in_peak,P_in_half_time", inner), "f.csv", f);
+    const auto claims = study::paper_claims(study::Table2{}, f);
+    const auto& phi = claim_of(claims, "vin-phi0");
+    CHECK(phi.verdict == Verdict::agrees);
+    CHECK_THAT(phi.ours, Catch::StartsWith("2 of 2 orderings agree"));  // 0.4 against 0.84, 2 quantities
+    CHECK_THAT(phi.ours, Catch::Contains("P_in_half_time along C-12-50-X (phi0 0.4 ... 0.84): 0.0800, 0.140, "
+                                         "0.220 (rising)"));
+    const auto& sphere = claim_of(claims, "vin-sphere");
+    // V~_in: 0.21 > 0.11, 0.21 > 0.10; Dt~_1/2: 0.14 < 0.22 agrees, 0.14 > 0.10 opposite.
+    CHECK(sphere.verdict == Verdict::inconclusive);
+    CHECK_THAT(sphere.ours, Catch::StartsWith("3 of 4 orderings agree, 1 opposite"));
+    CHECK_THAT(sphere.note, Catch::Contains("the study's shell is S-12-60-0.61"));
+    CHECK(claim_of(claims, "ppeak-decay").verdict == Verdict::needs_study);  // no fig12 table
   }
 }

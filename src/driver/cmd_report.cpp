@@ -98,7 +98,7 @@ std::string merged_csv(const std::vector<SweepInput>& inputs, std::string SweepI
 int report(const std::vector<std::string>& args) {
   namespace po = cli::po;
   std::vector<std::string> folders;
-  std::string out, out_dir, note_file;
+  std::string out, out_dir, note_file, studies_dir;
   bool plot = true;
   po::options_description described("report");
   described.add_options()("dir", po::value(&folders)->multitoken(),
@@ -109,11 +109,15 @@ int report(const std::vector<std::string>& args) {
       "several sweep folders; default: the one sweep folder)")("no-plot", po::bool_switch(),
                                                                "write the markdown only, no figures")(
       "note", po::value(&note_file),
-      "a Markdown paragraph put under the title (the sweep's commit, machine, wall time), at most 64 kB");
+      "a Markdown paragraph put under the title (the sweep's commit, machine, wall time), at most 64 kB")(
+      "studies", po::value(&studies_dir),
+      "the wave studies' folder of the same runs (render_figures.py's D/wave_studies): the statements about "
+      "Figs. 12-13 from its per-run tables");
   po::positional_options_description positional;
   positional.add("dir", -1);
   po::variables_map values;
-  if (!cli::parse_options("report", "DIR [DIR ...] [--out FILE] [--out-dir D] [--no-plot] [--note FILE]",
+  if (!cli::parse_options("report",
+                          "DIR [DIR ...] [--out FILE] [--out-dir D] [--no-plot] [--note FILE] [--studies D]",
                           described, args, values, &positional))
     return 0;
   plot = !values["no-plot"].as<bool>();
@@ -150,6 +154,15 @@ int report(const std::vector<std::string>& args) {
   const fs::path markdown = out.empty() ? dir / "paper_comparison.md" : fs::path(out);
   require(!fs::is_directory(markdown), "report: --out '{}' is a folder (give the markdown file)",
           markdown.string());
+  study::StudyMetrics studies;
+  if (!studies_dir.empty()) {
+    require(fs::is_directory(studies_dir), "report: --studies '{}' is not a folder", studies_dir);
+    studies = study::read_study_metrics(studies_dir);
+    require(!studies.empty(),
+            "report: --studies '{}' holds neither fig12_peak_decay/peak_decay_metrics.csv nor "
+            "fig13_inner_surface/inner_surface_metrics.csv",
+            studies_dir);
+  }
   std::string note;
   if (!note_file.empty()) {
     // Text for a reader of the report: bounded, and no control characters but line breaks and tabs.
@@ -193,7 +206,8 @@ int report(const std::vector<std::string>& args) {
   }
   std::vector<study::SweepDescription> sweeps;
   for (const auto& in : inputs) sweeps.push_back(in.description);
-  io::write_file_atomic(markdown, study::comparison_markdown(sweeps, note, table, statuses, figures));
+  io::write_file_atomic(markdown,
+                        study::comparison_markdown(sweeps, note, table, statuses, figures, studies));
   int present = 0;
   for (const auto& f : figures) present += f.present ? 1 : 0;
   fmt::print("blastgran report: {} systems of {}; {} of {} figures; {}\n", table.rows.size(),

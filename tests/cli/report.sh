@@ -157,4 +157,20 @@ merge_error "give the folder for it (--out-dir D)" "$n" "$e"
 merge_error "system C-12-20-0.8 appears twice" "$n" "$e" "$e" --out-dir "$out/m2"
 merge_error "is one of the sweep folders" "$n" "$e" --out-dir "$e"
 [ ! -e "$out/m2" ] || { echo "report: wrote a merged folder for refused input" >&2; exit 1; }
+
+# --studies: the Fig. 12-13 statements from the studies' per-run tables (a folder holding neither
+# table, or a run given twice, is refused; figures_from_runs.sh reads real ones).
+mkdir -p "$out/no-studies"
+merge_error "holds neither fig12_peak_decay/peak_decay_metrics.csv nor" "$n" --out "$out/s.md" --studies "$out/no-studies"
+mkdir -p "$out/studies/fig13_inner_surface"
+printf 'label,seed,V_in_peak,P_in_half_time\nC-12-15-0.7,1,0.2,0.1\nC-12-15-0.7,1,0.3,0.1\n' \
+  > "$out/studies/fig13_inner_surface/inner_surface_metrics.csv"
+merge_error "run C-12-15-0.7 seed 1 appears twice" "$n" --out "$out/s.md" --studies "$out/studies"
+[ ! -e "$out/s.md" ] || { echo "report: wrote a markdown for refused study tables" >&2; exit 1; }
+printf 'label,seed,V_in_peak,P_in_half_time\nC-12-50-0.4,1,0.2,0.1\nC-12-50-0.4,2,0.21,0.11\nC-12-50-0.84,1,0.1,0.2\nC-12-50-0.84,2,0.11,0.21\n' \
+  > "$out/studies/fig13_inner_surface/inner_surface_metrics.csv"
+"$exe" report "$n" --no-plot --out "$out/s.md" --studies "$out/studies" > /dev/null
+grep -q "^| vin-phi0 | .* | 2 of 2 orderings agree, 0 opposite .* | agrees |" "$out/s.md" &&
+  grep -q "^| ppeak-decay | .* | needs a study |" "$out/s.md" ||
+  { echo "report: --studies statements not as expected" >&2; grep -E "vin-phi0|ppeak-decay" "$out/s.md" >&2; exit 1; }
 echo "report: ok"

@@ -20,10 +20,18 @@
 //    "inconclusive" if the runs are split or some records ended first;
 //  * "about 1" (the Gurney ratio): "agrees" if every system's mean lies within
 //    gurney_tolerance of 1, else "differs";
+//  * orderings of the wave studies' per-run quantities (Figs. 12-13, study/study_metrics.hpp;
+//    a trend with phi0 by the loosest against the densest system of the series, whose means the
+//    report lists): each by the ordering rule; "agrees" if every one agrees, "opposite" if every
+//    one is opposite, else "inconclusive";
+//  * "an order of magnitude below": agrees if every system's mean ratio lies within a factor
+//    sqrt(10) of 0.1, else "differs";
 //  * "not measured": a system the statement needs is not in the sweep; "needs a study": the
-//    statement is about a quantity table2.csv does not hold (profiles, pressure histories).
+//    statement is about a quantity neither table2.csv nor the studies' tables hold.
 #include <blastgran/model/label.hpp>
 #include <blastgran/model/system_model.hpp>
+#include <blastgran/study/study_metrics.hpp>
+#include <blastgran/study/sweep_table.hpp>
 #include <blastgran/study/sweep_table_read.hpp>
 
 #include <fmt/core.h>
@@ -33,6 +41,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace blastgran::study {
@@ -82,6 +92,13 @@ inline Estimate estimate(const Table2Row& row, std::string_view q) {
   e.sd = row.get(base + "_sd");
   e.n = base == "V_mean_over_V_G_phi" ? (e.mean ? row.n_runs() : 0) : row.count(base + "_found");
   return e;
+}
+
+/// Mean, sample standard deviation (none with one run) and n of per-run values (the sweep
+/// table's own spread()).
+inline Estimate summarise(const std::vector<double>& runs) {
+  const Spread s = spread(runs);
+  return Estimate{s.mean, s.sd, s.found};
 }
 
 /// "0.505 +- 0.012 (n = 5)", "0.500 (n = 1)" (trailing zeros kept: the digits shown are
@@ -377,9 +394,14 @@ inline std::vector<std::string> verdict_rules() {
       fmt::format(
           "'about 1' (Gurney ratio): agrees if every system's mean lies within {:.0f} % of 1, else differs",
           100.0 * gurney_tolerance),
-      "not measured: a system the statement needs is not in the sweep; needs a study: table2.csv does not "
-      "hold "
-      "the quantity (profiles, pressure histories)"};
+      "orderings of the wave studies' per-run quantities (Figs. 12-13; a trend with phi0 by the series' "
+      "loosest against its densest system): each by the ordering rule; agrees if every one agrees, opposite "
+      "if every one is opposite, else inconclusive",
+      "'an order of magnitude below': agrees if every system's mean ratio lies within a factor sqrt(10) of "
+      "0.1, "
+      "else differs",
+      "not measured: a system the statement needs is not in the sweep; needs a study: neither table2.csv nor "
+      "the wave studies' per-run tables hold the quantity"};
 }
 
 namespace detail {
@@ -421,8 +443,235 @@ inline std::string mass_ratio_note(const std::string& from, const std::string& t
 inline constexpr const char* contact_law_study_note =
     "the same packings with a stiffening (Hertzian) contact: docs/results/tew_t/hertz/";
 
-/// The claims of the paper's sections 4-6 against `table`.
-inline std::vector<Claim> paper_claims(const Table2& table) {
+/// One ordering the paper states between two systems: the quantity of `higher` exceeds `lower`'s.
+struct Ordering {
+  std::string higher, lower;
+};
+/// The orderings a statement makes for one per-run study quantity.
+struct QuantityOrderings {
+  std::string quantity;  // a column of a study metrics table
+  std::vector<Ordering> orderings;
+};
+
+/// A statement that is a set of orderings of the studies' per-run quantities: each by the ordering
+/// rule (difference over 2 se); agrees if all agree, opposite if all are opposite, else inconclusive.
+/// An ordering whose systems lack the quantity is left out; none left: not measured.
+inline Claim ordering_set_claim(const StudyMetrics& metrics, std::string id, std::string statement,
+                                std::string source, std::string paper,
+                                const std::vector<QuantityOrderings>& statements, std::string note = {}) {
+  Claim c{std::move(id),
+          std::move(statement),
+          std::move(source),
+          std::move(paper),
+          {},
+          Verdict::not_measured,
+          std::move(note),
+          {},
+          {}};
+  int compared = 0, agree = 0, opposite = 0;
+  std::string listing;
+  for (const auto& s : statements)
+    for (const auto& o : s.orderings) {
+      const auto high = summarise(metrics.runs(o.higher, s.quantity));
+      const auto low = summarise(metrics.runs(o.lower, s.quantity));
+      const auto d = difference(low, high);
+      if (!d) continue;
+      ++compared;
+      const Verdict v = ordering_verdict(*d);
+      agree += v == Verdict::agrees;
+      opposite += v == Verdict::opposite;
+      listing += fmt::format("{}{} {} {:#.3g} vs {} {:#.3g}: {:+.2g} +- {:.2g}", listing.empty() ? "" : "; ",
+                             s.quantity, o.higher, *high.mean, o.lower, *low.mean, d->value, d->se);
+    }
+  if (compared == 0) {
+    c.ours = "none of the orderings' systems in the studies' tables";
+    return c;
+  }
+  c.verdict = agree == compared      ? Verdict::agrees
+              : opposite == compared ? Verdict::opposite
+                                     : Verdict::inconclusive;
+  c.ours = fmt::format("{} of {} orderings agree, {} opposite (difference +- se: {})", agree, compared,
+                       opposite, listing);
+  return c;
+}
+
+namespace detail {
+
+/// The systems of `metrics` with `quantity`, of dimension D and inner and outer radius [mm],
+/// sorted by phi0.
+inline std::vector<model::SystemLabel> series_of(const StudyMetrics& metrics, std::string_view quantity,
+                                                 int dimension, double R_in_mm, double R_out_mm) {
+  std::vector<model::SystemLabel> out;
+  const auto near = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); };
+  for (const auto& s : metrics.systems_with(quantity))
+    if (s.dimension == dimension && near(s.R_in_m * 1e3, R_in_mm) && near(s.R_out_m * 1e3, R_out_mm))
+      out.push_back(s);
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.phi0 < b.phi0; });
+  return out;
+}
+
+/// The ends of a series by phi0: "the loosest ring is higher than the densest" (or lower,
+/// `looser_higher` false). Neighbouring fractions (0.69 against 0.76) lie closer than five seeds
+/// resolve; the statement is about the trend, which the ends settle and series_means shows.
+inline std::vector<Ordering> phi0_orderings(const std::vector<model::SystemLabel>& series,
+                                            bool looser_higher) {
+  if (series.size() < 2) return {};
+  const auto looser = model::format_label(series.front()), denser = model::format_label(series.back());
+  return {looser_higher ? Ordering{looser, denser} : Ordering{denser, looser}};
+}
+
+/// "Q along C-12-50-X (phi0 0.4 ... 0.84): 0.223, ..., 0.102 (falling)": the series' means.
+inline std::string series_means(const StudyMetrics& metrics, std::string_view quantity,
+                                const std::vector<model::SystemLabel>& series) {
+  if (series.size() < 2) return {};
+  std::string values;
+  std::vector<std::optional<double>> means;
+  for (const auto& s : series) {
+    means.push_back(summarise(metrics.runs(model::format_label(s), quantity)).mean);
+    values += fmt::format("{}{:#.3g}", values.empty() ? "" : ", ", means.back().value_or(0.0));
+  }
+  const Trend up = trend(means, true), down = trend(means, false);
+  return fmt::format("{} along {}-{}-{}-X (phi0 {:g} ... {:g}): {} ({})", quantity,
+                     series.front().dimension == 2 ? "C" : "S", int(std::lround(series.front().R_in_m * 1e3)),
+                     int(std::lround(series.front().R_out_m * 1e3)), series.front().phi0, series.back().phi0,
+                     values,
+                     up.with == up.steps       ? "rising"
+                     : down.with == down.steps ? "falling"
+                                               : "not monotone");
+}
+
+/// C-12-50-X against C-48-150-X at each phi0 both have: "the smaller R_in,0 is higher" (or lower).
+inline std::vector<Ordering> rin_orderings(const StudyMetrics& metrics, std::string_view quantity,
+                                           bool smaller_higher) {
+  std::vector<Ordering> out;
+  for (const auto& small : series_of(metrics, quantity, 2, 12.0, 50.0))
+    for (const auto& large : series_of(metrics, quantity, 2, 48.0, 150.0))
+      if (std::abs(small.phi0 - large.phi0) < 1e-9) {
+        const auto a = model::format_label(small), b = model::format_label(large);
+        out.push_back(smaller_higher ? Ordering{a, b} : Ordering{b, a});
+      }
+  return out;
+}
+
+/// The orderings "higher with smaller phi0 and R_in,0" (`smaller_higher`) or lower, of `quantity`
+/// in the C-12-50 and C-48-150 series.
+inline std::vector<Ordering> phi0_and_rin_orderings(const StudyMetrics& metrics, std::string_view quantity,
+                                                    bool smaller_higher) {
+  auto out = phi0_orderings(series_of(metrics, quantity, 2, 12.0, 50.0), smaller_higher);
+  for (const auto& o : phi0_orderings(series_of(metrics, quantity, 2, 48.0, 150.0), smaller_higher))
+    out.push_back(o);
+  for (const auto& o : rin_orderings(metrics, quantity, smaller_higher)) out.push_back(o);
+  return out;
+}
+
+}  // namespace detail
+
+/// How far from 0.1 the ratio <P_d,peak> / <P_peak> may lie and be "an order of magnitude below":
+/// a factor sqrt(10) either way (half a decade).
+inline constexpr double order_of_magnitude_factor = 3.1622776601683795;
+
+/// The Fig. 12-13 statements from the wave studies' per-run tables; where a study's table is
+/// absent its statements stay "needs a study".
+inline std::vector<Claim> study_claims(const StudyMetrics& m) {
+  std::vector<Claim> claims;
+  const std::string decay_note =
+      "rate k of ln P = c - k r~ fitted over the bands 0.1 <= r~ <= 0.8 per run "
+      "(wave_studies/fig12_peak_decay/peak_decay_metrics.csv)";
+  const std::string inner_note =
+      "per run: the largest V~_in, and Dt~_1/2 from the peak of P_in to half of it "
+      "(wave_studies/fig13_inner_surface/inner_surface_metrics.csv)";
+  if (m.systems_with("P_peak_decay_rate").empty()) {
+    claims.push_back(detail::needs_study("ppeak-decay",
+                                         "<P_peak> declines faster with smaller phi0 and R_in,0",
+                                         "Sec. 5.2, Fig. 12a", "ordering", "needs the fig12 study"));
+    claims.push_back(detail::needs_study("pdpeak-decay",
+                                         "<P_d,peak> declines slower with smaller phi0 and R_in,0",
+                                         "Sec. 5.2, Fig. 12b", "ordering", "needs the fig12 study"));
+    claims.push_back(detail::needs_study("pd-order", "<P_d,peak> is an order of magnitude below <P_peak>",
+                                         "Sec. 5.2, Fig. 12b", "x0.1", "needs the fig12 study"));
+  } else {
+    for (const auto& [id, statement, source, paper, quantity, faster] :
+         std::vector<std::tuple<const char*, const char*, const char*, const char*, const char*, bool>>{
+             {"ppeak-decay", "<P_peak> declines faster with smaller phi0 and R_in,0", "Sec. 5.2, Fig. 12a",
+              "faster decay", "P_peak_decay_rate", true},
+             {"pdpeak-decay", "<P_d,peak> declines slower with smaller phi0 and R_in,0", "Sec. 5.2, Fig. 12b",
+              "slower decay", "Pd_peak_decay_rate", false}}) {
+      auto c =
+          ordering_set_claim(m, id, statement, source, paper,
+                             {{quantity, detail::phi0_and_rin_orderings(m, quantity, faster)}}, decay_note);
+      for (const auto& [R_in, R_out] : {std::pair{12.0, 50.0}, std::pair{48.0, 150.0}})
+        if (const auto means =
+                detail::series_means(m, quantity, detail::series_of(m, quantity, 2, R_in, R_out));
+            !means.empty())
+          c.ours += "; " + means;
+      claims.push_back(std::move(c));
+    }
+    Claim c{"pd-order",
+            "<P_d,peak> is an order of magnitude below <P_peak> in all systems",
+            "Sec. 5.2, Fig. 12b",
+            "x0.1",
+            {},
+            Verdict::not_measured,
+            "median over the bands 0.1 <= r~ <= 0.8 of P_d,peak / P_peak per run; agrees if every system's "
+            "mean lies within a factor sqrt(10) of 0.1",
+            {},
+            {}};
+    int within = 0, systems = 0;
+    for (const auto& s : m.systems_with("Pd_over_P")) {
+      const auto e = summarise(m.runs(model::format_label(s), "Pd_over_P"));
+      ++systems;
+      within += *e.mean >= 0.1 / order_of_magnitude_factor && *e.mean <= 0.1 * order_of_magnitude_factor;
+      c.ours +=
+          fmt::format("{}{}: {}", c.ours.empty() ? "" : "; ", model::format_label(s), format_estimate(e));
+    }
+    if (systems > 0) c.verdict = within == systems ? Verdict::agrees : Verdict::differs;
+    claims.push_back(std::move(c));
+  }
+  if (m.systems_with("V_in_peak").empty()) {
+    claims.push_back(detail::needs_study("vin-phi0",
+                                         "looser rings show a larger <V~_in> and a faster falling <P_in>",
+                                         "Sec. 5.2, Fig. 13a-b", "ordering", "needs the fig13 study"));
+    claims.push_back(detail::needs_study("vin-sphere",
+                                         "S-12-60-0.68 has the largest <V~_in> and fastest <P_in> decay of "
+                                         "C-48-150-0.84, C-12-50-0.84, S-12-60-0.68",
+                                         "Sec. 5.2, Fig. 13c-d", "ordering", "needs the fig13 study"));
+  } else {
+    const auto rings = detail::series_of(m, "V_in_peak", 2, 12.0, 50.0);
+    auto phi =
+        ordering_set_claim(m, "vin-phi0", "looser rings show a larger <V~_in> and a faster falling <P_in>",
+                           "Sec. 5.2, Fig. 13a-b", "ordering",
+                           {{"V_in_peak", detail::phi0_orderings(rings, true)},
+                            {"P_in_half_time", detail::phi0_orderings(rings, false)}},
+                           inner_note + "; the loosest against the densest C-12-50-X");
+    for (const char* quantity : {"V_in_peak", "P_in_half_time"})
+      if (const auto means = detail::series_means(m, quantity, rings); !means.empty())
+        phi.ours += "; " + means;
+    claims.push_back(std::move(phi));
+    // The paper's S-12-60-0.68; a study of the shell at another phi0 stands in for it (and says so).
+    std::string shell;
+    for (const auto& s : m.systems_with("V_in_peak"))
+      if (s.dimension == 3 && std::abs(s.R_in_m * 1e3 - 12.0) < 1e-9 &&
+          std::abs(s.R_out_m * 1e3 - 60.0) < 1e-9 && (shell.empty() || std::abs(s.phi0 - 0.68) < 1e-9))
+        shell = model::format_label(s);
+    std::vector<Ordering> larger, faster;
+    if (!shell.empty())
+      for (const char* ring : {"C-48-150-0.84", "C-12-50-0.84"}) {
+        larger.push_back({shell, ring});
+        faster.push_back({ring, shell});
+      }
+    claims.push_back(ordering_set_claim(
+        m, "vin-sphere",
+        "S-12-60-0.68 has the largest <V~_in> and fastest <P_in> decay of C-48-150-0.84, C-12-50-0.84, "
+        "S-12-60-0.68",
+        "Sec. 5.2, Fig. 13c-d", "ordering", {{"V_in_peak", larger}, {"P_in_half_time", faster}},
+        inner_note +
+            (shell.empty() || shell == "S-12-60-0.68" ? std::string() : "; the study's shell is " + shell)));
+  }
+  return claims;
+}
+
+/// The claims of the paper's sections 4-6 against `table` (and the studies' per-run tables).
+inline std::vector<Claim> paper_claims(const Table2& table, const StudyMetrics& studies = {}) {
   std::vector<Claim> claims;
   const std::vector<double> phi_series = {0.4, 0.52, 0.6, 0.69, 0.76, 0.84};
 
@@ -890,19 +1139,7 @@ inline std::vector<Claim> paper_claims(const Table2& table) {
                                        "a smaller R_in,0 gives a lower <P_peak>, slower compacted grains "
                                        "and a lower compacted fraction",
                                        "Sec. 5.2, Fig. 11a-c", "ordering", "needs the fig10/11 profiles"));
-  claims.push_back(detail::needs_study("ppeak-decay", "<P_peak> declines faster with smaller phi0 and R_in,0",
-                                       "Sec. 5.2, Fig. 12a", "ordering", "needs the fig12 study"));
-  claims.push_back(detail::needs_study("pdpeak-decay",
-                                       "<P_d,peak> declines slower with smaller phi0 and R_in,0, and is "
-                                       "an order of magnitude below <P_peak>",
-                                       "Sec. 5.2, Fig. 12b", "ordering; x0.1", "needs the fig12 study"));
-  claims.push_back(detail::needs_study("vin-phi0",
-                                       "looser rings show a larger <V~_in> and a faster falling <P_in>",
-                                       "Sec. 5.2, Fig. 13a-b", "ordering", "needs the fig13 study"));
-  claims.push_back(detail::needs_study("vin-sphere",
-                                       "S-12-60-0.68 has the largest <V~_in> and fastest <P_in> decay of "
-                                       "C-48-150-0.84, C-12-50-0.84, S-12-60-0.68",
-                                       "Sec. 5.2, Fig. 13c-d", "ordering", "needs the fig13 study"));
+  for (auto& c : study_claims(studies)) claims.push_back(std::move(c));
   claims.push_back(detail::needs_study("front-width",
                                        "the blast front widens with distance, more for smaller phi0 and "
                                        "R_in,0",

@@ -92,10 +92,12 @@ inline std::string comparison_markdown(const SweepDescription& sweep, const Tabl
                                        const std::vector<ReportFigure>& figures);
 
 /// The report of several sweep folders merged into one table (`blastgran report DIR DIR...
-/// --out-dir D`): one sentence per sweep; `note` as --note.
+/// --out-dir D`): one sentence per sweep; `note` as --note; `studies` the wave studies' per-run
+/// tables (report --studies) for the statements about Figs. 12-13.
 inline std::string comparison_markdown(const std::vector<SweepDescription>& sweeps, const std::string& note,
                                        const Table2& table, const RunStatusCounts& statuses,
-                                       const std::vector<ReportFigure>& figures);
+                                       const std::vector<ReportFigure>& figures,
+                                       const StudyMetrics& studies = {});
 
 namespace detail {
 
@@ -111,13 +113,14 @@ inline std::string sweep_sentence(const SweepDescription& sweep) {
 }
 
 inline std::string comparison_body(const Table2& table, const RunStatusCounts& statuses,
-                                   const std::vector<ReportFigure>& figures);
+                                   const std::vector<ReportFigure>& figures, const StudyMetrics& studies);
 
 }  // namespace detail
 
 inline std::string comparison_markdown(const std::vector<SweepDescription>& sweeps, const std::string& note,
                                        const Table2& table, const RunStatusCounts& statuses,
-                                       const std::vector<ReportFigure>& figures) {
+                                       const std::vector<ReportFigure>& figures,
+                                       const StudyMetrics& studies) {
   std::string md;
   md += sweeps.size() == 1 ? "# The paper's statements beside this sweep\n\n"
                            : "# The paper's statements beside these sweeps\n\n";
@@ -128,7 +131,11 @@ inline std::string comparison_markdown(const std::vector<SweepDescription>& swee
       "them); paper numbers cite the paper's section, figure or table.\n\n",
       sweeps.empty() ? std::string("?") : sweeps.front().report_version);
   if (!note.empty()) md += note + (note.ends_with('\n') ? "\n" : "\n\n");
-  return md + detail::comparison_body(table, statuses, figures);
+  if (!studies.empty())
+    md +=
+        "The statements about Figs. 12-13 are read off the wave studies' per-run tables (`blastgran report "
+        "--studies`: peak_decay_metrics.csv, inner_surface_metrics.csv), made from the same runs.\n\n";
+  return md + detail::comparison_body(table, statuses, figures, studies);
 }
 
 inline std::string comparison_markdown(const SweepDescription& sweep, const Table2& table,
@@ -138,13 +145,14 @@ inline std::string comparison_markdown(const SweepDescription& sweep, const Tabl
 }
 
 inline std::string detail::comparison_body(const Table2& table, const RunStatusCounts& statuses,
-                                           const std::vector<ReportFigure>& figures) {
+                                           const std::vector<ReportFigure>& figures,
+                                           const StudyMetrics& studies) {
   std::string md;
 
   md += "## Claims\n\n";
   md += markdown_row({"id", "the paper says", "where", "paper", "ours", "verdict", "note"});
   md += markdown_rule(7);
-  const auto claims = paper_claims(table);
+  const auto claims = paper_claims(table, studies);
   int counts[7] = {};
   for (const auto& c : claims) {
     md += markdown_row({c.id, c.statement, c.source, c.paper, c.ours, verdict_name(c.verdict), c.note});

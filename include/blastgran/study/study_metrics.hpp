@@ -1,0 +1,104 @@
+#pragma once
+// Per-run numbers of the wave studies that table2.csv does not hold, as their plot scripts write
+// them (one row per run: label, seed, then named quantities; an empty cell: the run has none):
+//  * fig12_peak_decay/peak_decay_metrics.csv (scripts/plot_fig12_peak_decay.py): the decay rates
+//    of <P_peak> and <P_d,peak> with r~ and their ratio;
+//  * fig13_inner_surface/inner_surface_metrics.csv (scripts/plot_fig13_inner_surface.py): the
+//    largest V~_in and the half-time of P_in.
+// The claims report (study/claims.hpp) summarises them per system. Bounded and strict as the sweep
+// tables' reader (study/sweep_table_read.hpp), whose splitter and cell parser it shares.
+#include <blastgran/model/label.hpp>
+#include <blastgran/study/sweep_table_read.hpp>
+
+#include <filesystem>
+#include <map>
+#include <set>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace blastgran::study {
+
+/// The wave studies' per-run quantities: label (canonical) -> quantity -> the values of the runs
+/// that have it, in file order.
+struct StudyMetrics {
+  std::map<std::string, std::map<std::string, std::vector<double>, std::less<>>, std::less<>> values;
+  std::vector<std::string> sources;  // the files read
+
+  /// The runs' values of `quantity` in system `label` (any spelling parse_label accepts); empty if none.
+  std::vector<double> runs(std::string_view label, std::string_view quantity) const {
+    const auto system = values.find(model::format_label(model::parse_label(label)));
+    if (system == values.end()) return {};
+    const auto q = system->second.find(quantity);
+    return q == system->second.end() ? std::vector<double>{} : q->second;
+  }
+  /// The systems that have `quantity`, as parsed labels.
+  std::vector<model::SystemLabel> systems_with(std::string_view quantity) const {
+    std::vector<model::SystemLabel> out;
+    for (const auto& [label, quantities] : values)
+      if (const auto q = quantities.find(quantity); q != quantities.end() && !q->second.empty())
+        out.push_back(model::parse_label(label));
+    return out;
+  }
+  bool empty() const { return values.empty(); }
+};
+
+/// Adds the rows of one metrics file (header "label,seed,Q1,Q2,..."). InputError on a malformed
+/// table, an unknown label, a run (label, seed) given twice, or a quantity `into` already holds
+/// for that system from another file; `into` is then left as it was.
+inline void parse_study_metrics(std::string_view text, const std::string& source, StudyMetrics& into) {
+  const auto rows = split_text_table(text, source);
+  const auto& header = rows.front().cells;
+  require(header.size() >= 3 && header[0] == "label" && header[1] == "seed",
+          "table '{}', line {}: a study metrics table starts 'label,seed,' and names a quantity", source,
+          rows.front().line);
+  std::set<std::string> names;
+  for (std::size_t k = 2; k < header.size(); ++k)
+    require(!header[k].empty() && names.insert(header[k]).second,
+            "table '{}', line {}: column {} ('{}') is empty or repeated", source, rows.front().line, k + 1,
+            io::printable(header[k]));
+  std::set<std::pair<std::string, std::string>> seen;
+  StudyMetrics file;
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const auto& row = rows[r];
+    std::string label;
+    try {
+      label = model::format_label(model::parse_label(row.cells[0]));
+    } catch (const InputError& error) {
+      fail("table '{}', line {}, column 1 (label): {}", source, row.line, error.what());
+    }
+    require(seen.emplace(label, row.cells[1]).second, "table '{}', line {}: run {} seed {} appears twice",
+            source, row.line, label, io::printable(row.cells[1]));
+    auto& quantities = file.values[label];
+    for (std::size_t k = 2; k < header.size(); ++k) {
+      auto& list = quantities[header[k]];
+      if (const auto value = parse_cell(row.cells[k], source, row.line, k + 1, header[k]))
+        list.push_back(*value);
+    }
+  }
+  for (const auto& [label, quantities] : file.values)
+    if (const auto held = into.values.find(label); held != into.values.end())
+      for (const auto& [quantity, runs] : quantities)
+        require(held->second.find(quantity) == held->second.end(),
+                "table '{}': {} of {} is given by another study metrics file too", source, quantity, label);
+  for (auto& [label, quantities] : file.values)
+    for (auto& [quantity, runs] : quantities) into.values[label][quantity] = std::move(runs);
+  into.sources.push_back(source);
+}
+
+/// The per-run tables under a wave-studies folder (render_figures.py's D/wave_studies) that exist;
+/// none found gives empty metrics (the claims then stay "needs a study").
+inline StudyMetrics read_study_metrics(const std::filesystem::path& studies) {
+  StudyMetrics metrics;
+  for (const char* file :
+       {"fig12_peak_decay/peak_decay_metrics.csv", "fig13_inner_surface/inner_surface_metrics.csv"}) {
+    const auto path = studies / file;
+    if (std::filesystem::is_regular_file(path))
+      parse_study_metrics(io::read_regular_file(path, max_sweep_table_bytes, "study metrics table"),
+                          path.string(), metrics);
+  }
+  return metrics;
+}
+
+}  // namespace blastgran::study
