@@ -30,7 +30,7 @@ WAVE_STUDIES = ("fig07_rt_diagram", "fig08_wave_system", "fig09_trajectories", "
 # What a wave study writes that is worth keeping (its copied run files are not).
 KEEP = ("table.csv", "table_stats.csv", "table_stats.md", "systems.csv", "trajectories.csv", "inner_surface.csv",
         "histories.csv", "durations.csv", "table2.md", "study.log", "peak_decay_metrics.csv",
-        "inner_surface_metrics.csv")
+        "inner_surface_metrics.csv", "front_width_metrics.csv")
 # The runs fig17 and fig19 read (docs/results/fig17_durations, fig19_compaction).
 FIG17_SYSTEMS = ["C-12-%d-0.84" % x for x in (50, 84, 118, 152, 186, 220)] + ["C-48-150-0.84", "C-48-150-0.52"]
 FIG19_SYSTEMS = (["C-48-150-%s" % p for p in ("0.4", "0.52", "0.69", "0.84")]
@@ -118,7 +118,8 @@ def main():
     # The report last: its Fig. 12-13 statements read the studies' per-run tables.
     report = [exe, "report"] + a.sweeps + ["--out-dir", a.out] + (["--note", a.note] if a.note else [])
     if any(os.path.isfile(os.path.join(studies_out, name)) for name in
-           ("fig12_peak_decay/peak_decay_metrics.csv", "fig13_inner_surface/inner_surface_metrics.csv")):
+           ("fig12_peak_decay/peak_decay_metrics.csv", "fig13_inner_surface/inner_surface_metrics.csv",
+            "fig14_front_width/front_width_metrics.csv")):
         report += ["--studies", studies_out]
     if run(report, os.path.join(a.out, "report.log")) != 0:
         sys.exit("render_figures: report failed:\n" + open(os.path.join(a.out, "report.log")).read())

@@ -524,3 +524,27 @@ TEST_CASE("the Fig. 12-13 orderings from the studies' per-run tables", "[study][
     CHECK(claim_of(claims, "ppeak-decay").verdict == Verdict::needs_study);  // no fig12 table
   }
 }
+
+TEST_CASE("the Fig. 14 statements: the front widens, more in looser rings", "[study][claims]") {
+  CHECK(claim_of(study::paper_claims(study::Table2{}), "front-width").verdict == Verdict::needs_study);
+  // Slopes 0.5 +- 0.01 (C-12-50-0.52) and 0.05 +- 0.01 (C-12-50-0.84): both widen (2 se = 0.012);
+  // the looser more. A narrowing dense ring (-0.05) makes "widens" inconclusive.
+  const auto table = [](double dense) {
+    std::vector<std::string> rows;
+    for (int seed = 1; seed <= 3; ++seed) {
+      rows.push_back(fmt::format("C-12-50-0.52,{},{}", seed, 0.5 + 0.01 * (seed - 2)));
+      rows.push_back(fmt::format("C-12-50-0.84,{},{}", seed, dense + 0.01 * (seed - 2)));
+    }
+    study::StudyMetrics m;
+    study::parse_study_metrics(metrics_csv("label,seed,front_widening", rows), "w.csv", m);
+    return study::paper_claims(study::Table2{}, m);
+  };
+  const auto widening = table(0.05);
+  CHECK(claim_of(widening, "front-widens").verdict == Verdict::agrees);
+  CHECK_THAT(claim_of(widening, "front-widens").ours, Catch::StartsWith("2 of 2 systems widen, 0 narrow"));
+  CHECK(claim_of(widening, "front-width").verdict == Verdict::agrees);
+  const auto narrowing = table(-0.05);
+  CHECK(claim_of(narrowing, "front-widens").verdict == Verdict::inconclusive);
+  CHECK_THAT(claim_of(narrowing, "front-widens").ours, Catch::StartsWith("1 of 2 systems widen, 1 narrow"));
+  CHECK(claim_of(narrowing, "front-width").verdict == Verdict::agrees);  // 0.5 > -0.05
+}

@@ -161,7 +161,7 @@ merge_error "is one of the sweep folders" "$n" "$e" --out-dir "$e"
 # --studies: the Fig. 12-13 statements from the studies' per-run tables (a folder holding neither
 # table, or a run given twice, is refused; figures_from_runs.sh reads real ones).
 mkdir -p "$out/no-studies"
-merge_error "holds neither fig12_peak_decay/peak_decay_metrics.csv nor" "$n" --out "$out/s.md" --studies "$out/no-studies"
+merge_error "holds none of fig12_peak_decay/peak_decay_metrics.csv," "$n" --out "$out/s.md" --studies "$out/no-studies"
 mkdir -p "$out/studies/fig13_inner_surface"
 printf 'label,seed,V_in_peak,P_in_half_time\nC-12-15-0.7,1,0.2,0.1\nC-12-15-0.7,1,0.3,0.1\n' \
   > "$out/studies/fig13_inner_surface/inner_surface_metrics.csv"

@@ -20,7 +20,7 @@
 //    "inconclusive" if the runs are split or some records ended first;
 //  * "about 1" (the Gurney ratio): "agrees" if every system's mean lies within
 //    gurney_tolerance of 1, else "differs";
-//  * orderings of the wave studies' per-run quantities (Figs. 12-13, study/study_metrics.hpp;
+//  * orderings of the wave studies' per-run quantities (Figs. 12-14, study/study_metrics.hpp;
 //    a trend with phi0 by the loosest against the densest system of the series, whose means the
 //    report lists): each by the ordering rule; "agrees" if every one agrees, "opposite" if every
 //    one is opposite, else "inconclusive";
@@ -394,7 +394,7 @@ inline std::vector<std::string> verdict_rules() {
       fmt::format(
           "'about 1' (Gurney ratio): agrees if every system's mean lies within {:.0f} % of 1, else differs",
           100.0 * gurney_tolerance),
-      "orderings of the wave studies' per-run quantities (Figs. 12-13; a trend with phi0 by the series' "
+      "orderings of the wave studies' per-run quantities (Figs. 12-14; a trend with phi0 by the series' "
       "loosest against its densest system): each by the ordering rule; agrees if every one agrees, opposite "
       "if every one is opposite, else inconclusive",
       "'an order of magnitude below': agrees if every system's mean ratio lies within a factor sqrt(10) of "
@@ -570,7 +570,7 @@ inline std::vector<Ordering> phi0_and_rin_orderings(const StudyMetrics& metrics,
 /// a factor sqrt(10) either way (half a decade).
 inline constexpr double order_of_magnitude_factor = 3.1622776601683795;
 
-/// The Fig. 12-13 statements from the wave studies' per-run tables; where a study's table is
+/// The Fig. 12-14 statements from the wave studies' per-run tables; where a study's table is
 /// absent its statements stay "needs a study".
 inline std::vector<Claim> study_claims(const StudyMetrics& m) {
   std::vector<Claim> claims;
@@ -666,6 +666,55 @@ inline std::vector<Claim> study_claims(const StudyMetrics& m) {
         "Sec. 5.2, Fig. 13c-d", "ordering", {{"V_in_peak", larger}, {"P_in_half_time", faster}},
         inner_note +
             (shell.empty() || shell == "S-12-60-0.68" ? std::string() : "; the study's shell is " + shell)));
+  }
+  if (m.systems_with("front_widening").empty()) {
+    claims.push_back(detail::needs_study("front-widens", "the blast front widens with distance",
+                                         "Sec. 5.2, Fig. 14", "widens", "needs the fig14 front-width study"));
+    claims.push_back(
+        detail::needs_study("front-width", "the blast front widens more for smaller phi0 and R_in,0",
+                            "Sec. 5.2, Fig. 14", "ordering", "needs the fig14 front-width study"));
+  } else {
+    const std::string width_note =
+        "per run: the slope of the front width against its centre, both in r~, over 0.1 <= r~ <= 0.9 "
+        "(wave_studies/fig14_front_width/front_width_metrics.csv)";
+    // Widens: every system's slope above zero by more than 2 se (the ordering rule against 0).
+    Claim c{"front-widens",
+            "the blast front widens with distance",
+            "Sec. 5.2, Fig. 14",
+            "widens",
+            {},
+            Verdict::not_measured,
+            width_note +
+                "; agrees if every system's slope exceeds 0 by 2 se, opposite "
+                "if every one lies 2 se below",
+            {},
+            {}};
+    int systems = 0, above = 0, below = 0;
+    for (const auto& s : m.systems_with("front_widening")) {
+      const auto e = summarise(m.runs(model::format_label(s), "front_widening"));
+      const auto d = difference(Estimate{0.0, std::nullopt, 0}, e);
+      const Verdict v = ordering_verdict(*d);
+      ++systems;
+      above += v == Verdict::agrees;
+      below += v == Verdict::opposite;
+      c.ours +=
+          fmt::format("{}{}: {}", c.ours.empty() ? "" : "; ", model::format_label(s), format_estimate(e));
+    }
+    c.ours = fmt::format("{} of {} systems widen, {} narrow ({})", above, systems, below, c.ours);
+    c.verdict = above == systems   ? Verdict::agrees
+                : below == systems ? Verdict::opposite
+                                   : Verdict::inconclusive;
+    claims.push_back(std::move(c));
+    auto more = ordering_set_claim(
+        m, "front-width", "the blast front widens more for smaller phi0 and R_in,0", "Sec. 5.2, Fig. 14",
+        "ordering", {{"front_widening", detail::phi0_and_rin_orderings(m, "front_widening", true)}},
+        width_note);
+    for (const auto& [R_in, R_out] : {std::pair{12.0, 50.0}, std::pair{48.0, 150.0}})
+      if (const auto means = detail::series_means(m, "front_widening",
+                                                  detail::series_of(m, "front_widening", 2, R_in, R_out));
+          !means.empty())
+        more.ours += "; " + means;
+    claims.push_back(std::move(more));
   }
   return claims;
 }
@@ -1140,10 +1189,6 @@ inline std::vector<Claim> paper_claims(const Table2& table, const StudyMetrics& 
                                        "and a lower compacted fraction",
                                        "Sec. 5.2, Fig. 11a-c", "ordering", "needs the fig10/11 profiles"));
   for (auto& c : study_claims(studies)) claims.push_back(std::move(c));
-  claims.push_back(detail::needs_study("front-width",
-                                       "the blast front widens with distance, more for smaller phi0 and "
-                                       "R_in,0",
-                                       "Sec. 5.2, Fig. 14", "ordering", "needs the fig14 front-width study"));
   claims.push_back(detail::needs_study("durations", "the durations Dt~_I..III follow Eqs. 15-17",
                                        "Sec. 5.3, Fig. 17", "consistent",
                                        "needs the fig17 duration study (pressure histories per band)"));

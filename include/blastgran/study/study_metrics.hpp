@@ -4,7 +4,9 @@
 //  * fig12_peak_decay/peak_decay_metrics.csv (scripts/plot_fig12_peak_decay.py): the decay rates
 //    of <P_peak> and <P_d,peak> with r~ and their ratio;
 //  * fig13_inner_surface/inner_surface_metrics.csv (scripts/plot_fig13_inner_surface.py): the
-//    largest V~_in and the half-time of P_in.
+//    largest V~_in and the half-time of P_in;
+//  * fig14_front_width/front_width_metrics.csv (scripts/plot_fig14_front_width.py): how fast the
+//    blast front widens with distance.
 // The claims report (study/claims.hpp) summarises them per system. Bounded and strict as the sweep
 // tables' reader (study/sweep_table_read.hpp), whose splitter and cell parser it shares.
 #include <blastgran/model/label.hpp>
@@ -92,7 +94,8 @@ inline void parse_study_metrics(std::string_view text, const std::string& source
 inline StudyMetrics read_study_metrics(const std::filesystem::path& studies) {
   StudyMetrics metrics;
   for (const char* file :
-       {"fig12_peak_decay/peak_decay_metrics.csv", "fig13_inner_surface/inner_surface_metrics.csv"}) {
+       {"fig12_peak_decay/peak_decay_metrics.csv", "fig13_inner_surface/inner_surface_metrics.csv",
+        "fig14_front_width/front_width_metrics.csv"}) {
     const auto path = studies / file;
     if (std::filesystem::is_regular_file(path))
       parse_study_metrics(io::read_regular_file(path, max_sweep_table_bytes, "study metrics table"),
