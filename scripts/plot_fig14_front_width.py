@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
 """Fig. 14: blast front width (90 %-10 % of the <P>(r~) leading edge) against its position; writes
 the PNG and front_width_metrics.csv, one row per run: how fast the front widens, the slope of a
-least-squares line of the width against the front centre over 0.1 <= r~ <= 0.9 (the report's claims
-front-widens and front-width read it).
+least-squares line of the width against the front centre over 0.1 <= r~ <= 0.9, on the way out only
+(t~ <= t~_BW,out of the run: later "fronts" are the unloading profile) and for positive widths (the
+report's claims front-widens and front-width read it).
 Usage: plot_fig14_front_width.py OUTDIR"""
 import csv
 import glob
+import json
+import math
 import os
 import sys
 
@@ -19,11 +22,12 @@ import numpy as np  # noqa: E402
 FIT_FROM, FIT_TO = 0.1, 0.9  # front centres of the widening fit
 
 
-def widening(f):
-    """d(width)/d(r~) by least squares over the fronts centred in [FIT_FROM, FIT_TO]; nan with fewer
-    than 3."""
-    r, w = f["r_centre_scaled"], f["width_scaled"]
-    keep = (r >= FIT_FROM) & (r <= FIT_TO) & np.isfinite(w)
+def widening(f, t_out):
+    """d(width)/d(r~) by least squares over the fronts centred in [FIT_FROM, FIT_TO] before the BW
+    reaches the outer surface at t~ = t_out (the whole record if it never did), widths > 0; nan
+    with fewer than 3."""
+    r, w, t = f["r_centre_scaled"], f["width_scaled"], f["t_scaled"]
+    keep = (r >= FIT_FROM) & (r <= FIT_TO) & np.isfinite(w) & (w > 0) & (t <= t_out)
     return float(np.polyfit(r[keep], w[keep], 1)[0]) if keep.sum() >= 3 else float("nan")
 
 
@@ -35,7 +39,9 @@ def main(out):
         for k, path in enumerate(sorted(glob.glob(os.path.join(out, label, "seed*", "fronts.csv")))):
             f = np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True))
             seed = os.path.basename(os.path.dirname(path))[len("seed"):]
-            rows.append([label, seed, widening(f) if f.size else float("nan")])
+            t_out = json.load(open(os.path.join(os.path.dirname(path), "summary.json"))).get("t_BW_out")
+            t_out = t_out if isinstance(t_out, (int, float)) and math.isfinite(t_out) else math.inf
+            rows.append([label, seed, widening(f, t_out) if f.size else float("nan")])
             if f.size == 0:
                 continue
             ax.plot(f["r_centre_scaled"], f["width_scaled"], ".", ms=3, label=label if k == 0 else None)

@@ -7,7 +7,7 @@
   PNG, its tables and the plot script's CSVs into D/wave_studies/<study>/ (the copied run files it
   reads are in a scratch folder D/wave_studies/.runs, removed at the end);
 - `blastgran report SWEEP_DIR... --out-dir D --studies D/wave_studies`: the merged Table 2,
-  paper_comparison.md (the Fig. 12-13 statements from the studies' per-run tables) and the sweep
+  paper_comparison.md (the Fig. 12-14 statements from the studies' per-run tables) and the sweep
   figures (D/figures/);
 - fig17_durations and fig19_compaction on the sweeps' finished runs of their systems, into
   D/fig17_durations/ and D/fig19_compaction/.
@@ -31,6 +31,9 @@ WAVE_STUDIES = ("fig07_rt_diagram", "fig08_wave_system", "fig09_trajectories", "
 KEEP = ("table.csv", "table_stats.csv", "table_stats.md", "systems.csv", "trajectories.csv", "inner_surface.csv",
         "histories.csv", "durations.csv", "table2.md", "study.log", "peak_decay_metrics.csv",
         "inner_surface_metrics.csv", "front_width_metrics.csv")
+# The studies' per-run tables the report's Fig. 12-14 statements read (report --studies).
+METRICS = ("fig12_peak_decay/peak_decay_metrics.csv", "fig13_inner_surface/inner_surface_metrics.csv",
+           "fig14_front_width/front_width_metrics.csv")
 # The runs fig17 and fig19 read (docs/results/fig17_durations, fig19_compaction).
 FIG17_SYSTEMS = ["C-12-%d-0.84" % x for x in (50, 84, 118, 152, 186, 220)] + ["C-48-150-0.84", "C-48-150-0.52"]
 FIG19_SYSTEMS = (["C-48-150-%s" % p for p in ("0.4", "0.52", "0.69", "0.84")]
@@ -85,6 +88,11 @@ def main():
     if os.path.exists(scratch):
         sys.exit("render_figures: %s exists (an earlier render stopped?): remove it first" % scratch)
     os.makedirs(scratch)
+    # Per-run tables of an earlier render would reach the report if their study is skipped now.
+    for name in METRICS:
+        stale = os.path.join(studies_out, name)
+        if os.path.isfile(stale):
+            os.remove(stale)
     try:
         for study in WAVE_STUDIES:
             program = os.path.join(examples, study)
@@ -115,11 +123,9 @@ def main():
     finally:
         shutil.rmtree(scratch)
 
-    # The report last: its Fig. 12-13 statements read the studies' per-run tables.
+    # The report last: its Fig. 12-14 statements read the studies' per-run tables.
     report = [exe, "report"] + a.sweeps + ["--out-dir", a.out] + (["--note", a.note] if a.note else [])
-    if any(os.path.isfile(os.path.join(studies_out, name)) for name in
-           ("fig12_peak_decay/peak_decay_metrics.csv", "fig13_inner_surface/inner_surface_metrics.csv",
-            "fig14_front_width/front_width_metrics.csv")):
+    if any(os.path.isfile(os.path.join(studies_out, name)) for name in METRICS):
         report += ["--studies", studies_out]
     if run(report, os.path.join(a.out, "report.log")) != 0:
         sys.exit("render_figures: report failed:\n" + open(os.path.join(a.out, "report.log")).read())

@@ -432,6 +432,28 @@ TEST_CASE("the wave studies' per-run tables: read strictly, summarised per syste
                study::parse_study_metrics(metrics_csv("label,seed,x", {"Q-1-2-0.5,1,1"}), "e.csv", m);
              }),
              Catch::Contains("column 1 (label)"));
+  // Seeds are positive integers (01 is seed 1); values finite; a study's own header when asked.
+  CHECK_THAT(blastgran::testing::error_of([&] {
+               study::parse_study_metrics(
+                   metrics_csv("label,seed,x", {"C-12-50-0.84,1,1", "C-12-50-0.84,01,2"}), "h.csv", m);
+             }),
+             Catch::Contains("run C-12-50-0.84 seed 1 appears twice"));
+  CHECK_THAT(blastgran::testing::error_of([&] {
+               study::parse_study_metrics(metrics_csv("label,seed,x", {"C-12-50-0.84,0,1"}), "i.csv", m);
+             }),
+             Catch::Contains("column 2 (seed): '0' is not a positive integer"));
+  CHECK_THAT(blastgran::testing::error_of([&] {
+               study::parse_study_metrics(metrics_csv("label,seed,x", {"C-12-50-0.84,3,inf"}), "j.csv", m);
+             }),
+             Catch::Contains("'inf' is not a finite number"));
+  CHECK_THAT(
+      blastgran::testing::error_of([&] {
+        study::parse_study_metrics(metrics_csv("label,seed,V_in_peek", {"C-12-50-0.84,3,1"}), "k.csv", m,
+                                   {"V_in_peak", "P_in_half_time"});
+      }),
+      Catch::Contains(
+          "header 'label,seed,V_in_peek' where the study writes 'label,seed,V_in_peak,P_in_half_time'"));
+  CHECK(m.runs("C-12-50-0.84", "x").empty());  // every refused file left `m` as it was
   study::StudyMetrics twice;
   study::parse_study_metrics(metrics_csv("label,seed,x", {"C-12-50-0.84,1,1"}), "f.csv", twice);
   CHECK_THAT(blastgran::testing::error_of([&] {
@@ -503,7 +525,7 @@ TEST_CASE("the Fig. 12-13 orderings from the studies' per-run tables", "[study][
          std::vector<std::tuple<std::string, double, double>>{{"C-12-50-0.4", 0.20, 0.08},
                                                               {"C-12-50-0.6", 0.15, 0.14},
                                                               {"C-12-50-0.84", 0.10, 0.22},
-                                                              {"C-48-150-0.84", 0.11, 0.10},
+                                                              {"C-48-150-0.84", 0.11, 0.18},
                                                               {"S-12-60-0.61", 0.21, 0.14}})
       for (int seed = 1; seed <= 3; ++seed)
         inner.push_back(
@@ -517,9 +539,10 @@ TEST_CASE("the Fig. 12-13 orderings from the studies' per-run tables", "[study][
     CHECK_THAT(phi.ours, Catch::Contains("P_in_half_time along C-12-50-X (phi0 0.4 ... 0.84): 0.0800, 0.140, "
                                          "0.220 (rising)"));
     const auto& sphere = claim_of(claims, "vin-sphere");
-    // V~_in: 0.21 > 0.11, 0.21 > 0.10; Dt~_1/2: 0.14 < 0.22 agrees, 0.14 > 0.10 opposite.
-    CHECK(sphere.verdict == Verdict::inconclusive);
-    CHECK_THAT(sphere.ours, Catch::StartsWith("3 of 4 orderings agree, 1 opposite"));
+    // V~_in: 0.21 > 0.11, 0.21 > 0.10; Dt~_1/2: 0.14 < 0.18, 0.14 < 0.22 (a reversed P_in ordering
+    // would give 2 of 4).
+    CHECK(sphere.verdict == Verdict::agrees);
+    CHECK_THAT(sphere.ours, Catch::StartsWith("4 of 4 orderings agree, 0 opposite"));
     CHECK_THAT(sphere.note, Catch::Contains("the study's shell is S-12-60-0.61"));
     CHECK(claim_of(claims, "ppeak-decay").verdict == Verdict::needs_study);  // no fig12 table
   }

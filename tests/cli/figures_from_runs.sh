@@ -62,21 +62,23 @@ for r in rows:
 assert sorted(seen) == [("C-12-50-0.52", 1), ("C-12-50-0.84", 1), ("C-12-50-0.84", 2)], seen
 fig09 = [r["label"] for r in csv.DictReader(open(os.path.join(out, "figs", "wave_studies", "fig09_trajectories", "systems.csv")))]
 assert fig09 == ["C-12-50-0.84"], fig09
-# The per-run tables of Figs. 12-13 (one row per finished run) and the report's statements on them.
-for name, file, columns in (("fig12_peak_decay", "peak_decay_metrics.csv", ["P_peak_decay_rate", "Pd_peak_decay_rate", "Pd_over_P"]),
+# The per-run tables of Figs. 12-14 (one row per finished run) and the report's statements on them.
+for name, file, columns in (("fig12_peak_decay", "peak_decay_metrics.csv", ["P_peak_decay_rate", "Pd_peak_decay_rate",
+                                                                  "P_peak_tempered_rate", "Pd_peak_tempered_rate", "Pd_over_P"]),
                             ("fig13_inner_surface", "inner_surface_metrics.csv", ["V_in_peak", "P_in_half_time"]),
                             ("fig14_front_width", "front_width_metrics.csv", ["front_widening"])):
     metrics = list(csv.DictReader(open(os.path.join(out, "figs", "wave_studies", name, file))))
     assert sorted((r["label"], int(r["seed"])) for r in metrics) == sorted(seen), (file, metrics)
-    for r in metrics:  # every quantity found; all positive but the rate of P_d,peak and the widening
+    for r in metrics:  # every quantity found; positive but the rates that may rise and the widening
         for c in columns:
             assert r[c] != "" and math.isfinite(float(r[c])), (file, r)
-            assert c in ("Pd_peak_decay_rate", "front_widening") or float(r[c]) > 0, (file, c, r)
+            assert c in ("P_peak_tempered_rate", "Pd_peak_decay_rate", "Pd_peak_tempered_rate",
+                         "front_widening") or float(r[c]) > 0, (file, c, r)
 report = open(os.path.join(out, "figs", "paper_comparison.md")).read()
 for cid in ("ppeak-decay", "pdpeak-decay", "pd-order", "vin-phi0", "front-widens", "front-width"):
     row = next(line for line in report.splitlines() if line.startswith("| %s |" % cid))
     assert "needs a study" not in row and "C-12-50-0.52" in row, row
-print("figures_from_runs: %d rows equal their summaries; panels as found; Figs. 12-13 statements read" % len(rows))
+print("figures_from_runs: %d rows equal their summaries; panels as found; Figs. 12-14 statements read" % len(rows))
 PY
 
 # Refusals: one line on stderr, exit 1.

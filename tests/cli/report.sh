@@ -158,7 +158,7 @@ merge_error "system C-12-20-0.8 appears twice" "$n" "$e" "$e" --out-dir "$out/m2
 merge_error "is one of the sweep folders" "$n" "$e" --out-dir "$e"
 [ ! -e "$out/m2" ] || { echo "report: wrote a merged folder for refused input" >&2; exit 1; }
 
-# --studies: the Fig. 12-13 statements from the studies' per-run tables (a folder holding neither
+# --studies: the Fig. 12-14 statements from the studies' per-run tables (a folder holding none of the
 # table, or a run given twice, is refused; figures_from_runs.sh reads real ones).
 mkdir -p "$out/no-studies"
 merge_error "holds none of fig12_peak_decay/peak_decay_metrics.csv," "$n" --out "$out/s.md" --studies "$out/no-studies"

@@ -395,8 +395,9 @@ inline std::vector<std::string> verdict_rules() {
           "'about 1' (Gurney ratio): agrees if every system's mean lies within {:.0f} % of 1, else differs",
           100.0 * gurney_tolerance),
       "orderings of the wave studies' per-run quantities (Figs. 12-14; a trend with phi0 by the series' "
-      "loosest against its densest system): each by the ordering rule; agrees if every one agrees, opposite "
-      "if every one is opposite, else inconclusive",
+      "loosest against its densest system): each by the ordering rule (a system of one run has no se: its "
+      "ordering is judged on the difference alone); agrees if every one agrees, opposite if every one is "
+      "opposite, else inconclusive",
       "'an order of magnitude below': agrees if every system's mean ratio lies within a factor sqrt(10) of "
       "0.1, "
       "else differs",
@@ -574,9 +575,6 @@ inline constexpr double order_of_magnitude_factor = 3.1622776601683795;
 /// absent its statements stay "needs a study".
 inline std::vector<Claim> study_claims(const StudyMetrics& m) {
   std::vector<Claim> claims;
-  const std::string decay_note =
-      "rate k of ln P = c - k r~ fitted over the bands 0.1 <= r~ <= 0.8 per run "
-      "(wave_studies/fig12_peak_decay/peak_decay_metrics.csv)";
   const std::string inner_note =
       "per run: the largest V~_in, and Dt~_1/2 from the peak of P_in to half of it "
       "(wave_studies/fig13_inner_surface/inner_surface_metrics.csv)";
@@ -590,15 +588,23 @@ inline std::vector<Claim> study_claims(const StudyMetrics& m) {
     claims.push_back(detail::needs_study("pd-order", "<P_d,peak> is an order of magnitude below <P_peak>",
                                          "Sec. 5.2, Fig. 12b", "x0.1", "needs the fig12 study"));
   } else {
-    for (const auto& [id, statement, source, paper, quantity, faster] :
-         std::vector<std::tuple<const char*, const char*, const char*, const char*, const char*, bool>>{
+    for (const auto& [id, statement, source, paper, quantity, faster, window] : std::vector<
+             std::tuple<const char*, const char*, const char*, const char*, const char*, bool, const char*>>{
              {"ppeak-decay", "<P_peak> declines faster with smaller phi0 and R_in,0", "Sec. 5.2, Fig. 12a",
-              "faster decay", "P_peak_decay_rate", true},
+              "faster decay", "P_peak_decay_rate", true, "0.1"},
+             {"ppeak-decay-tempered",
+              "<P_peak> declines faster with smaller phi0 and R_in,0 (the tempered decline)",
+              "Sec. 5.2, Fig. 12a", "faster decay", "P_peak_tempered_rate", true, "0.3"},
              {"pdpeak-decay", "<P_d,peak> declines slower with smaller phi0 and R_in,0", "Sec. 5.2, Fig. 12b",
-              "slower decay", "Pd_peak_decay_rate", false}}) {
-      auto c =
-          ordering_set_claim(m, id, statement, source, paper,
-                             {{quantity, detail::phi0_and_rin_orderings(m, quantity, faster)}}, decay_note);
+              "slower decay", "Pd_peak_decay_rate", false, "0.1"},
+             {"pdpeak-decay-tempered",
+              "<P_d,peak> declines slower with smaller phi0 and R_in,0 (the tempered decline)",
+              "Sec. 5.2, Fig. 12b", "slower decay", "Pd_peak_tempered_rate", false, "0.3"}}) {
+      auto c = ordering_set_claim(
+          m, id, statement, source, paper, {{quantity, detail::phi0_and_rin_orderings(m, quantity, faster)}},
+          fmt::format("rate k of ln P = c - k r~ fitted over the bands {} <= r~ <= 0.8 per "
+                      "run (wave_studies/fig12_peak_decay/peak_decay_metrics.csv)",
+                      window));
       for (const auto& [R_in, R_out] : {std::pair{12.0, 50.0}, std::pair{48.0, 150.0}})
         if (const auto means =
                 detail::series_means(m, quantity, detail::series_of(m, quantity, 2, R_in, R_out));

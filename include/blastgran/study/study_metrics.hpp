@@ -12,6 +12,9 @@
 #include <blastgran/model/label.hpp>
 #include <blastgran/study/sweep_table_read.hpp>
 
+#include <fmt/core.h>
+
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -46,15 +49,25 @@ struct StudyMetrics {
   bool empty() const { return values.empty(); }
 };
 
-/// Adds the rows of one metrics file (header "label,seed,Q1,Q2,..."). InputError on a malformed
-/// table, an unknown label, a run (label, seed) given twice, or a quantity `into` already holds
-/// for that system from another file; `into` is then left as it was.
-inline void parse_study_metrics(std::string_view text, const std::string& source, StudyMetrics& into) {
+/// Adds the rows of one metrics file (header "label,seed,Q1,Q2,..."; with `columns` given, exactly
+/// those, as the plot script writes them). InputError on a malformed table, another header, an
+/// unknown label, a seed that is not a positive integer, a value that is not a finite number, a run
+/// (label, seed) given twice, or a quantity `into` already holds for that system from another
+/// file; `into` is then left as it was.
+inline void parse_study_metrics(std::string_view text, const std::string& source, StudyMetrics& into,
+                                const std::vector<std::string>& columns = {}) {
   const auto rows = split_text_table(text, source);
   const auto& header = rows.front().cells;
   require(header.size() >= 3 && header[0] == "label" && header[1] == "seed",
           "table '{}', line {}: a study metrics table starts 'label,seed,' and names a quantity", source,
           rows.front().line);
+  if (!columns.empty()) {
+    std::string want = "label,seed", got;
+    for (const auto& c : columns) want += "," + c;
+    for (const auto& c : header) got += (got.empty() ? "" : ",") + c;
+    require(got == want, "table '{}', line {}: header '{}' where the study writes '{}'", source,
+            rows.front().line, io::printable(got), want);
+  }
   std::set<std::string> names;
   for (std::size_t k = 2; k < header.size(); ++k)
     require(!header[k].empty() && names.insert(header[k]).second,
@@ -70,13 +83,20 @@ inline void parse_study_metrics(std::string_view text, const std::string& source
     } catch (const InputError& error) {
       fail("table '{}', line {}, column 1 (label): {}", source, row.line, error.what());
     }
-    require(seen.emplace(label, row.cells[1]).second, "table '{}', line {}: run {} seed {} appears twice",
-            source, row.line, label, io::printable(row.cells[1]));
+    const auto seed = parse_cell(row.cells[1], source, row.line, 2, "seed");
+    require(seed && std::isfinite(*seed) && *seed >= 1.0 && *seed == std::floor(*seed) && *seed < 1e9,
+            "table '{}', line {}, column 2 (seed): '{}' is not a positive integer", source, row.line,
+            io::printable(row.cells[1]));
+    require(seen.emplace(label, fmt::format("{}", *seed)).second,
+            "table '{}', line {}: run {} seed {} appears twice", source, row.line, label, *seed);
     auto& quantities = file.values[label];
     for (std::size_t k = 2; k < header.size(); ++k) {
       auto& list = quantities[header[k]];
-      if (const auto value = parse_cell(row.cells[k], source, row.line, k + 1, header[k]))
+      if (const auto value = parse_cell(row.cells[k], source, row.line, k + 1, header[k])) {
+        require(std::isfinite(*value), "table '{}', line {}, column {} ({}): '{}' is not a finite number",
+                source, row.line, k + 1, header[k], io::printable(row.cells[k]));
         list.push_back(*value);
+      }
     }
   }
   for (const auto& [label, quantities] : file.values)
@@ -93,13 +113,17 @@ inline void parse_study_metrics(std::string_view text, const std::string& source
 /// none found gives empty metrics (the claims then stay "needs a study").
 inline StudyMetrics read_study_metrics(const std::filesystem::path& studies) {
   StudyMetrics metrics;
-  for (const char* file :
-       {"fig12_peak_decay/peak_decay_metrics.csv", "fig13_inner_surface/inner_surface_metrics.csv",
-        "fig14_front_width/front_width_metrics.csv"}) {
+  const std::vector<std::pair<const char*, std::vector<std::string>>> files = {
+      {"fig12_peak_decay/peak_decay_metrics.csv",
+       {"P_peak_decay_rate", "Pd_peak_decay_rate", "P_peak_tempered_rate", "Pd_peak_tempered_rate",
+        "Pd_over_P"}},
+      {"fig13_inner_surface/inner_surface_metrics.csv", {"V_in_peak", "P_in_half_time"}},
+      {"fig14_front_width/front_width_metrics.csv", {"front_widening"}}};
+  for (const auto& [file, columns] : files) {
     const auto path = studies / file;
     if (std::filesystem::is_regular_file(path))
       parse_study_metrics(io::read_regular_file(path, max_sweep_table_bytes, "study metrics table"),
-                          path.string(), metrics);
+                          path.string(), metrics, columns);
   }
   return metrics;
 }
