@@ -95,6 +95,7 @@
 #include <blastgran/study/mpi_pool.hpp>
 #endif
 #include <blastgran/study/paper_comparison.hpp>
+#include <blastgran/study/study_metrics.hpp>
 #include <blastgran/study/sweep_folder.hpp>
 #include <blastgran/study/sweep_table.hpp>
 #include <blastgran/study/sweep_table_read.hpp>
