@@ -416,41 +416,26 @@ TEST_CASE("the wave studies' per-run tables: read strictly, summarised per syste
   CHECK(*e.sd == Approx(std::sqrt(2.0)));  // ((1 - 2)^2 + (3 - 2)^2) / (2 - 1)
   CHECK(e.n == 2);
   CHECK_FALSE(study::summarise({4.0}).sd);  // one run: no spread
-  CHECK_THAT(blastgran::testing::error_of([&] {
-               study::parse_study_metrics(
-                   metrics_csv("label,seed,x", {"C-12-50-0.84,1,1", "C-12-50-0.84,1,2"}), "b.csv", m);
-             }),
+  // The message of reading a table into `m` (an InputError's; "" if it reads).
+  const auto refusal = [&m](const std::string& header, const std::vector<std::string>& rows,
+                            const std::vector<std::string>& columns = {}) {
+    return blastgran::testing::error_of(
+        [&] { study::parse_study_metrics(metrics_csv(header, rows), "bad.csv", m, columns); });
+  };
+  CHECK_THAT(refusal("label,seed,x", {"C-12-50-0.84,1,1", "C-12-50-0.84,1,2"}),
              Catch::Contains("run C-12-50-0.84 seed 1 appears twice"));
-  CHECK_THAT(blastgran::testing::error_of(
-                 [&] { study::parse_study_metrics(metrics_csv("label,x", {"C-12-50-0.84,1"}), "c.csv", m); }),
-             Catch::Contains("starts 'label,seed,'"));
-  CHECK_THAT(blastgran::testing::error_of([&] {
-               study::parse_study_metrics(metrics_csv("label,seed,x", {"C-12-50-0.84,1,nan"}), "d.csv", m);
-             }),
-             Catch::Contains("'nan' is not a number"));
-  CHECK_THAT(blastgran::testing::error_of([&] {
-               study::parse_study_metrics(metrics_csv("label,seed,x", {"Q-1-2-0.5,1,1"}), "e.csv", m);
-             }),
-             Catch::Contains("column 1 (label)"));
+  CHECK_THAT(refusal("label,x", {"C-12-50-0.84,1"}), Catch::Contains("starts 'label,seed,'"));
+  CHECK_THAT(refusal("label,seed,x", {"C-12-50-0.84,1,nan"}), Catch::Contains("'nan' is not a number"));
+  CHECK_THAT(refusal("label,seed,x", {"Q-1-2-0.5,1,1"}), Catch::Contains("column 1 (label)"));
   // Seeds are positive integers (01 is seed 1); values finite; a study's own header when asked.
-  CHECK_THAT(blastgran::testing::error_of([&] {
-               study::parse_study_metrics(
-                   metrics_csv("label,seed,x", {"C-12-50-0.84,1,1", "C-12-50-0.84,01,2"}), "h.csv", m);
-             }),
+  CHECK_THAT(refusal("label,seed,x", {"C-12-50-0.84,1,1", "C-12-50-0.84,01,2"}),
              Catch::Contains("run C-12-50-0.84 seed 1 appears twice"));
-  CHECK_THAT(blastgran::testing::error_of([&] {
-               study::parse_study_metrics(metrics_csv("label,seed,x", {"C-12-50-0.84,0,1"}), "i.csv", m);
-             }),
+  CHECK_THAT(refusal("label,seed,x", {"C-12-50-0.84,0,1"}),
              Catch::Contains("column 2 (seed): '0' is not a positive integer"));
-  CHECK_THAT(blastgran::testing::error_of([&] {
-               study::parse_study_metrics(metrics_csv("label,seed,x", {"C-12-50-0.84,3,inf"}), "j.csv", m);
-             }),
+  CHECK_THAT(refusal("label,seed,x", {"C-12-50-0.84,3,inf"}),
              Catch::Contains("'inf' is not a finite number"));
   CHECK_THAT(
-      blastgran::testing::error_of([&] {
-        study::parse_study_metrics(metrics_csv("label,seed,V_in_peek", {"C-12-50-0.84,3,1"}), "k.csv", m,
-                                   {"V_in_peak", "P_in_half_time"});
-      }),
+      refusal("label,seed,V_in_peek", {"C-12-50-0.84,3,1"}, {"V_in_peak", "P_in_half_time"}),
       Catch::Contains(
           "header 'label,seed,V_in_peek' where the study writes 'label,seed,V_in_peak,P_in_half_time'"));
   CHECK(m.runs("C-12-50-0.84", "x").empty());  // every refused file left `m` as it was

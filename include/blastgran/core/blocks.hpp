@@ -3,12 +3,46 @@
 // the result is deterministic for a given thread count. On one thread the loop runs in order on
 // the calling thread, so a sum that starts from zero and adds the one block's partial sum has the
 // bits of the plain serial loop (0 + x = x).
+#include <algorithm>
 #include <cstddef>
 #include <exception>
 #include <span>
+#include <utility>
 #include <vector>
 
+#ifdef BLASTGRAN_HAVE_OPENMP
+#include <omp.h>
+#endif
+
 namespace blastgran {
+
+/// The threads a `requested` count means: itself if positive, else all the runtime offers (1
+/// without OpenMP).
+inline int resolved_threads(int requested) {
+#ifdef BLASTGRAN_HAVE_OPENMP
+  return requested > 0 ? requested : std::max(1, omp_get_max_threads());
+#else
+  (void)requested;
+  return 1;
+#endif
+}
+
+/// The size of the calling thread's team and its rank in it (1 and 0 outside a parallel region or
+/// without OpenMP): a region's threads take every team-th block.
+inline int team_size() {
+#ifdef BLASTGRAN_HAVE_OPENMP
+  return omp_get_num_threads();
+#else
+  return 1;
+#endif
+}
+inline int team_rank() {
+#ifdef BLASTGRAN_HAVE_OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
 
 /// First index of block t of `threads` over [0, n).
 inline std::size_t block_begin(std::size_t n, int t, int threads) {
@@ -63,6 +97,15 @@ std::vector<Result> map_blocks(std::size_t n, int threads, Part&& part) {
   for (const auto& error : errors)
     if (error) std::rethrow_exception(error);
   return results;
+}
+
+/// The blocks' lists joined in block order (a single block's is moved).
+template <class T>
+std::vector<T> joined(std::vector<std::vector<T>> blocks) {
+  if (blocks.size() == 1) return std::move(blocks.front());
+  std::vector<T> out;
+  for (auto& block : blocks) out.insert(out.end(), block.begin(), block.end());
+  return out;
 }
 
 }  // namespace blastgran

@@ -737,11 +737,7 @@ class Engine {
   }
 
   int thread_count() const {
-#ifdef BLASTGRAN_HAVE_OPENMP
-    return settings_.threads > 0 ? settings_.threads : std::max(1, omp_get_max_threads());
-#else
-    return 1;
-#endif
+    return resolved_threads(settings_.threads);
   }
 
   /// Where the reactions of one thread's rows on grains after its block go: a buffer over

@@ -141,8 +141,7 @@ inline void write_analysis(const std::filesystem::path& folder, const RunAnalysi
   io::ensure_folder(folder);
   add_analysis_keys(summary, a);
   auto waves = io::Json::object();
-  add_summary_keys(waves, a.waves);
-  add_catch_up_keys(waves, a.catch_up);
+  add_analysis_keys(waves, a);
   waves["caught_fraction_after_profile"] =
       a.catch_up.caught_fraction_after ? io::Json(*a.catch_up.caught_fraction_after) : io::Json();
   waves["BW"] = detail::trajectory_json(a.waves.BW);

@@ -63,9 +63,6 @@
 #include <functional>
 #include <vector>
 
-#ifdef BLASTGRAN_HAVE_OPENMP
-#include <omp.h>
-#endif
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -259,7 +256,8 @@ class RadiusExpansion {
   SweepCheck check_sweep(double keep, double mix, double dt) {
     rebuild();
     for (auto& f : force_) f.setZero();
-    SweepCheck c{pair_start_, partner_, image_pairs_.size(), {}, {}, {}, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    SweepCheck c;
+    c.pair_start = pair_start_, c.partner = partner_, c.image_pairs = image_pairs_.size();
     sweep<false>(Move{});
     c.force = force_;
     c.energy2 = energy2_;
@@ -560,12 +558,7 @@ class RadiusExpansion {
   }
   /// Threads of the relaxation: the option's count (0: all cores); never more than the blocks.
   int relax_threads() const {
-#ifdef BLASTGRAN_HAVE_OPENMP
-    const int threads = options_.threads > 0 ? options_.threads : std::max(1, omp_get_max_threads());
-    return std::min(threads, packing_blocks);
-#else
-    return 1;
-#endif
+    return std::min(resolved_threads(options_.threads), packing_blocks);
   }
   bool blocked() const {
     return x_.size() >= options_.min_blocked_grains;
@@ -577,13 +570,29 @@ class RadiusExpansion {
   Sweep sweep(const Move& move) {
     if (blocked()) return blocked_sweep<Moving>(move);
     block_sums_.resize(1);
-    RowSums& sums = block_sums_[0];
-    rows<Moving, false>(0, x_.size(), move, sums, nullptr);
-    if constexpr (Moving) moved2_ = sums.moved2;
-    energy2_ = sums.energy2;
-    for (const double e : sums.image_energy2) energy2_ += e;
-    for (const double e : sums.wall_energy2) energy2_ += e;
-    return {sums.worst, sums.power, sums.f2, sums.v2};
+    rows<Moving, false>(0, x_.size(), move, block_sums_[0], nullptr);
+    return joined_sums<Moving>();
+  }
+
+  /// The blocks' sums joined in block order: E's real-pair terms, then its image and its wall
+  /// terms, as separate loops would add them (one block: its own sums, bit for bit, as 0 + x = x).
+  template <bool Moving>
+  Sweep joined_sums() {
+    Sweep total{0.0, 0.0, 0.0, 0.0};
+    double energy2 = 0.0, moved2 = 0.0;
+    for (const auto& sums : block_sums_) {
+      total.worst = std::max(total.worst, sums.worst);
+      total.power += sums.power, total.f2 += sums.f2, total.v2 += sums.v2;
+      energy2 += sums.energy2;
+      moved2 = std::max(moved2, sums.moved2);
+    }
+    for (const auto& sums : block_sums_)
+      for (const double e : sums.image_energy2) energy2 += e;
+    for (const auto& sums : block_sums_)
+      for (const double e : sums.wall_energy2) energy2 += e;
+    energy2_ = energy2;
+    if constexpr (Moving) moved2_ = moved2;
+    return total;
   }
 
   /// The sweep in packing_blocks contiguous blocks of rows of about equal pairs, shared by the
@@ -649,36 +658,7 @@ class RadiusExpansion {
     }
     for (const auto& error : errors)
       if (error) std::rethrow_exception(error);
-    Sweep total{0.0, 0.0, 0.0, 0.0};
-    double energy2 = 0.0, moved2 = 0.0;
-    for (const auto& sums : block_sums_) {
-      total.worst = std::max(total.worst, sums.worst);
-      total.power += sums.power, total.f2 += sums.f2, total.v2 += sums.v2;
-      energy2 += sums.energy2;
-      moved2 = std::max(moved2, sums.moved2);
-    }
-    for (const auto& sums : block_sums_)
-      for (const double e : sums.image_energy2) energy2 += e;
-    for (const auto& sums : block_sums_)
-      for (const double e : sums.wall_energy2) energy2 += e;
-    energy2_ = energy2;
-    if constexpr (Moving) moved2_ = moved2;
-    return total;
-  }
-
-  static int team_size() {
-#ifdef BLASTGRAN_HAVE_OPENMP
-    return omp_get_num_threads();
-#else
-    return 1;
-#endif
-  }
-  static int team_rank() {
-#ifdef BLASTGRAN_HAVE_OPENMP
-    return omp_get_thread_num();
-#else
-    return 0;
-#endif
+    return joined_sums<Moving>();
   }
 
   /// Blocks of about equal pair counts for the list just built, and each block's overflow over

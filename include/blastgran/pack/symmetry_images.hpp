@@ -37,7 +37,7 @@ std::vector<ImagePoint<D>> symmetry_images(const dem::Symmetry<D>& symmetry,
                                            std::span<const Vec<D>> positions, double reach_m,
                                            int threads = 1) {
   const auto& table = symmetry.transforms();
-  auto blocks = map_blocks<std::vector<ImagePoint<D>>>(
+  return joined(map_blocks<std::vector<ImagePoint<D>>>(
       positions.size(), threads, [&](std::size_t begin, std::size_t end) {
         std::vector<ImagePoint<D>> images;
         for (std::size_t j = begin; j < end; ++j) {
@@ -50,11 +50,7 @@ std::vector<ImagePoint<D>> symmetry_images(const dem::Symmetry<D>& symmetry,
           }
         }
         return images;
-      });
-  if (blocks.size() == 1) return std::move(blocks.front());
-  std::vector<ImagePoint<D>> images;
-  for (const auto& block : blocks) images.insert(images.end(), block.begin(), block.end());
-  return images;
+      }));
 }
 
 }  // namespace blastgran::pack

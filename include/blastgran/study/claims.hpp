@@ -189,6 +189,18 @@ struct Claim {
   std::optional<double> value, se;  // ours as a number where there is one (a drop: a fraction)
 };
 
+/// A statement of the paper with nothing of ours yet (verdict "not measured" until a rule sets it).
+inline Claim open_claim(std::string id, std::string statement, std::string source, std::string paper,
+                        std::string note = {}) {
+  Claim c;
+  c.id = std::move(id);
+  c.statement = std::move(statement);
+  c.source = std::move(source);
+  c.paper = std::move(paper);
+  c.note = std::move(note);
+  return c;
+}
+
 /// The rows of a series present in the table, in the given order (absent ones skipped).
 inline std::vector<const Table2Row*> present(const Table2& table, const std::vector<std::string>& labels) {
   std::vector<const Table2Row*> out;
@@ -204,17 +216,21 @@ inline std::string missing_list(const Table2& table, const std::vector<std::stri
   return out;
 }
 
+/// Whether a label's number (a radius in mm, a fraction) is `b`, up to its decimal rounding.
+inline bool same_value(double a, double b) {
+  return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b));
+}
+
 /// The rows of `table` of geometry `dimension`, inner radius `R_in_mm` and outer radius
 /// `R_out_mm` (0: any), at `phi0` (negative: any), sorted by (phi0, R_out).
 inline std::vector<const Table2Row*> select(const Table2& table, int dimension, double R_in_mm,
                                             double R_out_mm = 0.0, double phi0 = -1.0) {
   std::vector<const Table2Row*> out;
-  const auto near = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); };
   for (const auto& row : table.rows) {
     const auto& s = row.system;
-    if (s.dimension != dimension || !near(s.R_in_m * 1e3, R_in_mm)) continue;
-    if (R_out_mm > 0.0 && !near(s.R_out_m * 1e3, R_out_mm)) continue;
-    if (phi0 >= 0.0 && !near(s.phi0, phi0)) continue;
+    if (s.dimension != dimension || !same_value(s.R_in_m * 1e3, R_in_mm)) continue;
+    if (R_out_mm > 0.0 && !same_value(s.R_out_m * 1e3, R_out_mm)) continue;
+    if (phi0 >= 0.0 && !same_value(s.phi0, phi0)) continue;
     out.push_back(&row);
   }
   std::sort(out.begin(), out.end(), [](const Table2Row* a, const Table2Row* b) {
@@ -231,15 +247,8 @@ inline std::string percent(double fraction) {
 /// A claim "V~_BW falls by `paper` (a fraction) from system `from` to system `to`".
 inline Claim drop_claim(const Table2& table, std::string id, std::string statement, std::string source,
                         double paper, const std::string& from, const std::string& to, std::string note = {}) {
-  Claim c{std::move(id),
-          std::move(statement),
-          std::move(source),
-          percent(paper),
-          {},
-          Verdict::not_measured,
-          std::move(note),
-          {},
-          {}};
+  Claim c =
+      open_claim(std::move(id), std::move(statement), std::move(source), percent(paper), std::move(note));
   const auto* a = table.find(to);
   const auto* b = table.find(from);
   if (!a || !b) {
@@ -268,15 +277,8 @@ inline Claim drop_claim(const Table2& table, std::string id, std::string stateme
 inline Claim trend_claim(std::string id, std::string statement, std::string source, std::string paper,
                          const std::vector<const Table2Row*>& rows, std::string_view q, bool rising,
                          std::string note = {}) {
-  Claim c{std::move(id),
-          std::move(statement),
-          std::move(source),
-          std::move(paper),
-          {},
-          Verdict::not_measured,
-          std::move(note),
-          {},
-          {}};
+  Claim c =
+      open_claim(std::move(id), std::move(statement), std::move(source), std::move(paper), std::move(note));
   if (rows.size() < 2) {
     c.ours = fmt::format("systems of the series in the sweep: {} (2 needed)", rows.size());
     return c;
@@ -299,15 +301,8 @@ inline Claim trend_claim(std::string id, std::string statement, std::string sour
 inline Claim presence_claim(const Table2& table, std::string id, std::string statement, std::string source,
                             std::string paper, const std::string& label, std::string_view q,
                             bool expect_found, std::string note = {}) {
-  Claim c{std::move(id),
-          std::move(statement),
-          std::move(source),
-          std::move(paper),
-          {},
-          Verdict::not_measured,
-          std::move(note),
-          {},
-          {}};
+  Claim c =
+      open_claim(std::move(id), std::move(statement), std::move(source), std::move(paper), std::move(note));
   const auto* row = table.find(label);
   if (!row) {
     c.ours = label + " not in the sweep";
@@ -330,16 +325,10 @@ inline Claim presence_claim(const Table2& table, std::string id, std::string sta
 inline Claim profile_catch_up_claim(const Table2& table, std::string id, std::string statement,
                                     std::string source, std::string paper, const std::string& label,
                                     bool expect_caught) {
-  Claim c{std::move(id),
-          std::move(statement),
-          std::move(source),
-          std::move(paper),
-          {},
-          Verdict::not_measured,
-          "read off the radial profiles: the crest stands less than the caught-up cut above the plateau "
-          "behind it (catch_up.csv; docs/results/tew_t/profile/)",
-          {},
-          {}};
+  Claim c = open_claim(
+      std::move(id), std::move(statement), std::move(source), std::move(paper),
+      "read off the radial profiles: the crest stands less than the caught-up cut above the plateau "
+      "behind it (catch_up.csv; docs/results/tew_t/profile/)");
   const auto* row = table.find(label);
   if (!row) {
     c.ours = label + " not in the sweep";
@@ -460,15 +449,8 @@ struct QuantityOrderings {
 inline Claim ordering_set_claim(const StudyMetrics& metrics, std::string id, std::string statement,
                                 std::string source, std::string paper,
                                 const std::vector<QuantityOrderings>& statements, std::string note = {}) {
-  Claim c{std::move(id),
-          std::move(statement),
-          std::move(source),
-          std::move(paper),
-          {},
-          Verdict::not_measured,
-          std::move(note),
-          {},
-          {}};
+  Claim c =
+      open_claim(std::move(id), std::move(statement), std::move(source), std::move(paper), std::move(note));
   int compared = 0, agree = 0, opposite = 0;
   std::string listing;
   for (const auto& s : statements)
@@ -503,9 +485,9 @@ namespace detail {
 inline std::vector<model::SystemLabel> series_of(const StudyMetrics& metrics, std::string_view quantity,
                                                  int dimension, double R_in_mm, double R_out_mm) {
   std::vector<model::SystemLabel> out;
-  const auto near = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); };
   for (const auto& s : metrics.systems_with(quantity))
-    if (s.dimension == dimension && near(s.R_in_m * 1e3, R_in_mm) && near(s.R_out_m * 1e3, R_out_mm))
+    if (s.dimension == dimension && same_value(s.R_in_m * 1e3, R_in_mm) &&
+        same_value(s.R_out_m * 1e3, R_out_mm))
       out.push_back(s);
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.phi0 < b.phi0; });
   return out;
@@ -547,7 +529,7 @@ inline std::vector<Ordering> rin_orderings(const StudyMetrics& metrics, std::str
   std::vector<Ordering> out;
   for (const auto& small : series_of(metrics, quantity, 2, 12.0, 50.0))
     for (const auto& large : series_of(metrics, quantity, 2, 48.0, 150.0))
-      if (std::abs(small.phi0 - large.phi0) < 1e-9) {
+      if (same_value(small.phi0, large.phi0)) {
         const auto a = model::format_label(small), b = model::format_label(large);
         out.push_back(smaller_higher ? Ordering{a, b} : Ordering{b, a});
       }
@@ -612,16 +594,11 @@ inline std::vector<Claim> study_claims(const StudyMetrics& m) {
           c.ours += "; " + means;
       claims.push_back(std::move(c));
     }
-    Claim c{"pd-order",
-            "<P_d,peak> is an order of magnitude below <P_peak> in all systems",
-            "Sec. 5.2, Fig. 12b",
-            "x0.1",
-            {},
-            Verdict::not_measured,
-            "median over the bands 0.1 <= r~ <= 0.8 of P_d,peak / P_peak per run; agrees if every system's "
-            "mean lies within a factor sqrt(10) of 0.1",
-            {},
-            {}};
+    Claim c = open_claim(
+        "pd-order", "<P_d,peak> is an order of magnitude below <P_peak> in all systems", "Sec. 5.2, Fig. 12b",
+        "x0.1",
+        "median over the bands 0.1 <= r~ <= 0.8 of P_d,peak / P_peak per run; agrees if every system's "
+        "mean lies within a factor sqrt(10) of 0.1");
     int within = 0, systems = 0;
     for (const auto& s : m.systems_with("Pd_over_P")) {
       const auto e = summarise(m.runs(model::format_label(s), "Pd_over_P"));
@@ -655,10 +632,8 @@ inline std::vector<Claim> study_claims(const StudyMetrics& m) {
     claims.push_back(std::move(phi));
     // The paper's S-12-60-0.68; a study of the shell at another phi0 stands in for it (and says so).
     std::string shell;
-    for (const auto& s : m.systems_with("V_in_peak"))
-      if (s.dimension == 3 && std::abs(s.R_in_m * 1e3 - 12.0) < 1e-9 &&
-          std::abs(s.R_out_m * 1e3 - 60.0) < 1e-9 && (shell.empty() || std::abs(s.phi0 - 0.68) < 1e-9))
-        shell = model::format_label(s);
+    for (const auto& s : detail::series_of(m, "V_in_peak", 3, 12.0, 60.0))
+      if (shell.empty() || same_value(s.phi0, 0.68)) shell = model::format_label(s);
     std::vector<Ordering> larger, faster;
     if (!shell.empty())
       for (const char* ring : {"C-48-150-0.84", "C-12-50-0.84"}) {
@@ -684,17 +659,11 @@ inline std::vector<Claim> study_claims(const StudyMetrics& m) {
         "per run: the slope of the front width against its centre, both in r~, over 0.1 <= r~ <= 0.9 "
         "(wave_studies/fig14_front_width/front_width_metrics.csv)";
     // Widens: every system's slope above zero by more than 2 se (the ordering rule against 0).
-    Claim c{"front-widens",
-            "the blast front widens with distance",
-            "Sec. 5.2, Fig. 14",
-            "widens",
-            {},
-            Verdict::not_measured,
-            width_note +
-                "; agrees if every system's slope exceeds 0 by 2 se, opposite "
-                "if every one lies 2 se below",
-            {},
-            {}};
+    Claim c =
+        open_claim("front-widens", "the blast front widens with distance", "Sec. 5.2, Fig. 14", "widens",
+                   width_note +
+                       "; agrees if every system's slope exceeds 0 by 2 se, opposite "
+                       "if every one lies 2 se below");
     int systems = 0, above = 0, below = 0;
     for (const auto& s : m.systems_with("front_widening")) {
       const auto e = summarise(m.runs(model::format_label(s), "front_widening"));
@@ -783,16 +752,11 @@ inline std::vector<Claim> paper_claims(const Table2& table, const StudyMetrics& 
       const auto small = select(table, 2, 12.0, 50.0, phi), large = select(table, 2, 48.0, 150.0, phi);
       if (small.empty() || large.empty()) continue;
       ++compared;
-      Claim c{fmt::format("vbw-rin-{:g}", phi),
-              fmt::format("a smaller R_in,0 gives a slower BW: V~_BW(C-12-50-{0:g}) < V~_BW(C-48-150-{0:g})",
-                          phi),
-              "Sec. 5.1, Figs. 7-8, Table 2",
-              "C-12-50 slower",
-              {},
-              Verdict::not_measured,
-              {},
-              {},
-              {}};
+      Claim c = open_claim(
+          fmt::format("vbw-rin-{:g}", phi),
+          fmt::format("a smaller R_in,0 gives a slower BW: V~_BW(C-12-50-{0:g}) < V~_BW(C-48-150-{0:g})",
+                      phi),
+          "Sec. 5.1, Figs. 7-8, Table 2", "C-12-50 slower", {});
       const auto a = estimate(*small.front(), "V_BW"), b = estimate(*large.front(), "V_BW");
       if (const auto d = difference(a, b)) {
         c.value = d->value;
@@ -820,15 +784,9 @@ inline std::vector<Claim> paper_claims(const Table2& table, const StudyMetrics& 
 
   // --- Sec. 5.1: the slowest BW of all systems is C-12-50-0.4.
   {
-    Claim c{"vbw-slowest",
-            "the slowest BW of all systems is C-12-50-0.4 (smallest phi0 and R_in,0)",
-            "Sec. 5.1, Table 2",
-            "C-12-50-0.4",
-            {},
-            Verdict::not_measured,
-            {},
-            {},
-            {}};
+    Claim c =
+        open_claim("vbw-slowest", "the slowest BW of all systems is C-12-50-0.4 (smallest phi0 and R_in,0)",
+                   "Sec. 5.1, Table 2", "C-12-50-0.4", {});
     const Table2Row* slowest = nullptr;
     const Table2Row* second = nullptr;
     for (const auto& row : table.rows) {
@@ -862,15 +820,9 @@ inline std::vector<Claim> paper_claims(const Table2& table, const StudyMetrics& 
 
   // --- Sec. 5.1: the TEW_t is faster than the BW (in every system).
   {
-    Claim c{"tew-faster",
-            "the TEW_t moves faster than the BW (every system)",
-            "Sec. 5.1, Table 2",
-            "V~_TEW_t > V~_BW",
-            {},
-            Verdict::not_measured,
-            std::string("how it is timed: docs/results/tew_t/; ") + contact_law_study_note,
-            {},
-            {}};
+    Claim c = open_claim("tew-faster", "the TEW_t moves faster than the BW (every system)",
+                         "Sec. 5.1, Table 2", "V~_TEW_t > V~_BW",
+                         std::string("how it is timed: docs/results/tew_t/; ") + contact_law_study_note);
     int systems = 0, faster = 0, slower = 0;
     std::string slower_list;
     for (const auto& row : table.rows) {
@@ -942,15 +894,8 @@ inline std::vector<Claim> paper_claims(const Table2& table, const StudyMetrics& 
   claims.push_back(presence_claim(table, "rw-reaches-0.69", "the RW reaches the inner surface",
                                   "Sec. 5.1, Table 2", "reaches", "C-12-50-0.69", "V_RW", true));
   {
-    Claim c{"rw-reaches-others",
-            "the RW reaches the inner surface in every other system",
-            "Sec. 5.1, Table 2",
-            "reaches",
-            {},
-            Verdict::not_measured,
-            {},
-            {},
-            {}};
+    Claim c = open_claim("rw-reaches-others", "the RW reaches the inner surface in every other system",
+                         "Sec. 5.1, Table 2", "reaches", {});
     int systems = 0, all = 0, none = 0;
     std::string missing;
     for (const auto& row : table.rows) {
@@ -975,15 +920,10 @@ inline std::vector<Claim> paper_claims(const Table2& table, const StudyMetrics& 
 
   // --- Sec. 5.1: a faster BW makes a faster RW (correlation over the systems).
   {
-    Claim c{"rw-follows-bw",
-            "a faster BW transitions into a faster RW (V~_RW correlates with V~_BW)",
-            "Sec. 5.1, Table 2",
-            "positive correlation",
-            {},
-            Verdict::not_measured,
-            "Pearson r of the systems' means; agrees if r >= 0.5, same trend if 0 < r < 0.5",
-            {},
-            {}};
+    Claim c =
+        open_claim("rw-follows-bw", "a faster BW transitions into a faster RW (V~_RW correlates with V~_BW)",
+                   "Sec. 5.1, Table 2", "positive correlation",
+                   "Pearson r of the systems' means; agrees if r >= 0.5, same trend if 0 < r < 0.5");
     std::vector<double> x, y;
     for (const auto& row : table.rows) {
       const auto a = row.get("V_BW_mean"), b = row.get("V_RW_mean");
@@ -1014,18 +954,13 @@ inline std::vector<Claim> paper_claims(const Table2& table, const StudyMetrics& 
 
   // --- Sec. 4, Fig. 5b-c: V_mean,con / V_G,phi about 1 at xi = 0.2.
   for (int dimension : {2, 3}) {
-    Claim c{fmt::format("gurney-{}d", dimension),
-            fmt::format(
-                "the converged mean velocity matches the modified Gurney velocity, V_mean/V_G,phi about 1 "
-                "({})",
-                dimension == 2 ? "2D rings" : "3D shells"),
-            "Sec. 4, Fig. 5b-c",
-            "about 1",
-            {},
-            Verdict::not_measured,
-            {},
-            {},
-            {}};
+    Claim c = open_claim(
+        fmt::format("gurney-{}d", dimension),
+        fmt::format(
+            "the converged mean velocity matches the modified Gurney velocity, V_mean/V_G,phi about 1 "
+            "({})",
+            dimension == 2 ? "2D rings" : "3D shells"),
+        "Sec. 4, Fig. 5b-c", "about 1", {});
     int systems = 0, inside = 0;
     double lo = 0, hi = 0;
     std::string outside;
@@ -1077,15 +1012,10 @@ inline std::vector<Claim> paper_claims(const Table2& table, const StudyMetrics& 
       claims.push_back(std::move(c));
     }
     {
-      Claim c{fmt::format("th{}-rin", which),
-              fmt::format("{} decreases with R_in,0 (C-12-50-X above C-48-150-X)", name),
-              "Sec. 5.3, Table 2",
-              "decreases",
-              {},
-              Verdict::not_measured,
-              "at each phi0 both series hold; from the means (no error bar)",
-              {},
-              {}};
+      Claim c = open_claim(fmt::format("th{}-rin", which),
+                           fmt::format("{} decreases with R_in,0 (C-12-50-X above C-48-150-X)", name),
+                           "Sec. 5.3, Table 2", "decreases",
+                           "at each phi0 both series hold; from the means (no error bar)");
       int compared = 0, with = 0;
       std::string listing;
       for (double phi : phi_series) {
@@ -1109,16 +1039,11 @@ inline std::vector<Claim> paper_claims(const Table2& table, const StudyMetrics& 
       claims.push_back(std::move(c));
     }
     {
-      Claim c{
+      Claim c = open_claim(
           fmt::format("th{}-sphere", which),
           fmt::format("{} is larger for spherical shells than for cylindrical rings (R_in,0 = 12 mm)", name),
-          "Sec. 5.3, Table 2",
-          "spherical larger",
-          {},
-          Verdict::not_measured,
-          "median over the S-12-X systems against the median over C-12-X-0.84; from the means",
-          {},
-          {}};
+          "Sec. 5.3, Table 2", "spherical larger",
+          "median over the S-12-X systems against the median over C-12-X-0.84; from the means");
       const auto median = [&](const std::vector<const Table2Row*>& rows) -> std::optional<double> {
         std::vector<double> v;
         for (const auto* r : rows)
@@ -1156,15 +1081,8 @@ inline std::vector<Claim> paper_claims(const Table2& table, const StudyMetrics& 
           std::string(p.paper) == "below I"   ? "below R_out,th^I (one pressure peak)"
           : std::string(p.paper) == "between" ? "between the thresholds (RW meets TEW_t)"
                                               : "above R_out,th^II (TEW_t catches BW)";
-      Claim c{fmt::format("place-{}", p.label),
-              fmt::format("{} lies {}", p.label, where_text),
-              p.source,
-              paper,
-              {},
-              Verdict::not_measured,
-              "from the means; no error bar",
-              {},
-              {}};
+      Claim c = open_claim(fmt::format("place-{}", p.label), fmt::format("{} lies {}", p.label, where_text),
+                           p.source, paper, "from the means; no error bar");
       const auto* row = table.find(p.label);
       if (!row) {
         c.ours = std::string(p.label) + " not in the sweep";
