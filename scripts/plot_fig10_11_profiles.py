@@ -1,5 +1,13 @@
 #!/usr/bin/env python3
-"""Figs. 10-11: <P>, <u_p>, <phi_p> against r~ at t~ = 1.7, 2.6, 3.98 (mean over seeds).
+"""Figs. 10-11: <P>, <u_p>, <phi_p> against r~ at t~ = 1.7, 2.6, 3.98 (mean over seeds); writes the
+PNG and profile_metrics.csv, one row per run, from the run's profiles at the sample nearest the
+paper's times t~ = 1.7 (Fig. 10) and 2.6 (Fig. 11):
+  * P_peak: the largest <P> of the profile;
+  * P_amplitude: the peak's height above the lowest <P> between the inner surface and the peak (the
+    drop the TEW_t makes behind the BW; 0 where the peak is the innermost band);
+  * u_p_peak: the largest <u_p>, the blast-compacted grains' speed at the front;
+  * phi_peak: the largest <phi_p>, the fraction the BW compacts the grains to;
+empty where the run's record ends before the time (the report's claims peak-phi0 and peak-rin read it).
 Usage: plot_fig10_11_profiles.py OUTDIR"""
 import csv
 import glob
@@ -14,6 +22,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 TIMES = (1.7, 2.6, 3.98)
+METRIC_TIMES = ((1.7, "t17"), (2.6, "t26"))  # the paper's Fig. 10 and Fig. 11 times
 
 
 def load_field(path):
@@ -35,11 +44,42 @@ def on_grid(r, r_seed, values):
     return out
 
 
+def profile_metrics(t, field, time):
+    """P_peak, P_amplitude, u_p_peak, phi_peak of the profile nearest t~ = time (nan past the record)."""
+    if t[-1] < time - 0.05:
+        return [float("nan")] * 4
+    k = int(np.argmin(abs(t - time)))
+    p, u, phi = field["P"][k], field["u"][k], field["phi"][k]
+    finite = np.nonzero(np.isfinite(p))[0]
+    if finite.size == 0:
+        return [float("nan")] * 4
+    at = finite[int(np.argmax(p[finite]))]
+    behind = p[finite[finite <= at]]
+    with warnings.catch_warnings():  # a profile with no finite u_p or phi_p gives nan
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return [float(p[at]), float(p[at] - behind.min()), float(np.nanmax(u)), float(np.nanmax(phi))]
+
+
+def write_metrics(out, rows):
+    columns = ["label", "seed"]
+    for _, tag in METRIC_TIMES:
+        columns += ["P_peak_%s_Pa" % tag, "P_amplitude_%s_Pa" % tag, "u_p_peak_%s_m_s" % tag, "phi_peak_%s" % tag]
+    with open(os.path.join(out, "profile_metrics.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(columns)
+        w.writerows([[x if isinstance(x, str) or np.isfinite(x) else "" for x in row] for row in rows])
+
+
 def main(out):
     labels = [row["label"] for row in csv.DictReader(open(os.path.join(out, "systems.csv")))]
     fig, axes = plt.subplots(len(labels), 3, figsize=(12, 3.4 * len(labels)), squeeze=False)
+    metrics = []
     for row, label in zip(axes, labels):
-        fields = [load_field(p) for p in sorted(glob.glob(os.path.join(out, label, "seed*", "field.csv")))]
+        paths = sorted(glob.glob(os.path.join(out, label, "seed*", "field.csv")))
+        fields = [load_field(p) for p in paths]
+        for path, (t, _, f) in zip(paths, fields):
+            seed = os.path.basename(os.path.dirname(path))[len("seed"):]
+            metrics.append([label, seed] + [x for time, _ in METRIC_TIMES for x in profile_metrics(t, f, time)])
         for ax, (key, unit, scale) in zip(row, (("P", "<P> [GPa]", 1e-9), ("u", "<u_p> [m/s]", 1.0),
                                                 ("phi", "<phi_p>", 1.0))):
             for time in TIMES:
@@ -60,6 +100,7 @@ def main(out):
             ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig10_11_profiles.png"), dpi=120)
+    write_metrics(out, metrics)
 
 
 if __name__ == "__main__":

@@ -6,11 +6,11 @@
 - each wave study (examples fig07-fig16, table2_waves) with `--from-runs` every SWEEP_DIR: its
   PNG, its tables and the plot script's CSVs into D/wave_studies/<study>/ (the copied run files it
   reads are in a scratch folder D/wave_studies/.runs, removed at the end);
-- `blastgran report SWEEP_DIR... --out-dir D --studies D/wave_studies`: the merged Table 2,
-  paper_comparison.md (the Fig. 12-14 statements from the studies' per-run tables) and the sweep
-  figures (D/figures/);
 - fig17_durations and fig19_compaction on the sweeps' finished runs of their systems, into
-  D/fig17_durations/ and D/fig19_compaction/.
+  D/wave_studies/fig17_durations/ and D/wave_studies/fig19_compaction/;
+- last, `blastgran report SWEEP_DIR... --out-dir D --studies D/wave_studies`: the merged Table 2,
+  paper_comparison.md (the statements of Figs. 10-20 from the studies' per-run tables) and the
+  sweep figures (D/figures/).
 
 BIN is the build's bin/ folder (default: build/bin next to this script); the examples are in
 BIN/../examples. Programs are started with argument vectors (no shell). A study that finds none of
@@ -30,12 +30,15 @@ WAVE_STUDIES = ("fig07_rt_diagram", "fig08_wave_system", "fig09_trajectories", "
 # What a wave study writes that is worth keeping (its copied run files are not).
 KEEP = ("table.csv", "table_stats.csv", "table_stats.md", "systems.csv", "trajectories.csv", "inner_surface.csv",
         "histories.csv", "durations.csv", "table2.md", "study.log", "peak_decay_metrics.csv",
-        "inner_surface_metrics.csv", "front_width_metrics.csv")
-# The studies' per-run tables the report's Fig. 12-14 statements read (report --studies).
-METRICS = ("fig12_peak_decay/peak_decay_metrics.csv", "fig13_inner_surface/inner_surface_metrics.csv",
-           "fig14_front_width/front_width_metrics.csv")
-# The runs fig17 and fig19 read (docs/results/fig17_durations, fig19_compaction).
-FIG17_SYSTEMS = ["C-12-%d-0.84" % x for x in (50, 84, 118, 152, 186, 220)] + ["C-48-150-0.84", "C-48-150-0.52"]
+        "inner_surface_metrics.csv", "front_width_metrics.csv", "profile_metrics.csv")
+# The studies' per-run tables the report's statements of Figs. 10-20 read (report --studies).
+METRICS = ("fig10_11_profiles/profile_metrics.csv", "fig12_peak_decay/peak_decay_metrics.csv",
+           "fig13_inner_surface/inner_surface_metrics.csv", "fig14_front_width/front_width_metrics.csv",
+           "fig17_durations/duration_metrics.csv", "fig19_compaction/compaction.csv")
+# The runs fig17 and fig19 read (docs/results/wave_studies/fig17_durations, fig19_compaction): the
+# paper's Fig. 17 systems (its S-12-X-0.69 shells: ours at the fraction the sweep packs them to).
+FIG17_SYSTEMS = (["C-12-%d-0.84" % x for x in (50, 84, 118, 152, 186, 220)] + ["C-48-150-0.84", "C-48-150-0.52"]
+                 + ["S-12-%d-%s" % (x, p) for x in (24, 36, 48, 60, 72, 84) for p in ("0.69", "0.61")])
 FIG19_SYSTEMS = (["C-48-150-%s" % p for p in ("0.4", "0.52", "0.69", "0.84")]
                  + ["C-12-50-%s" % p for p in ("0.4", "0.52", "0.69", "0.84")] + ["C-12-220-0.84"])
 
@@ -123,24 +126,24 @@ def main():
     finally:
         shutil.rmtree(scratch)
 
-    # The report last: its Fig. 12-14 statements read the studies' per-run tables.
-    report = [exe, "report"] + a.sweeps + ["--out-dir", a.out] + (["--note", a.note] if a.note else [])
-    if any(os.path.isfile(os.path.join(studies_out, name)) for name in METRICS):
-        report += ["--studies", studies_out]
-    if run(report, os.path.join(a.out, "report.log")) != 0:
-        sys.exit("render_figures: report failed:\n" + open(os.path.join(a.out, "report.log")).read())
-    print("report: %s" % os.path.join(a.out, "paper_comparison.md"))
-
     for study, systems in (("fig17_durations", FIG17_SYSTEMS), ("fig19_compaction", FIG19_SYSTEMS)):
         program = os.path.join(examples, study)
         folders = finished_runs(a.sweeps, systems)
         if not os.access(program, os.X_OK) or not folders:
             print("%s: %s, skipped" % (study, "not built" if folders else "no run of its systems"))
             continue
-        target = os.path.join(a.out, study)
+        target = os.path.join(studies_out, study)
         if run([program, target] + folders, os.path.join(a.out, study + ".log")) != 0:
             sys.exit("render_figures: %s failed:\n%s" % (study, open(os.path.join(a.out, study + ".log")).read()))
         print("%s: %s (%d runs)" % (study, target, len(folders)))
+
+    # The report last: its statements of Figs. 10-20 read the studies' per-run tables.
+    report = [exe, "report"] + a.sweeps + ["--out-dir", a.out] + (["--note", a.note] if a.note else [])
+    if any(os.path.isfile(os.path.join(studies_out, name)) for name in METRICS):
+        report += ["--studies", studies_out]
+    if run(report, os.path.join(a.out, "report.log")) != 0:
+        sys.exit("render_figures: report failed:\n" + open(os.path.join(a.out, "report.log")).read())
+    print("report: %s" % os.path.join(a.out, "paper_comparison.md"))
 
 
 if __name__ == "__main__":

@@ -556,3 +556,146 @@ TEST_CASE("the Fig. 14 statements: the front widens, more in looser rings", "[st
   CHECK_THAT(claim_of(narrowing, "front-widens").ours, Catch::StartsWith("1 of 2 systems widen, 1 narrow"));
   CHECK(claim_of(narrowing, "front-width").verdict == Verdict::agrees);  // 0.5 > -0.05
 }
+
+namespace {
+
+/// Three seeds of `label` with `values` (one per column after label and seed), each value wobbling
+/// by -step, 0, +step across the seeds: mean as given, sample sd = step.
+std::vector<std::string> three_seeds(const std::string& label, const std::vector<double>& values,
+                                     double step) {
+  std::vector<std::string> out;
+  for (int seed = 1; seed <= 3; ++seed) {
+    std::string row = fmt::format("{},{}", label, seed);
+    for (double v : values) row += fmt::format(",{}", v + step * (seed - 2));
+    out.push_back(row);
+  }
+  return out;
+}
+
+std::string header_of(const std::vector<std::string>& columns) {
+  std::string out = "label,seed";
+  for (const auto& c : columns) out += "," + c;
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the Fig. 10-11 statements from the profiles' per-run table", "[study][claims]") {
+  for (const char* id : {"peak-phi0", "peak-rin"})
+    CHECK(claim_of(study::paper_claims(study::Table2{}), id).verdict == Verdict::needs_study);
+  // Columns: P_peak, P_amplitude, u_p_peak, phi_peak at t~ 1.7, then at 2.6. The loose rings have
+  // the lower peak and amplitude, the faster grains (the paper's Fig. 10); C-12-50 the lower peak,
+  // the slower grains and the lower phi than C-48-150 at each phi0 (Fig. 11). sd 0.01: every gap
+  // below is > 2 se = 0.016 (two systems of 3 seeds: se = 0.01 sqrt(2/3)).
+  const auto rows_of = [](double p, double amp, double u, double phi) {
+    return std::vector<double>{p, amp, u, phi, p, amp, u, phi};
+  };
+  const auto table = [&](double loose_u) {
+    std::vector<std::string> rows;
+    for (const auto& [label, values] : std::vector<std::pair<std::string, std::vector<double>>>{
+             {"C-48-150-0.52", rows_of(1.0, 0.5, loose_u, 0.80)},
+             {"C-48-150-0.84", rows_of(2.0, 1.0, 1.0, 0.90)},
+             {"C-12-50-0.52", rows_of(0.8, 0.4, loose_u - 0.2, 0.75)},
+             {"C-12-50-0.84", rows_of(1.8, 0.9, 0.8, 0.88)}})
+      for (const auto& r : three_seeds(label, values, 0.01)) rows.push_back(r);
+    study::StudyMetrics m;
+    study::parse_study_metrics(metrics_csv(header_of(study::profile_metric_columns()), rows), "p.csv", m,
+                               study::profile_metric_columns());
+    return study::paper_claims(study::Table2{}, m);
+  };
+  const auto faster = table(3.0);
+  // phi0: 3 quantities x 2 series; R_in,0: 4 quantities x 2 fractions.
+  CHECK(claim_of(faster, "peak-phi0").verdict == Verdict::agrees);
+  CHECK_THAT(claim_of(faster, "peak-phi0").ours, Catch::StartsWith("6 of 6 orderings agree"));
+  CHECK(claim_of(faster, "peak-rin").verdict == Verdict::agrees);
+  CHECK_THAT(claim_of(faster, "peak-rin").ours, Catch::StartsWith("8 of 8 orderings agree"));
+  // Loose grains slower than the dense ones' (0.5 against 1.0; 0.3 against 0.8): the u_p orderings
+  // turn opposite, the statement is no longer borne out.
+  const auto slower = table(0.5);
+  CHECK(claim_of(slower, "peak-phi0").verdict == Verdict::inconclusive);
+  CHECK_THAT(claim_of(slower, "peak-phi0").ours, Catch::StartsWith("4 of 6 orderings agree, 2 opposite"));
+}
+
+TEST_CASE("Fig. 17: a duration follows Eqs. 15-17 where the line passes through the bands' middle half",
+          "[study][claims]") {
+  for (const char* id : {"durations-I", "durations-II", "durations-III"})
+    CHECK(claim_of(study::paper_claims(study::Table2{}), id).verdict == Verdict::needs_study);
+  // Per duration: bands, q25, median, q75 of model / run - 1, and the relative resolution.
+  //  I: quartiles [-10, +10] % around +2 %: consistent; shifted by +15 % ([+5, +25]): not, unless
+  //     the arrival times resolve no better than the 17 % median;
+  //  II: the model 3 % above the run on every band ([+2, +4] %) with a 5 % resolution: consistent;
+  //  III: [-20, -5] % around -10 % with a 5 % resolution: not.
+  const auto claims = [](double dt_I_shift, double dt_I_resolution) {
+    std::vector<std::string> rows;
+    for (const auto& r :
+         three_seeds("C-12-50-0.84",
+                     {10, -0.1 + dt_I_shift, 0.02 + dt_I_shift, 0.1 + dt_I_shift, dt_I_resolution, 12, 0.02,
+                      0.03, 0.04, 0.05, 4, -0.2, -0.1, -0.05, 0.05},
+                     0.0))
+      rows.push_back(r);
+    study::StudyMetrics m;
+    study::parse_study_metrics(metrics_csv(header_of(study::duration_metric_columns()), rows), "d.csv", m,
+                               study::duration_metric_columns());
+    return study::paper_claims(study::Table2{}, m);
+  };
+  const auto centred = claims(0.0, 0.05);
+  CHECK(claim_of(centred, "durations-I").verdict == Verdict::agrees);
+  CHECK_THAT(
+      claim_of(centred, "durations-I").ours,
+      Catch::Contains("1 of 1 systems consistent (model / run - 1: median [quartiles] over the bands): "
+                      "C-12-50-0.84 +2 % [-10, +10] (resolution 5 %, n = 3)"));
+  CHECK(claim_of(centred, "durations-II").verdict == Verdict::agrees);    // within the resolution
+  CHECK(claim_of(centred, "durations-III").verdict == Verdict::differs);  // -10 % beyond 5 %
+  CHECK_THAT(claim_of(centred, "durations-III").ours,
+             Catch::Contains("-10 % [-20, -5] (resolution 5 %, n = 3) off"));
+  CHECK(claim_of(claims(0.15, 0.05), "durations-I").verdict == Verdict::differs);
+  CHECK(claim_of(claims(0.15, 0.2), "durations-I").verdict == Verdict::agrees);  // 17 % within 20 %
+}
+
+TEST_CASE("Figs. 19-20: the compaction model within the runs' scatter; P_d,BW's level and decay",
+          "[study][claims]") {
+  for (const char* id : {"compaction-model", "pd-bw", "pd-bw-power"})
+    CHECK(claim_of(study::paper_claims(study::Table2{}), id).verdict == Verdict::needs_study);
+  const auto columns = study::compaction_metric_columns();
+  // A compaction.csv row: the run's transit and R_in shift 1.0 (three_seeds' step 0.02 on every
+  // column: a 2 % realization scatter), the model's relative differences d_transit and d_rin, P_d,BW
+  // at mid-ring, its exponent and the two fits' R^2.
+  const auto row = [](double d_transit, double d_rin, double P_mid, double exponent, double r2_power,
+                      double r2_exp) {
+    return std::vector<double>{0.5,   0.7,   0.7,      0.2,      0.2,       0.0,       5.0,
+                               5.0,   1.0,   1.0,      1.0,      d_transit, 1.0,       1.0,
+                               d_rin, P_mid, exponent, r2_power, r2_exp,    P_mid / 10};
+  };
+  // A model 3 % off lies within 2 x 2 %, 6 % off does not.
+  const auto claims = [&](double dense_transit, double P_loose, double r2_exp) {
+    std::vector<std::string> rows;
+    for (const auto& [label, values] : std::vector<std::pair<std::string, std::vector<double>>>{
+             {"C-48-150-0.52", row(0.03, 0.0, P_loose, -1.5, 0.99, r2_exp)},
+             {"C-48-150-0.84", row(dense_transit, 0.0, 1e6, -1.2, 0.99, r2_exp)},
+             {"C-12-50-0.52", row(0.5, 0.5, P_loose * 1.5, -1.5, 0.99, r2_exp)},  // not a Fig. 19 system
+             {"C-12-50-0.84", row(-0.03, 0.0, 1.5e6, -1.2, 0.99, r2_exp)}})
+      for (const auto& r : three_seeds(label, values, 0.02)) rows.push_back(r);
+    study::StudyMetrics m;
+    study::parse_study_metrics(metrics_csv(header_of(columns), rows), "c.csv", m, columns);
+    return study::paper_claims(study::Table2{}, m);
+  };
+  const auto good = claims(0.03, 2e6, 0.9);
+  const auto& model = claim_of(good, "compaction-model");
+  CHECK(model.verdict == Verdict::agrees);
+  // 3 Fig. 19 systems x 2 comparisons; C-12-50-0.52 (50 % off) listed but not judged.
+  CHECK_THAT(model.ours, Catch::StartsWith("6 of 6 comparisons in the Fig. 19 systems within the scatter"));
+  CHECK_THAT(model.ours, Catch::Contains("C-12-50-0.52 [not in Fig. 19] (n = 3): BW transit +50.0"));
+  CHECK(claim_of(claims(0.06, 2e6, 0.9), "compaction-model").verdict == Verdict::differs);
+  // P_d,BW at mid-ring: loose 2e6 > dense 1e6 (C-48-150), 3e6 > 1.5e6 (C-12-50), and C-12-50 above
+  // C-48-150 at 0.52 and 0.84: 4 of 4. Loose at 0.5e6: the phi0 orderings turn opposite.
+  CHECK(claim_of(good, "pd-bw").verdict == Verdict::agrees);
+  CHECK_THAT(claim_of(good, "pd-bw").ours, Catch::StartsWith("4 of 4 orderings agree"));
+  CHECK(claim_of(claims(0.03, 0.5e6, 0.9), "pd-bw").verdict == Verdict::inconclusive);
+  // Power law: exponent -1.5 +- 0.02 below 0 and R^2 0.99 > 0.9; an exponential that fits better
+  // (R^2 0.999) in every system: differs.
+  CHECK(claim_of(good, "pd-bw-power").verdict == Verdict::agrees);
+  // Judged in Fig. 20's three systems; C-12-50-0.52 listed.
+  CHECK_THAT(claim_of(good, "pd-bw-power").ours, Catch::StartsWith("3 of 3 Fig. 20 systems"));
+  CHECK_THAT(claim_of(good, "pd-bw-power").ours, Catch::Contains("C-12-50-0.52 [not in Fig. 20]: exponent"));
+  CHECK(claim_of(claims(0.03, 2e6, 0.999), "pd-bw-power").verdict == Verdict::differs);
+}

@@ -6,7 +6,11 @@
 // the BW (Eq. 28) beside the run's <P_d> averaged over the blast front (Eq. 29, Fig. 20).
 //   fig19_compaction OUT RUN_DIR [RUN_DIR ...]
 // Writes OUT/compaction.csv (one row per run: phi0, phi_comp, V~_BW measured and by the model,
-// their relative difference), OUT/<label>-s<seed>/{model.csv, surfaces.csv, bw.csv, front_pd.csv}
+// their relative difference; up to mid-ring the BW's transit from t0 to r~ = 0.5 and the inner
+// surface's displacement then, each in the run and the model, and their relative differences;
+// Fig. 20's P_d,BW at mid-ring, its power-law exponent and how well a power law and an exponential
+// fit it; the report's claims compaction-model and pd-bw read it),
+// OUT/<label>-s<seed>/{model.csv, surfaces.csv, bw.csv, front_pd.csv}
 // and renders scripts/plot_fig19_compaction.py (argument vector, no shell) into OUT.
 #include <blastgran/diag/compaction_check.hpp>
 #include <blastgran/diag/run_analysis.hpp>
@@ -17,6 +21,7 @@
 
 #include <fmt/core.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -53,7 +58,7 @@ std::string study_run(const fs::path& run, const fs::path& out) {
   const auto check = diag::compaction_check(field, analysis.waves, *phi0, *density, int(*dimension));
   if (!check.skipped.empty()) {
     fmt::print("  {}: skipped: {}\n", name, check.skipped);
-    return fmt::format("{},{},{},,,,,,,,\n", label, seed, cell(*phi0));
+    return fmt::format("{},{},{},,,,,,,,,,,,,,,,,,,\n", label, seed, cell(*phi0));
   }
   const fs::path dir = out / name;
   io::ensure_folder(dir);
@@ -82,13 +87,26 @@ std::string study_run(const fs::path& run, const fs::path& out) {
                          cell(p.P_d_Pa), p.bands);
   io::write_file_atomic(dir / "front_pd.csv", front);
   const double difference = check.V_BW_model / check.V_BW_measured - 1.0;
+  const auto finite = [](double x) { return std::isfinite(x) ? cell(x) : std::string(); };
+  // Up to mid-ring: the BW's transit time from t0, and the inner surface's displacement.
+  const double transit_run = check.t_BW_mid_measured - check.t0_scaled;
+  const double transit_model = check.t_BW_mid_model - check.t0_scaled;
+  const double r_in_run = check.r_in_mid_measured, r_in_model = check.r_in_mid_model;
+  const auto relative = [](double model, double run) {
+    return run > 0.0 && std::isfinite(model) ? model / run - 1.0 : std::nan("");
+  };
+  const auto decay = diag::dynamic_pressure_decay(check, xy);
   fmt::print("  {}: phi0 {:.4f}, phi_comp {:.4f}, V~_BW {:.4f} (run) vs {:.4f} (model, {:+.1f} %)\n", name,
              *phi0, check.phi_comp, check.V_BW_measured, check.V_BW_model, 100.0 * difference);
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", label, seed, cell(*phi0), cell(check.phi_comp),
-                     cell(check.t0_scaled), cell(check.V_BW_measured), cell(check.V_BW_model),
-                     cell(difference),
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", label, seed,
+                     cell(*phi0), cell(check.phi_comp), cell(check.t0_scaled), cell(check.V_BW_measured),
+                     cell(check.V_BW_model), cell(difference),
                      check.t_BW_out_measured ? cell(*check.t_BW_out_measured) : std::string(),
-                     cell(check.t_BW_out_model), check.model_reached_outer ? 1 : 0);
+                     cell(check.t_BW_out_model), check.model_reached_outer ? 1 : 0, finite(transit_run),
+                     finite(transit_model), finite(relative(transit_model, transit_run)), finite(r_in_run),
+                     finite(r_in_model), finite(relative(r_in_model, r_in_run)), finite(decay.P_d_mid_Pa),
+                     finite(decay.exponent), finite(decay.power_r2), finite(decay.exponential_r2),
+                     finite(decay.P_d_momentum_mid_Pa));
 }
 
 }  // namespace
@@ -100,9 +118,11 @@ int main(int argc, char** argv) {
     io::ensure_folder(out);
     io::FolderLock lock(out);
     std::string table =
-        "label,seed,phi0,phi_comp,t_start,V_BW_run,V_BW_model,model_over_run_minus_1,t_BW_out_run,t_BW_out_"
-        "model,"
-        "model_reached_outer\n";
+        "label,seed,phi0,phi_comp,t_start,V_BW_run,V_BW_model,model_over_run_minus_1,t_BW_out_run,"
+        "t_BW_out_model,model_reached_outer,mid_transit_run,mid_transit_model,mid_transit_model_over_run_"
+        "minus_1,"
+        "mid_r_in_run,mid_r_in_model,mid_r_in_model_over_run_minus_1,P_d_BW_mid_Pa,P_d_BW_exponent,"
+        "P_d_BW_power_r2,P_d_BW_exponential_r2,P_d_momentum_mid_Pa\n";
     for (int i = 2; i < argc; ++i) table += study_run(fs::path(argv[i]), out);
     io::write_file_atomic(out / "compaction.csv", table);
     // The plot script next to the sources (as the other examples find theirs).

@@ -112,7 +112,7 @@ int report(const std::vector<std::string>& args) {
       "a Markdown paragraph put under the title (the sweep's commit, machine, wall time), at most 64 kB")(
       "studies", po::value(&studies_dir),
       "the wave studies' folder of the same runs (render_figures.py's D/wave_studies): the statements about "
-      "Figs. 12-14 from its per-run tables");
+      "Figs. 10-20 from its per-run tables");
   po::positional_options_description positional;
   positional.add("dir", -1);
   po::variables_map values;
@@ -158,10 +158,8 @@ int report(const std::vector<std::string>& args) {
   if (!studies_dir.empty()) {
     require(fs::is_directory(studies_dir), "report: --studies '{}' is not a folder", studies_dir);
     studies = study::read_study_metrics(studies_dir);
-    require(!studies.empty(),
-            "report: --studies '{}' holds none of fig12_peak_decay/peak_decay_metrics.csv, "
-            "fig13_inner_surface/inner_surface_metrics.csv, fig14_front_width/front_width_metrics.csv",
-            studies_dir);
+    require(!studies.empty(), "report: --studies '{}' holds none of {}", studies_dir,
+            study::study_metrics_list());
   }
   std::string note;
   if (!note_file.empty()) {

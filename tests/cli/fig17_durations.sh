@@ -43,6 +43,26 @@ for r in rows:
         assert math.isclose(III, (1 - x) * (1 / V_RW + 1 / V_BW), rel_tol=1e-6), r
         evaluated += 1
 assert evaluated == len(rows), (evaluated, len(rows))
-print("fig17_durations: %d bands, model evaluated on each" % len(rows))
+# duration_metrics.csv: per duration the bands with both values, the quartiles of model / run - 1
+# (linear between order statistics) and the median resolution (a band crossed at the slowest
+# modelled wave plus one sample interval, over the run's duration).
+metrics = next(csv.DictReader(open(os.path.join(d, "fig17", "duration_metrics.csv"))))
+times = sorted({float(l.split(",")[0]) for l in open(os.path.join(d, "run", "field.csv")) if l[0].isdigit()})
+resolution = (float(rows[1]["r_scaled"]) - float(rows[0]["r_scaled"])) / min(V_BW, V_TEW, V_RW) + (times[1] - times[0])
+def quantile(x, q):
+    x = sorted(x); at = q * (len(x) - 1); k = int(at)
+    return x[k] + (at - k) * (x[k + 1] - x[k]) if k + 1 < len(x) else x[k]
+for q in ("dt_I", "dt_II", "dt_III"):
+    pairs = [(num(r[q + "_run"]), num(r[q + "_model"])) for r in rows]
+    pairs = [(a, b) for a, b in pairs if a is not None and b is not None and a > 0]
+    assert int(metrics[q + "_bands"]) == len(pairs), (q, metrics)
+    if len(pairs) < 3:
+        assert metrics[q + "_rel_median"] == "", (q, metrics)
+        continue
+    rel = [b / a - 1 for a, b in pairs]
+    for name, value in (("_rel_q25", quantile(rel, 0.25)), ("_rel_median", quantile(rel, 0.5)),
+                        ("_rel_q75", quantile(rel, 0.75)), ("_resolution", quantile([resolution / a for a, _ in pairs], 0.5))):
+        assert math.isclose(float(metrics[q + name]), value, rel_tol=1e-5, abs_tol=1e-6), (q + name, metrics[q + name], value)
+print("fig17_durations: %d bands, model evaluated on each; duration_metrics.csv recomputes" % len(rows))
 PY
 echo "fig17_durations: ok"

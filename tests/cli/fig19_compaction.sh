@@ -8,6 +8,11 @@
 #  - along the model, mass conservation across the BW (Eq. 22): V_BW = u phi_comp/(phi_comp - phi0)
 #    with u = V_in R_in/R_BW (Eq. 18, j = 1), and P_d,BW = rho_p phi_comp V_BW u (Eq. 28);
 #  - each Eq. 29 point is the mean <P_d> of field.csv's bands inside the front at that sample;
+#  - up to mid-ring: the run's BW transit from t_start to r~ = 0.5 (bw.csv, linear between points)
+#    and the inner surface then (surfaces.csv); the model's from model.csv, which holds every k-th
+#    sample (to within one of its rows); their relative differences;
+#  - Fig. 20: P_d,BW at mid-ring, the power-law and exponential fits over 0.1 <= r~ <= 0.9 (from
+#    model.csv's rows: within 1 %), and rho_p phi_comp u^2 = P_d,BW (phi_comp - phi0) / phi_comp;
 #  - the figures exist.
 set -euo pipefail
 exe="$1"; out="$2"
@@ -58,6 +63,40 @@ for p in points:
     inside = [pd for r, pd in by_time[t] if c - w / 2 <= r <= c + w / 2]
     assert int(p["bands"]) == len(inside) and math.isclose(float(p["P_d_Pa"]), sum(inside) / len(inside),
                                                            rel_tol=1e-6, abs_tol=1e-3), p
-print("fig19_compaction: %d model samples and %d front points recompute" % (len(model), len(points)))
+# Up to mid-ring.
+num = lambda k: float(row[k])
+bw = [(float(r["t_scaled"]), float(r["r_scaled"])) for r in csv.DictReader(open(os.path.join(d, "fig19", "C-12-24-0.6-s1", "bw.csv")))]
+k = next(k for k, (t, r) in enumerate(bw) if r >= 0.5)
+t_mid = bw[k][0] if k == 0 else bw[k - 1][0] + (0.5 - bw[k - 1][1]) / (bw[k][1] - bw[k - 1][1]) * (bw[k][0] - bw[k - 1][0])
+t0 = num("t_start")
+assert math.isclose(num("mid_transit_run"), t_mid - t0, rel_tol=1e-6), (row["mid_transit_run"], t_mid - t0)
+surfaces = [(float(r["t_scaled"]), float(r["r_in_scaled"])) for r in csv.DictReader(open(os.path.join(d, "fig19", "C-12-24-0.6-s1", "surfaces.csv")))]
+r_in_run = min(surfaces, key=lambda p: abs(p[0] - t_mid))[1]
+assert math.isclose(num("mid_r_in_run"), r_in_run, rel_tol=1e-6, abs_tol=1e-12), (row["mid_r_in_run"], r_in_run)
+mt = [float(m["t_scaled"]) for m in model]
+spacing = mt[1] - mt[0]  # model.csv's row spacing in t~
+t_model = next(float(m["t_scaled"]) for m in model if float(m["r_BW_scaled"]) >= 0.5)
+assert t_model - spacing - 1e-9 <= t0 + num("mid_transit_model") <= t_model + 1e-9, (row["mid_transit_model"], t_model - t0)
+after = [m for m in model if float(m["t_scaled"]) >= t_mid]
+lo, hi = sorted((float(after[0]["r_in_scaled"]), float(model[model.index(after[0]) - 1]["r_in_scaled"])))
+assert lo - 1e-9 <= num("mid_r_in_model") <= hi + 1e-9, (row["mid_r_in_model"], lo, hi)
+for rel, a, b in (("mid_transit_model_over_run_minus_1", "mid_transit_model", "mid_transit_run"),
+                  ("mid_r_in_model_over_run_minus_1", "mid_r_in_model", "mid_r_in_run")):
+    assert math.isclose(num(rel), num(a) / num(b) - 1, rel_tol=1e-6, abs_tol=1e-9), (rel, row)
+# Fig. 20 from model.csv's rows.
+pts = [(float(m["r_BW_scaled"]), float(m["P_d_BW_Pa"])) for m in model]
+fit = [(r, math.log(p)) for r, p in pts if 0.1 <= r <= 0.9 and p > 0]
+def line(xs, ys):
+    n = len(xs); mx, my = sum(xs) / n, sum(ys) / n
+    sxx = sum((x - mx) ** 2 for x in xs); syy = sum((y - my) ** 2 for y in ys); sxy = sum((x - mx) * (y - my) for x, y in zip(xs, ys))
+    return sxy / sxx, sxy * sxy / (sxx * syy)
+b, r2p = line([math.log(r) for r, _ in fit], [y for _, y in fit])
+_, r2e = line([r for r, _ in fit], [y for _, y in fit])
+assert len(fit) >= 10 and math.isclose(num("P_d_BW_exponent"), b, rel_tol=1e-2), (row["P_d_BW_exponent"], b)
+assert abs(num("P_d_BW_power_r2") - r2p) < 1e-2 and abs(num("P_d_BW_exponential_r2") - r2e) < 1e-2, (row, r2p, r2e)
+p_mid = next(p for r, p in pts if r >= 0.5)
+assert math.isclose(num("P_d_BW_mid_Pa"), p_mid, rel_tol=2e-2), (row["P_d_BW_mid_Pa"], p_mid)
+assert math.isclose(num("P_d_momentum_mid_Pa"), num("P_d_BW_mid_Pa") * (phic - phi0) / phic, rel_tol=1e-6), row
+print("fig19_compaction: %d model samples and %d front points recompute; mid-ring and Fig. 20 columns too" % (len(model), len(points)))
 PY
 echo "fig19_compaction: ok"

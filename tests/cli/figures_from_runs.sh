@@ -2,7 +2,9 @@
 # Every figure from a sweep in one command (scripts/render_figures.py, the wave studies' --from-runs):
 # a small sweep (C-12-50-0.84 and C-12-50-0.52 on a 22.5-degree wedge, 2 seeds, t~ = 4) with one
 # run marked unfinished, then
-#  - every wave study, fig17 and fig19 draw their PNG, and the report its markdown;
+#  - every wave study, fig17 and fig19 draw their PNG, and the report its markdown, whose statements
+#    of Figs. 10-20 are read off the studies' per-run tables;
+#  - fig10/11's per-run table recomputes from each run's field.csv;
 #  - a study's table.csv holds each finished run's own summary.json values bit for bit (the
 #    shortest round-trip text on both sides), the unfinished run is left out and said so;
 #  - a study's panel whose system the sweep lacks is left out and said so (fig09's thicker rings);
@@ -35,7 +37,8 @@ for study in fig07_rt_diagram fig08_wave_system fig09_trajectories fig10_11_prof
              fig13_inner_surface fig14_front_width fig16_pressure_histories table2_waves; do
   [ -s "$out/figs/wave_studies/$study/$study.png" ] || { echo "figures_from_runs: no $study.png" >&2; cat "$out/render.txt"; exit 1; }
 done
-[ -s "$out/figs/fig17_durations/fig17_durations.png" ] && [ -s "$out/figs/fig19_compaction/fig19_compaction.png" ] ||
+[ -s "$out/figs/wave_studies/fig17_durations/fig17_durations.png" ] &&
+  [ -s "$out/figs/wave_studies/fig19_compaction/fig19_compaction.png" ] ||
   { echo "figures_from_runs: no fig17/fig19" >&2; cat "$out/render.txt"; exit 1; }
 grep -q "C-12-50-0.52 seed 2: skipped, .*not complete (status running)" "$out/figs/wave_studies/fig13_inner_surface/study.log" ||
   { echo "figures_from_runs: the unfinished run was not reported" >&2; exit 1; }
@@ -74,11 +77,36 @@ for name, file, columns in (("fig12_peak_decay", "peak_decay_metrics.csv", ["P_p
             assert r[c] != "" and math.isfinite(float(r[c])), (file, r)
             assert c in ("P_peak_tempered_rate", "Pd_peak_decay_rate", "Pd_peak_tempered_rate",
                          "front_widening") or float(r[c]) > 0, (file, c, r)
+# Figs. 10-11's table: the profile nearest t~ = 1.7 and 2.6 of each run (field.csv), its largest <P>,
+# the peak's height above the lowest <P> inside it, the largest <u_p> and <phi_p>.
+profiles = list(csv.DictReader(open(os.path.join(out, "figs", "wave_studies", "fig10_11_profiles", "profile_metrics.csv"))))
+assert sorted((r["label"], int(r["seed"])) for r in profiles) == sorted(seen), profiles
+for r in profiles:
+    field = [l.split(",") for l in open(os.path.join(out, "sweep", "runs", "%s-s%s" % (r["label"], r["seed"]), "field.csv"))
+             if l[0].isdigit()]
+    times = sorted({float(x[0]) for x in field})
+    for time, tag in ((1.7, "t17"), (2.6, "t26")):
+        t = min(times, key=lambda x: abs(x - time))
+        sample = [(float(x[2]), float(x[4]), float(x[5])) for x in field if float(x[0]) == t]
+        P = [p for p, _, _ in sample if math.isfinite(p)]
+        at = P.index(max(P))
+        want = (P[at], P[at] - min(P[: at + 1]), max(u for _, u, _ in sample if math.isfinite(u)),
+                max(f for _, _, f in sample if math.isfinite(f)))
+        for name, value in zip(("P_peak_%s_Pa", "P_amplitude_%s_Pa", "u_p_peak_%s_m_s", "phi_peak_%s"), want):
+            assert math.isclose(float(r[name % tag]), value, rel_tol=1e-9, abs_tol=1e-9), (r, name % tag, value)
 report = open(os.path.join(out, "figs", "paper_comparison.md")).read()
-for cid in ("ppeak-decay", "pdpeak-decay", "pd-order", "vin-phi0", "front-widens", "front-width"):
-    row = next(line for line in report.splitlines() if line.startswith("| %s |" % cid))
+def claim_row(cid):
+    return next(line for line in report.splitlines() if line.startswith("| %s |" % cid))
+for cid in ("ppeak-decay", "pdpeak-decay", "pd-order", "vin-phi0", "front-widens", "front-width", "peak-phi0"):
+    row = claim_row(cid)
     assert "needs a study" not in row and "C-12-50-0.52" in row, row
-print("figures_from_runs: %d rows equal their summaries; panels as found; Figs. 12-14 statements read" % len(rows))
+# The dense ring is a Fig. 17, 19 and 20 system (the loose one is not in FIG17_SYSTEMS, and its BW
+# is not tracked by t~ = 4: no compaction model, so pd-bw's orderings are not measured).
+assert "| not measured |" in claim_row("pd-bw"), claim_row("pd-bw")
+for cid in ("durations-I", "durations-II", "compaction-model", "pd-bw-power"):
+    row = claim_row(cid)
+    assert "needs a study" not in row and "not measured" not in row and "C-12-50-0.84" in row, row
+print("figures_from_runs: %d rows equal their summaries; panels as found; Figs. 10-20 statements read" % len(rows))
 PY
 
 # Refusals: one line on stderr, exit 1.

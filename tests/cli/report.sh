@@ -158,10 +158,10 @@ merge_error "system C-12-20-0.8 appears twice" "$n" "$e" "$e" --out-dir "$out/m2
 merge_error "is one of the sweep folders" "$n" "$e" --out-dir "$e"
 [ ! -e "$out/m2" ] || { echo "report: wrote a merged folder for refused input" >&2; exit 1; }
 
-# --studies: the Fig. 12-14 statements from the studies' per-run tables (a folder holding none of the
+# --studies: the Fig. 10-20 statements from the studies' per-run tables (a folder holding none of the
 # table, or a run given twice, is refused; figures_from_runs.sh reads real ones).
 mkdir -p "$out/no-studies"
-merge_error "holds none of fig12_peak_decay/peak_decay_metrics.csv," "$n" --out "$out/s.md" --studies "$out/no-studies"
+merge_error "holds none of fig10_11_profiles/profile_metrics.csv, fig12_peak_decay/peak_decay_metrics.csv," "$n" --out "$out/s.md" --studies "$out/no-studies"
 mkdir -p "$out/studies/fig13_inner_surface"
 printf 'label,seed,V_in_peak,P_in_half_time\nC-12-15-0.7,1,0.2,0.1\nC-12-15-0.7,1,0.3,0.1\n' \
   > "$out/studies/fig13_inner_surface/inner_surface_metrics.csv"

@@ -23,6 +23,8 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace blastgran::diag {
@@ -37,7 +39,23 @@ struct CompactionCheck {
   double V_BW_model = 0.0;                  // 1 / (the model BW's transit time in tau)
   double t_BW_out_model = 0.0;              // t0 + the model BW's transit time, in tau
   bool model_reached_outer = false;         // the model's BW reached R_out,0 within max_time
-  std::vector<model::BlastCompactionSample> model;  // t_s from t0
+  // Up to mid-ring (Fig. 19's "good agreement"): when the BW reaches r~ = 0.5 in the run (its
+  // fit) and in the model, and the inner surface's r~ at the run's time in the run and the model.
+  double t_BW_mid_measured = 0.0, t_BW_mid_model = 0.0;  // t~
+  double r_in_mid_measured = 0.0, r_in_mid_model = 0.0;  // r~ (0 = the initial inner surface)
+  std::vector<model::BlastCompactionSample> model;       // t_s from t0
+};
+
+/// Fig. 20: how the model's P_d,BW (Eq. 28) falls with the BW's r~, over 0.1 <= r~ <= 0.9.
+struct DynamicPressureDecay {
+  double P_d_mid_Pa = std::nan("");      // P_d,BW when the BW is at r~ = 0.5
+  double exponent = std::nan("");        // b of ln P_d = a + b ln r~ (least squares)
+  double power_r2 = std::nan("");        // R^2 of that fit ...
+  double exponential_r2 = std::nan("");  // ... and of ln P_d = a + c r~ (the alternative decay)
+  // rho_p phi_comp u^2 at mid-ring: Eq. 28 with the grains' speed u in place of V_BW, the form of
+  // the runs' P_d (Eq. 33, a momentum flux); by Eq. 22 it is P_d,BW (phi_comp - phi0) / phi_comp.
+  double P_d_momentum_mid_Pa = std::nan("");
+  int samples = 0;
 };
 
 /// Mean <phi_p> of the bands between the inner surface (+ margin) and the BW (- margin) at sample
@@ -53,6 +71,17 @@ inline std::optional<double> compacted_fraction(const SpaceTimeField& f, std::si
     }
   if (count < 3) return std::nullopt;
   return sum / count;
+}
+
+/// When the trajectory first reaches r~ = r (linear between its points); nullopt if it never does.
+inline std::optional<double> crossing_time(const Trajectory& path, double r) {
+  for (std::size_t k = 0; k < path.size(); ++k)
+    if (path.r[k] >= r) {
+      if (k == 0) return path.t[0];
+      const double s = (r - path.r[k - 1]) / (path.r[k] - path.r[k - 1]);
+      return path.t[k - 1] + s * (path.t[k] - path.t[k - 1]);
+    }
+  return std::nullopt;
 }
 
 /// The model on the run's drive. `skipped` says why it was not run: no tracked BW (no V~_BW or BW
@@ -116,6 +145,52 @@ inline CompactionCheck compaction_check(const SpaceTimeField& f, const WaveTrack
   out.model_reached_outer = out.model.back().R_BW_m >= xy.R_out0_m;
   out.t_BW_out_model = out.t0_scaled + out.model.back().t_s / xy.tau_s;
   out.V_BW_model = 1.0 / (out.model.back().t_s / xy.tau_s);
+  // The run's BW at mid-ring from its trajectory (a loose ring's BW decelerates: its straight-line
+  // fit is not where the BW is), the inner surface then from the nearest field sample.
+  out.t_BW_mid_measured = crossing_time(w.BW, 0.5).value_or(std::nan(""));
+  const double t_run_mid = out.t_BW_mid_measured;
+  out.r_in_mid_measured = std::isfinite(t_run_mid) ? f.r_inner[f.nearest_sample(t_run_mid)] : std::nan("");
+  const auto mid = std::find_if(out.model.begin(), out.model.end(),
+                                [&xy](const auto& m) { return xy.r_scaled(m.R_BW_m) >= 0.5; });
+  out.t_BW_mid_model = mid == out.model.end() ? std::nan("") : out.t0_scaled + mid->t_s / xy.tau_s;
+  const auto at_run_mid = std::find_if(out.model.begin(), out.model.end(), [&](const auto& m) {
+    return out.t0_scaled + m.t_s / xy.tau_s >= t_run_mid;
+  });
+  out.r_in_mid_model = at_run_mid == out.model.end() || !std::isfinite(t_run_mid)
+                           ? std::nan("")
+                           : xy.r_scaled(at_run_mid->R_in_m);
+  return out;
+}
+
+/// The model's P_d,BW against the BW's r~ over 0.1 <= r~ <= 0.9 (positive values): a power law and
+/// an exponential fitted by least squares in log space; the better fit says which decay it is.
+inline DynamicPressureDecay dynamic_pressure_decay(const CompactionCheck& check,
+                                                   const model::ScaledCoordinates& xy) {
+  DynamicPressureDecay out;
+  std::vector<double> r, lnP;
+  for (const auto& m : check.model)
+    if (const double x = xy.r_scaled(m.R_BW_m); x >= 0.1 && x <= 0.9 && m.P_d_BW_Pa > 0.0) {
+      r.push_back(x);
+      lnP.push_back(std::log(m.P_d_BW_Pa));
+      if (!std::isfinite(out.P_d_mid_Pa) && x >= 0.5) out.P_d_mid_Pa = m.P_d_BW_Pa;
+    }
+  out.samples = int(r.size());
+  out.P_d_momentum_mid_Pa = out.P_d_mid_Pa * (check.phi_comp - check.phi0) / check.phi_comp;
+  if (r.size() < 3) return out;
+  // R^2 of the straight-line fit y = a + b x, and b.
+  const auto fit = [&lnP](const std::vector<double>& x) {
+    const double n = double(x.size());
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      sx += x[k], sy += lnP[k], sxx += x[k] * x[k], sxy += x[k] * lnP[k], syy += lnP[k] * lnP[k];
+    }
+    const double vx = sxx - sx * sx / n, vy = syy - sy * sy / n, cxy = sxy - sx * sy / n;
+    return std::pair{cxy / vx, vy > 0.0 ? cxy * cxy / (vx * vy) : 1.0};
+  };
+  std::vector<double> lnr(r.size());
+  std::transform(r.begin(), r.end(), lnr.begin(), [](double x) { return std::log(x); });
+  std::tie(out.exponent, out.power_r2) = fit(lnr);
+  out.exponential_r2 = fit(r).second;
   return out;
 }
 

@@ -20,12 +20,19 @@
 //    "inconclusive" if the runs are split or some records ended first;
 //  * "about 1" (the Gurney ratio): "agrees" if every system's mean lies within
 //    gurney_tolerance of 1, else "differs";
-//  * orderings of the wave studies' per-run quantities (Figs. 12-14, study/study_metrics.hpp;
+//  * orderings of the wave studies' per-run quantities (Figs. 10-14 and 20, study/study_metrics.hpp;
 //    a trend with phi0 by the loosest against the densest system of the series, whose means the
 //    report lists): each by the ordering rule; "agrees" if every one agrees, "opposite" if every
 //    one is opposite, else "inconclusive";
 //  * "an order of magnitude below": agrees if every system's mean ratio lies within a factor
 //    sqrt(10) of 0.1, else "differs";
+//  * "consistent" (Fig. 17's durations against Eqs. 15-17): a system is if 0 lies between the
+//    seeds' mean quartiles of model / run - 1 over the bands, or the median lies within the arrival
+//    times' resolution; "agrees" if every system is, "inconclusive" if most, else "differs";
+//  * "good agreement" (Fig. 19's compaction model): the model's mean relative difference within
+//    twice the run's realization scatter, in each of the paper's Fig. 19 systems;
+//  * "a power law" (Fig. 20): the exponent 2 se below 0 and the power law fitting better than an
+//    exponential, in each of the paper's Fig. 20 systems;
 //  * "not measured": a system the statement needs is not in the sweep; "needs a study": the
 //    statement is about a quantity neither table2.csv nor the studies' tables hold.
 #include <blastgran/model/label.hpp>
@@ -39,6 +46,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <tuple>
@@ -383,13 +391,25 @@ inline std::vector<std::string> verdict_rules() {
       fmt::format(
           "'about 1' (Gurney ratio): agrees if every system's mean lies within {:.0f} % of 1, else differs",
           100.0 * gurney_tolerance),
-      "orderings of the wave studies' per-run quantities (Figs. 12-14; a trend with phi0 by the series' "
+      "orderings of the wave studies' per-run quantities (Figs. 10-14 and 20; a trend with phi0 by the "
+      "series' "
       "loosest against its densest system): each by the ordering rule (a system of one run has no se: its "
       "ordering is judged on the difference alone); agrees if every one agrees, opposite if every one is "
       "opposite, else inconclusive",
       "'an order of magnitude below': agrees if every system's mean ratio lies within a factor sqrt(10) of "
       "0.1, "
       "else differs",
+      "'consistent' (Fig. 17, durations against Eqs. 15-17): a system is if 0 lies between the seeds' mean "
+      "quartiles of model / run - 1 over the bands or the median within the arrival times' resolution; "
+      "agrees "
+      "if every system is, inconclusive if most are, else differs",
+      "'good agreement' (Fig. 19, the compaction model): the model's mean relative difference within twice "
+      "the "
+      "run's realization scatter (sd / mean over the seeds) in each of the paper's Fig. 19 systems, else "
+      "differs",
+      "'a power law' (Fig. 20): the exponent 2 se below 0 and a better fit than an exponential in each of "
+      "the "
+      "paper's Fig. 20 systems; agrees if all, differs if none, else inconclusive",
       "not measured: a system the statement needs is not in the sweep; needs a study: neither table2.csv nor "
       "the wave studies' per-run tables hold the quantity"};
 }
@@ -553,10 +573,250 @@ inline std::vector<Ordering> phi0_and_rin_orderings(const StudyMetrics& metrics,
 /// a factor sqrt(10) either way (half a decade).
 inline constexpr double order_of_magnitude_factor = 3.1622776601683795;
 
-/// The Fig. 12-14 statements from the wave studies' per-run tables; where a study's table is
+namespace detail {
+
+/// "; Q along C-48-150-X (...): ..." for each series of the C-12-50 and C-48-150 rings that has Q.
+inline std::string ring_series_means(const StudyMetrics& m, std::string_view quantity) {
+  std::string out;
+  for (const auto& [R_in, R_out] : {std::pair{12.0, 50.0}, std::pair{48.0, 150.0}})
+    if (const auto means = series_means(m, quantity, series_of(m, quantity, 2, R_in, R_out)); !means.empty())
+      out += "; " + means;
+  return out;
+}
+
+/// The paper's Fig. 19 systems (section 6, its text and caption) and Fig. 20's (its caption).
+inline const std::vector<std::string>& compaction_figure_systems() {
+  static const std::vector<std::string> systems = {"C-48-150-0.52", "C-48-150-0.69", "C-48-150-0.84",
+                                                   "C-12-50-0.84"};
+  return systems;
+}
+inline const std::vector<std::string>& dynamic_pressure_figure_systems() {
+  static const std::vector<std::string> systems = {"C-48-150-0.52", "C-48-150-0.84", "C-12-50-0.84"};
+  return systems;
+}
+inline bool listed(const std::vector<std::string>& labels, const std::string& label) {
+  return std::find(labels.begin(), labels.end(), label) != labels.end();
+}
+
+/// Whether the model's relative difference from the run, mean over the seeds of `difference`,
+/// lies within twice the realization scatter of the run's own quantity `run` (its sample sd over
+/// the seeds relative to its mean): the model then predicts a run as well as another seed would.
+/// nullopt with fewer than two seeds (no scatter to judge by).
+struct WithinScatter {
+  Estimate difference;
+  double scatter = 0.0;  // sd / mean of the run's quantity
+  bool within = false;
+};
+inline std::optional<WithinScatter> within_scatter(const StudyMetrics& m, const std::string& label,
+                                                   std::string_view difference, std::string_view run) {
+  const auto d = summarise(m.runs(label, difference)), r = summarise(m.runs(label, run));
+  if (!d.mean || !r.mean || !r.sd || *r.mean == 0.0) return std::nullopt;
+  const double scatter = *r.sd / std::abs(*r.mean);
+  return WithinScatter{d, scatter, std::abs(*d.mean) <= 2.0 * scatter};
+}
+
+}  // namespace detail
+
+/// Figs. 10-11: the profiles' peak pressure, its amplitude, the compacted grains' speed and
+/// fraction at the paper's times (wave_studies/fig10_11_profiles/profile_metrics.csv).
+inline std::vector<Claim> profile_claims(const StudyMetrics& m) {
+  if (m.systems_with("P_peak_t17_Pa").empty())
+    return {detail::needs_study("peak-phi0",
+                                "<P_peak> and the peak amplitude fall with smaller phi0; <u_p> of the "
+                                "compacted grains rises",
+                                "Sec. 5.2, Fig. 10a-b", "ordering", "needs the fig10/11 profiles study"),
+            detail::needs_study("peak-rin",
+                                "a smaller R_in,0 gives a lower <P_peak>, slower compacted grains and a "
+                                "lower compacted fraction",
+                                "Sec. 5.2, Fig. 11a-c", "ordering", "needs the fig10/11 profiles study")};
+  const std::string note =
+      "per run, from the profile at the sample nearest t~ (wave_studies/fig10_11_profiles/"
+      "profile_metrics.csv): P_peak the largest <P>, P_amplitude its height above the lowest <P> between the "
+      "inner surface and the peak, u_p_peak the largest <u_p>, phi_peak the largest <phi_p>";
+  std::vector<QuantityOrderings> phi0;
+  for (const auto& [q, looser_higher] :
+       {std::pair{"P_peak_t17_Pa", false}, std::pair{"P_amplitude_t17_Pa", false},
+        std::pair{"u_p_peak_t17_m_s", true}}) {
+    auto orderings = detail::phi0_orderings(detail::series_of(m, q, 2, 48.0, 150.0), looser_higher);
+    for (const auto& o : detail::phi0_orderings(detail::series_of(m, q, 2, 12.0, 50.0), looser_higher))
+      orderings.push_back(o);
+    phi0.push_back({q, orderings});
+  }
+  auto a =
+      ordering_set_claim(m, "peak-phi0",
+                         "<P_peak> and the peak amplitude fall with smaller phi0; <u_p> of the compacted "
+                         "grains rises",
+                         "Sec. 5.2, Fig. 10a-b", "ordering", phi0,
+                         note + "; at t~ = 1.7, the loosest against the densest C-48-150-X and C-12-50-X");
+  a.ours += detail::ring_series_means(m, "P_peak_t17_Pa") + detail::ring_series_means(m, "u_p_peak_t17_m_s");
+  std::vector<QuantityOrderings> rin;
+  for (const char* q : {"P_peak_t26_Pa", "P_amplitude_t26_Pa", "u_p_peak_t26_m_s", "phi_peak_t26"})
+    rin.push_back({q, detail::rin_orderings(m, q, false)});
+  auto b = ordering_set_claim(m, "peak-rin",
+                              "a smaller R_in,0 gives a lower <P_peak> and peak amplitude, slower compacted "
+                              "grains and a lower compacted fraction",
+                              "Sec. 5.2, Fig. 11a-c", "ordering", rin,
+                              note + "; at t~ = 2.6, C-12-50-X against C-48-150-X at each phi0");
+  return {std::move(a), std::move(b)};
+}
+
+/// Fig. 17: the bands' durations against Eqs. 15-17, one statement per duration
+/// (wave_studies/fig17_durations/duration_metrics.csv).
+inline std::vector<Claim> duration_claims(const StudyMetrics& m) {
+  const std::vector<std::tuple<std::string, std::string, std::string>> durations = {
+      {"dt_I", "I", "the initial peak, Dt~_I (Eq. 15)"},
+      {"dt_II", "II", "the plateau, Dt~_II (Eq. 16)"},
+      {"dt_III", "III", "the single peak, Dt~_III (Eq. 17)"}};
+  std::vector<Claim> out;
+  for (const auto& [d, roman, what] : durations) {
+    const std::string id = "durations-" + roman,
+                      statement = "the bands' pressure histories follow Eqs. 15-17: " + what;
+    if (m.systems_with(d + "_rel_median").empty()) {
+      out.push_back(detail::needs_study(id, statement, "Sec. 5.3, Fig. 17", "consistent",
+                                        "needs the fig17 duration study (pressure histories per band)"));
+      continue;
+    }
+    Claim c = open_claim(id, statement, "Sec. 5.3, Fig. 17", "consistent",
+                         "per run, over its bands: the quartiles of model / run - 1 (the model from the "
+                         "run's own tracked waves; "
+                         "wave_studies/fig17_durations/duration_metrics.csv), means over the seeds; a system "
+                         "is consistent if the "
+                         "line passes through the middle half of its points (lower quartile <= 0 <= upper "
+                         "quartile) or its median "
+                         "deviation lies within the arrival times' resolution (a band crossed at the slowest "
+                         "modelled wave plus one "
+                         "sample interval, relative to the duration)");
+    int judged = 0, consistent = 0;
+    std::string listing;
+    for (const auto& s : m.systems_with(d + "_rel_median")) {
+      const auto label = model::format_label(s);
+      const auto q25 = summarise(m.runs(label, d + "_rel_q25")),
+                 q50 = summarise(m.runs(label, d + "_rel_median")),
+                 q75 = summarise(m.runs(label, d + "_rel_q75")),
+                 res = summarise(m.runs(label, d + "_resolution"));
+      const bool ok = (*q25.mean <= 0.0 && 0.0 <= *q75.mean) || std::abs(*q50.mean) <= res.mean.value_or(0.0);
+      ++judged;
+      consistent += ok;
+      listing += fmt::format("{}{} {:+.0f} % [{:+.0f}, {:+.0f}] (resolution {:.0f} %, n = {}){}",
+                             listing.empty() ? "" : "; ", label, 100.0 * *q50.mean, 100.0 * *q25.mean,
+                             100.0 * *q75.mean, 100.0 * res.mean.value_or(0.0), q50.n, ok ? "" : " off");
+    }
+    c.ours =
+        fmt::format("{} of {} systems consistent (model / run - 1: median [quartiles] over the bands): {}",
+                    consistent, judged, listing);
+    c.verdict = consistent == judged      ? Verdict::agrees
+                : 2 * consistent > judged ? Verdict::inconclusive
+                                          : Verdict::differs;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+/// Figs. 19-20: the blast compaction model driven by the run's P_in(t) against the run
+/// (wave_studies/fig19_compaction/compaction.csv).
+inline std::vector<Claim> compaction_claims(const StudyMetrics& m) {
+  if (m.systems_with("mid_transit_model_over_run_minus_1").empty())
+    return {
+        detail::needs_study("compaction-model",
+                            "the blast compaction model driven by P_in(t) follows the simulated R_in, R_BW "
+                            "up to mid-ring",
+                            "Sec. 6, Fig. 19", "good agreement", "needs the fig19 study"),
+        detail::needs_study("pd-bw", "P_d,BW of Eq. 28 is higher for smaller phi0 and R_in,0",
+                            "Sec. 6, Fig. 20", "ordering", "needs the fig19 study"),
+        detail::needs_study("pd-bw-power", "P_d,BW of Eq. 28 decays as a power law of r~", "Sec. 6, Fig. 20",
+                            "power law", "needs the fig19 study")};
+  Claim c = open_claim(
+      "compaction-model",
+      "the blast compaction model driven by P_in(t) follows the simulated R_in, R_BW up to mid-ring",
+      "Sec. 6, Fig. 19", "good agreement",
+      "per run (wave_studies/fig19_compaction/compaction.csv): model / run - 1 of the BW's transit from the "
+      "DW's "
+      "arrival to r~ = 0.5 and of the inner surface's displacement then; agrees where the seeds' mean lies "
+      "within "
+      "twice the run's own realization scatter (sd / mean over the seeds), in each of the paper's Fig. 19 "
+      "systems "
+      "(C-48-150-0.52, 0.69, 0.84 and C-12-50-0.84); the other systems are listed");
+  int judged = 0, within = 0;
+  std::set<std::string> systems;
+  for (const auto& s : m.systems_with("mid_transit_model_over_run_minus_1"))
+    systems.insert(model::format_label(s));
+  for (const auto& label : systems) {
+    const bool figure = detail::listed(detail::compaction_figure_systems(), label);
+    std::string row;
+    for (const auto& [name, difference, run] :
+         {std::tuple{"BW transit", "mid_transit_model_over_run_minus_1", "mid_transit_run"},
+          std::tuple{"R_in shift", "mid_r_in_model_over_run_minus_1", "mid_r_in_run"}}) {
+      const auto w = detail::within_scatter(m, label, difference, run);
+      if (!w) continue;
+      if (figure) {
+        ++judged;
+        within += w->within;
+      }
+      row += fmt::format("{}{} {:+.1f} +- {:.1f} % (scatter {:.1f} %)", row.empty() ? "" : ", ", name,
+                         100.0 * *w->difference.mean, 100.0 * w->difference.sd.value_or(0.0),
+                         100.0 * w->scatter);
+    }
+    if (!row.empty())
+      c.ours += fmt::format("{}{}{} (n = {}): {}", c.ours.empty() ? "" : "; ", label,
+                            figure ? "" : " [not in Fig. 19]", m.runs(label, "mid_transit_run").size(), row);
+  }
+  c.ours = fmt::format("{} of {} comparisons in the Fig. 19 systems within the scatter: {}", within, judged,
+                       c.ours);
+  c.verdict = judged == 0 ? Verdict::not_measured : within == judged ? Verdict::agrees : Verdict::differs;
+
+  auto level = ordering_set_claim(
+      m, "pd-bw", "P_d,BW of Eq. 28 is higher for smaller phi0 and R_in,0", "Sec. 6, Fig. 20", "ordering",
+      {{"P_d_BW_mid_Pa", detail::phi0_and_rin_orderings(m, "P_d_BW_mid_Pa", true)}},
+      "the model's P_d,BW when its BW is at r~ = 0.5, per run "
+      "(wave_studies/fig19_compaction/compaction.csv); the "
+      "loosest against the densest C-12-50-X and C-48-150-X, and C-12-50-X against C-48-150-X at each phi0");
+  level.ours += detail::ring_series_means(m, "P_d_BW_mid_Pa");
+  // The same orderings of rho_p phi_comp u^2, the form of the runs' P_d (Eq. 33): not the verdict,
+  // which judges Eq. 28 as printed, but where the difference comes from.
+  if (!m.systems_with("P_d_momentum_mid_Pa").empty()) {
+    const auto alternative = ordering_set_claim(
+        m, "", "", "", "",
+        {{"P_d_momentum_mid_Pa", detail::phi0_and_rin_orderings(m, "P_d_momentum_mid_Pa", true)}});
+    level.ours +=
+        "; with the grains' speed u in place of V_BW in Eq. 28 (rho_p phi_comp u^2, the form of Eq. 33; "
+        "by Eq. 22 P_d,BW (phi_comp - phi0) / phi_comp): " +
+        alternative.ours;
+  }
+
+  Claim power = open_claim(
+      "pd-bw-power", "P_d,BW of Eq. 28 decays as a power law of r~", "Sec. 6, Fig. 20", "power law",
+      "the model's P_d,BW over 0.1 <= r~ <= 0.9 per run: ln P_d against ln r~ (power law) and against r~ "
+      "(exponential), least squares; a system agrees if its exponent lies 2 se below 0 and the power law "
+      "fits better (larger mean R^2); judged in the paper's Fig. 20 systems (C-48-150-0.52, C-48-150-0.84, "
+      "C-12-50-0.84), the others listed");
+  int systems_power = 0, agree_power = 0;
+  for (const auto& s : m.systems_with("P_d_BW_exponent")) {
+    const auto label = model::format_label(s);
+    const auto b = summarise(m.runs(label, "P_d_BW_exponent"));
+    const auto r2p = summarise(m.runs(label, "P_d_BW_power_r2")),
+               r2e = summarise(m.runs(label, "P_d_BW_exponential_r2"));
+    if (!b.mean || !r2p.mean || !r2e.mean) continue;
+    const bool decays = ordering_verdict(*difference(b, Estimate{0.0, std::nullopt, 0})) == Verdict::agrees;
+    const bool ok = decays && *r2p.mean >= *r2e.mean;
+    const bool figure = detail::listed(detail::dynamic_pressure_figure_systems(), label);
+    systems_power += figure;
+    agree_power += figure && ok;
+    power.ours += fmt::format("{}{}{}: exponent {}, R^2 {:.3f} (power) vs {:.3f} (exponential){}",
+                              power.ours.empty() ? "" : "; ", label, figure ? "" : " [not in Fig. 20]",
+                              format_estimate(b), *r2p.mean, *r2e.mean, ok ? "" : " (not a power-law decay)");
+  }
+  power.ours = fmt::format("{} of {} Fig. 20 systems: {}", agree_power, systems_power, power.ours);
+  power.verdict = systems_power == 0             ? Verdict::not_measured
+                  : agree_power == systems_power ? Verdict::agrees
+                  : agree_power == 0             ? Verdict::differs
+                                                 : Verdict::inconclusive;
+  return {std::move(c), std::move(level), std::move(power)};
+}
+
+/// The statements of Figs. 10-20 from the wave studies' per-run tables; where a study's table is
 /// absent its statements stay "needs a study".
 inline std::vector<Claim> study_claims(const StudyMetrics& m) {
-  std::vector<Claim> claims;
+  std::vector<Claim> claims = profile_claims(m);
   const std::string inner_note =
       "per run: the largest V~_in, and Dt~_1/2 from the peak of P_in to half of it "
       "(wave_studies/fig13_inner_surface/inner_surface_metrics.csv)";
@@ -691,6 +951,8 @@ inline std::vector<Claim> study_claims(const StudyMetrics& m) {
         more.ours += "; " + means;
     claims.push_back(std::move(more));
   }
+  for (auto& c : duration_claims(m)) claims.push_back(std::move(c));
+  for (auto& c : compaction_claims(m)) claims.push_back(std::move(c));
   return claims;
 }
 
@@ -1102,29 +1364,8 @@ inline std::vector<Claim> paper_claims(const Table2& table, const StudyMetrics& 
     }
   }
 
-  // --- Statements about quantities table2.csv does not hold.
-  claims.push_back(detail::needs_study("peak-phi0",
-                                       "<P_peak> and the peak amplitude fall with smaller phi0; <u_p> of "
-                                       "the compacted grains rises",
-                                       "Sec. 5.2, Fig. 10a-b", "ordering",
-                                       "needs the fig10/11 profiles (scripts/plot_fig10_11_profiles.py)"));
-  claims.push_back(detail::needs_study("peak-rin",
-                                       "a smaller R_in,0 gives a lower <P_peak>, slower compacted grains "
-                                       "and a lower compacted fraction",
-                                       "Sec. 5.2, Fig. 11a-c", "ordering", "needs the fig10/11 profiles"));
+  // --- Statements about quantities table2.csv does not hold: the studies' per-run tables.
   for (auto& c : study_claims(studies)) claims.push_back(std::move(c));
-  claims.push_back(detail::needs_study("durations", "the durations Dt~_I..III follow Eqs. 15-17",
-                                       "Sec. 5.3, Fig. 17", "consistent",
-                                       "needs the fig17 duration study (pressure histories per band)"));
-  claims.push_back(detail::needs_study("compaction-model",
-                                       "the blast compaction model driven by P_in(t) follows the "
-                                       "simulated R_in, R_BW up to mid-ring",
-                                       "Sec. 6, Fig. 19", "good agreement", "needs the fig19 study"));
-  claims.push_back(
-      detail::needs_study("pd-bw",
-                          "P_d,BW of Eq. 28 is higher for smaller phi0 and R_in,0 and decays as a "
-                          "power law",
-                          "Sec. 6, Fig. 20", "ordering", "needs the fig20 study"));
   return claims;
 }
 

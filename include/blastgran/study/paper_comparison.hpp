@@ -4,6 +4,7 @@
 // (text in, text out), so that the numbers it prints are tested against table2.csv's.
 #include <blastgran/model/system_model.hpp>
 #include <blastgran/study/claims.hpp>
+#include <blastgran/study/study_metrics.hpp>
 #include <blastgran/study/sweep_table_read.hpp>
 
 #include <fmt/core.h>
@@ -93,7 +94,7 @@ inline std::string comparison_markdown(const SweepDescription& sweep, const Tabl
 
 /// The report of several sweep folders merged into one table (`blastgran report DIR DIR...
 /// --out-dir D`): one sentence per sweep; `note` as --note; `studies` the wave studies' per-run
-/// tables (report --studies) for the statements about Figs. 12-14.
+/// tables (report --studies) for the statements about Figs. 10-20.
 inline std::string comparison_markdown(const std::vector<SweepDescription>& sweeps, const std::string& note,
                                        const Table2& table, const RunStatusCounts& statuses,
                                        const std::vector<ReportFigure>& figures,
@@ -133,9 +134,9 @@ inline std::string comparison_markdown(const std::vector<SweepDescription>& swee
   if (!note.empty()) md += note + (note.ends_with('\n') ? "\n" : "\n\n");
   if (!studies.empty())
     md +=
-        "The statements about Figs. 12-14 are read off the wave studies' per-run tables (`blastgran report "
-        "--studies`: peak_decay_metrics.csv, inner_surface_metrics.csv, front_width_metrics.csv), made from "
-        "the same runs.\n\n";
+        "The statements about Figs. 10-20 are read off the wave studies' per-run tables (`blastgran report "
+        "--studies`: " +
+        study_metrics_list() + "), made from the same runs.\n\n";
   return md + detail::comparison_body(table, statuses, figures, studies);
 }
 

@@ -1,12 +1,18 @@
 #pragma once
 // Per-run numbers of the wave studies that table2.csv does not hold, as their plot scripts write
 // them (one row per run: label, seed, then named quantities; an empty cell: the run has none):
+//  * fig10_11_profiles/profile_metrics.csv (scripts/plot_fig10_11_profiles.py): the profiles' peak
+//    pressure and amplitude, the compacted grains' speed and fraction at t~ = 1.7 and 2.6;
 //  * fig12_peak_decay/peak_decay_metrics.csv (scripts/plot_fig12_peak_decay.py): the decay rates
 //    of <P_peak> and <P_d,peak> with r~ and their ratio;
 //  * fig13_inner_surface/inner_surface_metrics.csv (scripts/plot_fig13_inner_surface.py): the
 //    largest V~_in and the half-time of P_in;
 //  * fig14_front_width/front_width_metrics.csv (scripts/plot_fig14_front_width.py): how fast the
-//    blast front widens with distance.
+//    blast front widens with distance;
+//  * fig17_durations/duration_metrics.csv (examples/fig17_durations): the bands' durations against
+//    Eqs. 15-17;
+//  * fig19_compaction/compaction.csv (examples/fig19_compaction): the blast compaction model against
+//    the run up to mid-ring, and its P_d,BW (Figs. 19-20).
 // The claims report (study/claims.hpp) summarises them per system. Bounded and strict as the sweep
 // tables' reader (study/sweep_table_read.hpp), whose splitter and cell parser it shares.
 #include <blastgran/model/label.hpp>
@@ -109,17 +115,78 @@ inline void parse_study_metrics(std::string_view text, const std::string& source
   into.sources.push_back(source);
 }
 
+/// The columns of plot_fig10_11_profiles.py's profile_metrics.csv after label and seed.
+inline std::vector<std::string> profile_metric_columns() {
+  std::vector<std::string> out;
+  for (const std::string t : {"t17", "t26"})
+    for (const auto& q :
+         {"P_peak_" + t + "_Pa", "P_amplitude_" + t + "_Pa", "u_p_peak_" + t + "_m_s", "phi_peak_" + t})
+      out.push_back(q);
+  return out;
+}
+
+/// The columns of fig17_durations' duration_metrics.csv after label and seed.
+inline std::vector<std::string> duration_metric_columns() {
+  std::vector<std::string> out;
+  for (const char* d : {"dt_I", "dt_II", "dt_III"})
+    for (const char* q : {"_bands", "_rel_q25", "_rel_median", "_rel_q75", "_resolution"})
+      out.push_back(std::string(d) + q);
+  return out;
+}
+
+/// The columns of fig19_compaction's compaction.csv after label and seed.
+inline std::vector<std::string> compaction_metric_columns() {
+  return {"phi0",
+          "phi_comp",
+          "t_start",
+          "V_BW_run",
+          "V_BW_model",
+          "model_over_run_minus_1",
+          "t_BW_out_run",
+          "t_BW_out_model",
+          "model_reached_outer",
+          "mid_transit_run",
+          "mid_transit_model",
+          "mid_transit_model_over_run_minus_1",
+          "mid_r_in_run",
+          "mid_r_in_model",
+          "mid_r_in_model_over_run_minus_1",
+          "P_d_BW_mid_Pa",
+          "P_d_BW_exponent",
+          "P_d_BW_power_r2",
+          "P_d_BW_exponential_r2",
+          "P_d_momentum_mid_Pa"};
+}
+
 /// The per-run tables under a wave-studies folder (render_figures.py's D/wave_studies) that exist;
 /// none found gives empty metrics (the claims then stay "needs a study").
+/// The wave studies' per-run tables: each file under the studies folder and its writer's columns
+/// after label and seed.
+struct StudyMetricsFile {
+  std::string path;  // relative to the studies folder
+  std::vector<std::string> columns;
+};
+inline std::vector<StudyMetricsFile> study_metrics_files() {
+  return {{"fig10_11_profiles/profile_metrics.csv", profile_metric_columns()},
+          {"fig12_peak_decay/peak_decay_metrics.csv",
+           {"P_peak_decay_rate", "Pd_peak_decay_rate", "P_peak_tempered_rate", "Pd_peak_tempered_rate",
+            "Pd_over_P"}},
+          {"fig13_inner_surface/inner_surface_metrics.csv", {"V_in_peak", "P_in_half_time"}},
+          {"fig14_front_width/front_width_metrics.csv", {"front_widening"}},
+          {"fig17_durations/duration_metrics.csv", duration_metric_columns()},
+          {"fig19_compaction/compaction.csv", compaction_metric_columns()}};
+}
+
+/// "fig10_11_profiles/profile_metrics.csv, ...": the tables' paths, for messages.
+inline std::string study_metrics_list() {
+  std::string out;
+  for (const auto& f : study_metrics_files()) out += (out.empty() ? "" : ", ") + f.path;
+  return out;
+}
+
 inline StudyMetrics read_study_metrics(const std::filesystem::path& studies) {
   StudyMetrics metrics;
-  const std::vector<std::pair<const char*, std::vector<std::string>>> files = {
-      {"fig12_peak_decay/peak_decay_metrics.csv",
-       {"P_peak_decay_rate", "Pd_peak_decay_rate", "P_peak_tempered_rate", "Pd_peak_tempered_rate",
-        "Pd_over_P"}},
-      {"fig13_inner_surface/inner_surface_metrics.csv", {"V_in_peak", "P_in_half_time"}},
-      {"fig14_front_width/front_width_metrics.csv", {"front_widening"}}};
-  for (const auto& [file, columns] : files) {
+  for (const auto& [file, columns] : study_metrics_files()) {
     const auto path = studies / file;
     if (std::filesystem::is_regular_file(path))
       parse_study_metrics(io::read_regular_file(path, max_sweep_table_bytes, "study metrics table"),
