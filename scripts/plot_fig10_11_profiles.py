@@ -1,16 +1,21 @@
 #!/usr/bin/env python3
 """Figs. 10-11: <P>, <u_p>, <phi_p> against r~ at t~ = 1.7, 2.6, 3.98 (mean over seeds); writes the
 PNG and profile_metrics.csv, one row per run, from the run's profiles at the sample nearest the
-paper's times t~ = 1.7 (Fig. 10) and 2.6 (Fig. 11):
-  * P_peak: the largest <P> of the profile;
-  * P_amplitude: the peak's height above the lowest <P> between the inner surface and the peak (the
-    drop the TEW_t makes behind the BW; 0 where the peak is the innermost band);
-  * u_p_peak: the largest <u_p>, the blast-compacted grains' speed at the front;
+paper's times t~ = 1.7 (Fig. 10) and 2.6 (Fig. 11), over the bands beyond the inner surface's
+margin (r~ > r~_in + 0.05: the innermost, sparsely filled band can hold the largest <P> of the
+profile; the compacted-fraction margin of diag/compaction_check.hpp):
+  * P_peak: the largest <P>, the pressure peak at the BW;
+  * P_amplitude: the peak's height above the lowest <P> behind it (between the margin and the peak:
+    the drop the TEW_t makes behind the BW, or 0 where the pressure rises all the way to the peak);
+  * u_p_peak: the largest <u_p>, the blast-compacted grains' speed;
   * phi_peak: the largest <phi_p>, the fraction the BW compacts the grains to;
-empty where the run's record ends before the time (the report's claims peak-phi0 and peak-rin read it).
+empty where the record ends before that time or the BW has left the ring by then (t~ > t~_BW,out
+of the run's waves.json: its profile is the unloading ring, not the BW's). The report's claims
+peak-phi0 and peak-rin read the table.
 Usage: plot_fig10_11_profiles.py OUTDIR"""
 import csv
 import glob
+import json
 import os
 import sys
 import warnings
@@ -30,7 +35,7 @@ def load_field(path):
     t = np.unique(data[:, 0])
     r = data[: len(data) // len(t), 1]
     shape = (len(t), len(r))
-    return t, r, {k: data[:, c].reshape(shape) for k, c in (("P", 2), ("u", 4), ("phi", 5))}
+    return t, r, {k: data[:, c].reshape(shape) for k, c in (("P", 2), ("u", 4), ("phi", 5), ("r_inner", 6))}
 
 
 def on_grid(r, r_seed, values):
@@ -44,20 +49,32 @@ def on_grid(r, r_seed, values):
     return out
 
 
-def profile_metrics(t, field, time):
-    """P_peak, P_amplitude, u_p_peak, phi_peak of the profile nearest t~ = time (nan past the record)."""
-    if t[-1] < time - 0.05:
-        return [float("nan")] * 4
+INNER_MARGIN = 0.05  # r~ beyond the inner surface where the profile's bands are read
+
+
+def profile_metrics(t, r, field, time, t_bw_out):
+    """P_peak, P_amplitude, u_p_peak, phi_peak of the profile nearest t~ = time, over the bands beyond
+    the inner margin (nan past the record, once the BW has left the ring, or with no band)."""
+    none = [float("nan")] * 4
+    if t[-1] < time - 0.05 or not time <= t_bw_out:
+        return none
     k = int(np.argmin(abs(t - time)))
     p, u, phi = field["P"][k], field["u"][k], field["phi"][k]
-    finite = np.nonzero(np.isfinite(p))[0]
-    if finite.size == 0:
-        return [float("nan")] * 4
-    at = finite[int(np.argmax(p[finite]))]
-    behind = p[finite[finite <= at]]
+    beyond = r > field["r_inner"][k][0] + INNER_MARGIN
+    bands = np.nonzero(beyond & np.isfinite(p))[0]
+    if bands.size == 0:
+        return none
+    at = bands[int(np.argmax(p[bands]))]
+    behind = p[bands[bands <= at]]
     with warnings.catch_warnings():  # a profile with no finite u_p or phi_p gives nan
         warnings.simplefilter("ignore", RuntimeWarning)
-        return [float(p[at]), float(p[at] - behind.min()), float(np.nanmax(u)), float(np.nanmax(phi))]
+        return [float(p[at]), float(p[at] - behind.min()), float(np.nanmax(u[beyond])), float(np.nanmax(phi[beyond]))]
+
+
+def t_bw_out(run_folder):
+    """t~_BW,out of the run (its waves.json), inf where the BW never reached the outer surface."""
+    value = json.load(open(os.path.join(run_folder, "waves.json"))).get("t_BW_out")
+    return float(value) if value is not None else float("inf")
 
 
 def write_metrics(out, rows):
@@ -77,9 +94,10 @@ def main(out):
     for row, label in zip(axes, labels):
         paths = sorted(glob.glob(os.path.join(out, label, "seed*", "field.csv")))
         fields = [load_field(p) for p in paths]
-        for path, (t, _, f) in zip(paths, fields):
+        for path, (t, r, f) in zip(paths, fields):
             seed = os.path.basename(os.path.dirname(path))[len("seed"):]
-            metrics.append([label, seed] + [x for time, _ in METRIC_TIMES for x in profile_metrics(t, f, time)])
+            out_time = t_bw_out(os.path.dirname(path))
+            metrics.append([label, seed] + [x for time, _ in METRIC_TIMES for x in profile_metrics(t, r, f, time, out_time)])
         for ax, (key, unit, scale) in zip(row, (("P", "<P> [GPa]", 1e-9), ("u", "<u_p> [m/s]", 1.0),
                                                 ("phi", "<phi_p>", 1.0))):
             for time in TIMES:

@@ -2,7 +2,8 @@
 //  * dynamic_pressure_decay fits ln P_d,BW against ln r~ and against r~ over 0.1 <= r~ <= 0.9: an
 //    exact power law gives its exponent and R^2 = 1 for the power law (and below 1 for the
 //    exponential), an exact exponential the reverse; P_d,BW at mid-ring is the first sample at or
-//    beyond r~ = 0.5, and rho_p phi_comp u^2 is P_d,BW (phi_comp - phi0) / phi_comp (Eq. 22);
+//    beyond r~ = 0.5, and rho_p phi_comp u^2, from the sample's own u and V_BW, is P_d,BW (phi_comp -
+//    phi0) / phi_comp (Eq. 22) on samples that obey it;
 //  * crossing_time interpolates a trajectory linearly between its points.
 // Tolerances: the fits are exact up to rounding in sums over a few hundred points (1e-12).
 #include <blastgran/diag/compaction_check.hpp>
@@ -28,6 +29,8 @@ diag::CompactionCheck model_with(const std::function<double(double)>& p) {
     model::BlastCompactionSample s;
     s.R_BW_m = R_in0_m + r * (R_out0_m - R_in0_m);
     s.P_d_BW_Pa = p(r);
+    s.V_BW_m_s = 400.0;  // u / V_BW = (phi_comp - phi0) / phi_comp = 0.25 (Eq. 22)
+    s.u_BW_m_s = 100.0;
     check.model.push_back(s);
   }
   return check;

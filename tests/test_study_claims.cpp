@@ -621,11 +621,13 @@ TEST_CASE("Fig. 17: a duration follows Eqs. 15-17 where the line passes through 
   for (const char* id : {"durations-I", "durations-II", "durations-III"})
     CHECK(claim_of(study::paper_claims(study::Table2{}), id).verdict == Verdict::needs_study);
   // Per duration: bands, q25, median, q75 of model / run - 1, and the relative resolution.
-  //  I: quartiles [-10, +10] % around +2 %: consistent; shifted by +15 % ([+5, +25]): not, unless
-  //     the arrival times resolve no better than the 17 % median;
-  //  II: the model 3 % above the run on every band ([+2, +4] %) with a 5 % resolution: consistent;
-  //  III: [-20, -5] % around -10 % with a 5 % resolution: not.
-  const auto claims = [](double dt_I_shift, double dt_I_resolution) {
+  //  I: quartiles [-10, +10] % around +2 %: consistent through the spread; shifted by +15 %
+  //     ([+5, +25]): off, unless the arrival times resolve no better than the 17 % median;
+  //  II: the model 3 % above the run on every band ([+2, +4] %) with a 5 % resolution: consistent
+  //     only within the resolution;
+  //  III: [-20, -5] % around -10 % with a 5 % resolution: off.
+  // A second system (`second`) has II through the spread ([-1, +4] %), I and III as the first's.
+  const auto claims = [](double dt_I_shift, double dt_I_resolution, bool second) {
     std::vector<std::string> rows;
     for (const auto& r :
          three_seeds("C-12-50-0.84",
@@ -633,23 +635,48 @@ TEST_CASE("Fig. 17: a duration follows Eqs. 15-17 where the line passes through 
                       0.03, 0.04, 0.05, 4, -0.2, -0.1, -0.05, 0.05},
                      0.0))
       rows.push_back(r);
+    if (second)
+      for (const auto& r : three_seeds(
+               "C-48-150-0.84",
+               {10, -0.1, 0.02, 0.1, 0.05, 12, -0.01, 0.01, 0.04, 0.05, 4, -0.2, -0.1, -0.05, 0.05}, 0.0))
+        rows.push_back(r);
     study::StudyMetrics m;
     study::parse_study_metrics(metrics_csv(header_of(study::duration_metric_columns()), rows), "d.csv", m,
                                study::duration_metric_columns());
     return study::paper_claims(study::Table2{}, m);
   };
-  const auto centred = claims(0.0, 0.05);
+  const auto centred = claims(0.0, 0.05, false);
   CHECK(claim_of(centred, "durations-I").verdict == Verdict::agrees);
   CHECK_THAT(
       claim_of(centred, "durations-I").ours,
-      Catch::Contains("1 of 1 systems consistent (model / run - 1: median [quartiles] over the bands): "
-                      "C-12-50-0.84 +2 % [-10, +10] (resolution 5 %, n = 3)"));
-  CHECK(claim_of(centred, "durations-II").verdict == Verdict::agrees);    // within the resolution
+      Catch::Contains("1 of 1 systems consistent, 1 through the spread and 0 only within the resolution; "
+                      "the model below the run in 0 of 1 (model / run - 1: median [quartiles] over the "
+                      "bands): C-12-50-0.84 +2 % [-10, +10] (resolution 5 %, n = 3)"));
+  // Consistent only within the resolution: the data cannot tell how good the model is.
+  CHECK(claim_of(centred, "durations-II").verdict == Verdict::inconclusive);
+  CHECK_THAT(claim_of(centred, "durations-II").ours,
+             Catch::Contains("+3 % [+2, +4] (resolution 5 %, n = 3) within the resolution"));
   CHECK(claim_of(centred, "durations-III").verdict == Verdict::differs);  // -10 % beyond 5 %
   CHECK_THAT(claim_of(centred, "durations-III").ours,
              Catch::Contains("-10 % [-20, -5] (resolution 5 %, n = 3) off"));
-  CHECK(claim_of(claims(0.15, 0.05), "durations-I").verdict == Verdict::differs);
-  CHECK(claim_of(claims(0.15, 0.2), "durations-I").verdict == Verdict::agrees);  // 17 % within 20 %
+  CHECK_THAT(claim_of(centred, "durations-III").ours, Catch::Contains("the model below the run in 1 of 1"));
+  // One system through the spread and one within the resolution: agrees.
+  CHECK(claim_of(claims(0.0, 0.05, true), "durations-II").verdict == Verdict::agrees);
+  // III off in both systems, I off in one of two (not most): differs.
+  CHECK(claim_of(claims(0.0, 0.05, true), "durations-III").verdict == Verdict::differs);
+  CHECK(claim_of(claims(0.15, 0.05, true), "durations-I").verdict == Verdict::differs);
+  CHECK(claim_of(claims(0.15, 0.05, false), "durations-I").verdict == Verdict::differs);
+  CHECK(claim_of(claims(0.15, 0.2, false), "durations-I").verdict ==
+        Verdict::inconclusive);  // 17 % within 20 %
+  // A table with a median but no quartiles (a hand-made one) is passed over, not read.
+  study::StudyMetrics holes;
+  study::parse_study_metrics(
+      metrics_csv(header_of(study::duration_metric_columns()),
+                  {"C-12-50-0.84,1,10,,0.1,,0.05,12,-0.05,0.0,0.05,0.05,4,-0.2,-0.1,-0.05,0.05"}),
+      "h.csv", holes, study::duration_metric_columns());
+  CHECK(claim_of(study::paper_claims(study::Table2{}, holes), "durations-I").verdict ==
+        Verdict::not_measured);
+  CHECK(claim_of(study::paper_claims(study::Table2{}, holes), "durations-II").verdict == Verdict::agrees);
 }
 
 TEST_CASE("Figs. 19-20: the compaction model within the runs' scatter; P_d,BW's level and decay",
@@ -659,12 +686,13 @@ TEST_CASE("Figs. 19-20: the compaction model within the runs' scatter; P_d,BW's 
   const auto columns = study::compaction_metric_columns();
   // A compaction.csv row: the run's transit and R_in shift 1.0 (three_seeds' step 0.02 on every
   // column: a 2 % realization scatter), the model's relative differences d_transit and d_rin, P_d,BW
-  // at mid-ring, its exponent and the two fits' R^2.
-  const auto row = [](double d_transit, double d_rin, double P_mid, double exponent, double r2_power,
-                      double r2_exp) {
-    return std::vector<double>{0.5,   0.7,   0.7,      0.2,      0.2,       0.0,       5.0,
-                               5.0,   1.0,   1.0,      1.0,      d_transit, 1.0,       1.0,
-                               d_rin, P_mid, exponent, r2_power, r2_exp,    P_mid / 10};
+  // at mid-ring, its exponent and the two fits' R^2, and the field's resolution of both comparisons.
+  double resolution = 0.0;  // of the transit and of the inner surface, relative
+  const auto row = [&resolution](double d_transit, double d_rin, double P_mid, double exponent,
+                                 double r2_power, double r2_exp) {
+    return std::vector<double>{0.5,      0.7,      0.7,    0.2,        0.2,        0.0,       5.0,   5.0,
+                               1.0,      1.0,      1.0,    d_transit,  1.0,        1.0,       d_rin, P_mid,
+                               exponent, r2_power, r2_exp, P_mid / 10, resolution, resolution};
   };
   // A model 3 % off lies within 2 x 2 %, 6 % off does not.
   const auto claims = [&](double dense_transit, double P_loose, double r2_exp) {
@@ -683,9 +711,17 @@ TEST_CASE("Figs. 19-20: the compaction model within the runs' scatter; P_d,BW's 
   const auto& model = claim_of(good, "compaction-model");
   CHECK(model.verdict == Verdict::agrees);
   // 3 Fig. 19 systems x 2 comparisons; C-12-50-0.52 (50 % off) listed but not judged.
-  CHECK_THAT(model.ours, Catch::StartsWith("6 of 6 comparisons in the Fig. 19 systems within the scatter"));
+  CHECK_THAT(model.ours,
+             Catch::StartsWith("6 of 6 comparisons in the Fig. 19 systems within the scatter or resolution"));
   CHECK_THAT(model.ours, Catch::Contains("C-12-50-0.52 [not in Fig. 19] (n = 3): BW transit +50.0"));
   CHECK(claim_of(claims(0.06, 2e6, 0.9), "compaction-model").verdict == Verdict::differs);
+  // ... unless the field resolves no better than 7 %: then 6 % off is within what it can tell.
+  resolution = 0.07;
+  CHECK(claim_of(claims(0.06, 2e6, 0.9), "compaction-model").verdict == Verdict::agrees);
+  CHECK_THAT(
+      claim_of(claims(0.06, 2e6, 0.9), "compaction-model").ours,
+      Catch::Contains("C-48-150-0.84 (n = 3): BW transit +6.0 +- 2.0 % (scatter 2.0 %, resolution 7.0 %)"));
+  resolution = 0.0;
   // P_d,BW at mid-ring: loose 2e6 > dense 1e6 (C-48-150), 3e6 > 1.5e6 (C-12-50), and C-12-50 above
   // C-48-150 at 0.52 and 0.84: 4 of 4. Loose at 0.5e6: the phi0 orderings turn opposite.
   CHECK(claim_of(good, "pd-bw").verdict == Verdict::agrees);

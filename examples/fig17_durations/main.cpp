@@ -8,10 +8,9 @@
 // a wave the model needs, which is then named in OUT/runs.csv, with the RW speed used),
 // OUT/duration_metrics.csv (one row per run: for each of Dt~_I..III the number of bands with both a
 // measured and a modelled duration, the quartiles of model / run - 1 over them, and the median
-// over them of the arrival times' resolution relative to the duration: a band's width crossed at
-// the slowest of the model's waves, plus one sample interval; the report's claims durations-*
-// read it) and renders scripts/plot_fig17_durations.py (argument vector, no
-// shell) into OUT/fig17_durations.png.
+// over them of the duration's resolution relative to the duration: half a band's crossing by each
+// of its two waves, plus one sample interval; the report's claims durations-* read it) and renders
+// scripts/plot_fig17_durations.py (argument vector, no shell) into OUT/fig17_durations.png.
 #include <blastgran/diag/run_analysis.hpp>
 #include <blastgran/io/atomic_file.hpp>
 #include <blastgran/io/json_read.hpp>
@@ -119,14 +118,17 @@ int main(int argc, char** argv) {
       const auto waves = wave_model(analysis.waves, missing, rw);
       runs += fmt::format("{},{},{},{},{}\n", label, seed, waves ? 1 : 0, rw, missing);
       std::array<BandDeviations, 3> deviations;  // per band, for Dt~_I..III
-      // An arrival is known to within the time the slowest modelled wave takes to cross a band,
-      // plus one sample interval (t~); a duration is the difference of two arrivals.
+      // An arrival in a band is known to within half the time its wave takes to cross the band and
+      // half a sample interval (t~); a duration is the difference of two arrivals: Dt~_I of the BW
+      // and TEW_t, Dt~_II of the TEW_t and RW, Dt~_III of the BW and RW.
       const auto& bands = analysis.waves.bands;
-      const double arrival_resolution =
-          waves && bands.size() > 1 && field.samples() > 1
-              ? (bands[1].r - bands[0].r) / std::min({waves->V_BW, waves->V_TEW_t, waves->V_RW}) +
-                    (field.t[1] - field.t[0])
-              : 0.0;
+      std::array<double, 3> resolution{};
+      if (waves && bands.size() > 1 && field.samples() > 1) {
+        const double band = bands[1].r - bands[0].r, sample = field.t[1] - field.t[0];
+        const auto of = [&](double V_a, double V_b) { return 0.5 * band * (1.0 / V_a + 1.0 / V_b) + sample; };
+        resolution = {of(waves->V_BW, waves->V_TEW_t), of(waves->V_TEW_t, waves->V_RW),
+                      of(waves->V_BW, waves->V_RW)};
+      }
       for (std::size_t k = 0; k < analysis.waves.bands.size(); ++k) {
         const auto& measured = analysis.histories[k].durations;
         const double r = analysis.waves.bands[k].r;
@@ -142,7 +144,7 @@ int main(int argc, char** argv) {
           if (const auto& run_dt = *pairs[q][0], &model_dt = *pairs[q][1];
               run_dt && model_dt && std::isfinite(*run_dt) && std::isfinite(*model_dt) && *run_dt > 0.0) {
             deviations[q].relative.push_back(*model_dt / *run_dt - 1.0);
-            deviations[q].resolution.push_back(arrival_resolution / *run_dt);
+            deviations[q].resolution.push_back(resolution[std::size_t(q)] / *run_dt);
           }
       }
       if (waves) metrics += metrics_row(label, seed, deviations);

@@ -58,7 +58,7 @@ std::string study_run(const fs::path& run, const fs::path& out) {
   const auto check = diag::compaction_check(field, analysis.waves, *phi0, *density, int(*dimension));
   if (!check.skipped.empty()) {
     fmt::print("  {}: skipped: {}\n", name, check.skipped);
-    return fmt::format("{},{},{},,,,,,,,,,,,,,,,,,,\n", label, seed, cell(*phi0));
+    return fmt::format("{},{},{},,,,,,,,,,,,,,,,,,,,,\n", label, seed, cell(*phi0));
   }
   const fs::path dir = out / name;
   io::ensure_folder(dir);
@@ -98,7 +98,7 @@ std::string study_run(const fs::path& run, const fs::path& out) {
   const auto decay = diag::dynamic_pressure_decay(check, xy);
   fmt::print("  {}: phi0 {:.4f}, phi_comp {:.4f}, V~_BW {:.4f} (run) vs {:.4f} (model, {:+.1f} %)\n", name,
              *phi0, check.phi_comp, check.V_BW_measured, check.V_BW_model, 100.0 * difference);
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", label, seed,
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", label, seed,
                      cell(*phi0), cell(check.phi_comp), cell(check.t0_scaled), cell(check.V_BW_measured),
                      cell(check.V_BW_model), cell(difference),
                      check.t_BW_out_measured ? cell(*check.t_BW_out_measured) : std::string(),
@@ -106,7 +106,8 @@ std::string study_run(const fs::path& run, const fs::path& out) {
                      finite(transit_model), finite(relative(transit_model, transit_run)), finite(r_in_run),
                      finite(r_in_model), finite(relative(r_in_model, r_in_run)), finite(decay.P_d_mid_Pa),
                      finite(decay.exponent), finite(decay.power_r2), finite(decay.exponential_r2),
-                     finite(decay.P_d_momentum_mid_Pa));
+                     finite(decay.P_d_momentum_mid_Pa), finite(check.mid_transit_resolution),
+                     finite(check.mid_r_in_resolution));
 }
 
 }  // namespace
@@ -122,7 +123,8 @@ int main(int argc, char** argv) {
         "t_BW_out_model,model_reached_outer,mid_transit_run,mid_transit_model,mid_transit_model_over_run_"
         "minus_1,"
         "mid_r_in_run,mid_r_in_model,mid_r_in_model_over_run_minus_1,P_d_BW_mid_Pa,P_d_BW_exponent,"
-        "P_d_BW_power_r2,P_d_BW_exponential_r2,P_d_momentum_mid_Pa\n";
+        "P_d_BW_power_r2,P_d_BW_exponential_r2,P_d_momentum_mid_Pa,mid_transit_resolution,mid_r_in_"
+        "resolution\n";
     for (int i = 2; i < argc; ++i) table += study_run(fs::path(argv[i]), out);
     io::write_file_atomic(out / "compaction.csv", table);
     // The plot script next to the sources (as the other examples find theirs).

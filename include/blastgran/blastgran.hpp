@@ -89,12 +89,14 @@
 #include <blastgran/scene/sector.hpp>
 #include <blastgran/scene/snapshot.hpp>
 
+#include <blastgran/study/claim_rules.hpp>
 #include <blastgran/study/claims.hpp>
 #include <blastgran/study/job_runner.hpp>
 #if defined(BLASTGRAN_HAVE_MPI)  // needs <mpi.h> and an MPI library linked by the user
 #include <blastgran/study/mpi_pool.hpp>
 #endif
 #include <blastgran/study/paper_comparison.hpp>
+#include <blastgran/study/study_claims.hpp>
 #include <blastgran/study/study_metrics.hpp>
 #include <blastgran/study/sweep_folder.hpp>
 #include <blastgran/study/sweep_table.hpp>

@@ -44,11 +44,13 @@ for r in rows:
         evaluated += 1
 assert evaluated == len(rows), (evaluated, len(rows))
 # duration_metrics.csv: per duration the bands with both values, the quartiles of model / run - 1
-# (linear between order statistics) and the median resolution (a band crossed at the slowest
-# modelled wave plus one sample interval, over the run's duration).
+# (linear between order statistics) and the median resolution (half a band's crossing by each of
+# the duration's two waves plus one sample interval, over the run's duration).
 metrics = next(csv.DictReader(open(os.path.join(d, "fig17", "duration_metrics.csv"))))
 times = sorted({float(l.split(",")[0]) for l in open(os.path.join(d, "run", "field.csv")) if l[0].isdigit()})
-resolution = (float(rows[1]["r_scaled"]) - float(rows[0]["r_scaled"])) / min(V_BW, V_TEW, V_RW) + (times[1] - times[0])
+band, sample = float(rows[1]["r_scaled"]) - float(rows[0]["r_scaled"]), times[1] - times[0]
+of = lambda a, b: 0.5 * band * (1 / a + 1 / b) + sample  # each arrival: half a band's crossing, half a sample
+resolution = {"dt_I": of(V_BW, V_TEW), "dt_II": of(V_TEW, V_RW), "dt_III": of(V_BW, V_RW)}
 def quantile(x, q):
     x = sorted(x); at = q * (len(x) - 1); k = int(at)
     return x[k] + (at - k) * (x[k + 1] - x[k]) if k + 1 < len(x) else x[k]
@@ -61,7 +63,7 @@ for q in ("dt_I", "dt_II", "dt_III"):
         continue
     rel = [b / a - 1 for a, b in pairs]
     for name, value in (("_rel_q25", quantile(rel, 0.25)), ("_rel_median", quantile(rel, 0.5)),
-                        ("_rel_q75", quantile(rel, 0.75)), ("_resolution", quantile([resolution / a for a, _ in pairs], 0.5))):
+                        ("_rel_q75", quantile(rel, 0.75)), ("_resolution", quantile([resolution[q] / a for a, _ in pairs], 0.5))):
         assert math.isclose(float(metrics[q + name]), value, rel_tol=1e-5, abs_tol=1e-6), (q + name, metrics[q + name], value)
 print("fig17_durations: %d bands, model evaluated on each; duration_metrics.csv recomputes" % len(rows))
 PY

@@ -12,7 +12,8 @@
 #    and the inner surface then (surfaces.csv); the model's from model.csv, which holds every k-th
 #    sample (to within one of its rows); their relative differences;
 #  - Fig. 20: P_d,BW at mid-ring, the power-law and exponential fits over 0.1 <= r~ <= 0.9 (from
-#    model.csv's rows: within 1 %), and rho_p phi_comp u^2 = P_d,BW (phi_comp - phi0) / phi_comp;
+#    model.csv's rows: within 1 %), and rho_p phi_comp u^2 = P_d,BW (phi_comp - phi0) / phi_comp
+#    (Eq. 22; the example uses the model's own u); the resolutions of the mid-ring comparison;
 #  - the figures exist.
 set -euo pipefail
 exe="$1"; out="$2"
@@ -77,8 +78,8 @@ mt = [float(m["t_scaled"]) for m in model]
 spacing = mt[1] - mt[0]  # model.csv's row spacing in t~
 t_model = next(float(m["t_scaled"]) for m in model if float(m["r_BW_scaled"]) >= 0.5)
 assert t_model - spacing - 1e-9 <= t0 + num("mid_transit_model") <= t_model + 1e-9, (row["mid_transit_model"], t_model - t0)
-after = [m for m in model if float(m["t_scaled"]) >= t_mid]
-lo, hi = sorted((float(after[0]["r_in_scaled"]), float(model[model.index(after[0]) - 1]["r_in_scaled"])))
+first_after = next(k for k, m in enumerate(model) if float(m["t_scaled"]) >= t_mid)
+lo, hi = sorted((float(model[first_after]["r_in_scaled"]), float(model[max(first_after - 1, 0)]["r_in_scaled"])))
 assert lo - 1e-9 <= num("mid_r_in_model") <= hi + 1e-9, (row["mid_r_in_model"], lo, hi)
 for rel, a, b in (("mid_transit_model_over_run_minus_1", "mid_transit_model", "mid_transit_run"),
                   ("mid_r_in_model_over_run_minus_1", "mid_r_in_model", "mid_r_in_run")):
@@ -96,7 +97,16 @@ assert len(fit) >= 10 and math.isclose(num("P_d_BW_exponent"), b, rel_tol=1e-2),
 assert abs(num("P_d_BW_power_r2") - r2p) < 1e-2 and abs(num("P_d_BW_exponential_r2") - r2e) < 1e-2, (row, r2p, r2e)
 p_mid = next(p for r, p in pts if r >= 0.5)
 assert math.isclose(num("P_d_BW_mid_Pa"), p_mid, rel_tol=2e-2), (row["P_d_BW_mid_Pa"], p_mid)
+# The example takes rho_p phi_comp u^2 from the model's own u behind the BW; Eq. 22 says it is
+# P_d,BW (phi_comp - phi0) / phi_comp.
 assert math.isclose(num("P_d_momentum_mid_Pa"), num("P_d_BW_mid_Pa") * (phic - phi0) / phic, rel_tol=1e-6), row
+# Resolutions: a band's crossing at the run's V~_BW plus one sample, over the transit; a band's
+# width over the inner surface's displacement.
+radii = sorted({float(r["r_scaled"]) for r in field})
+band = radii[1] - radii[0]
+assert math.isclose(num("mid_transit_resolution"), (band / num("V_BW_run") + times[1] - times[0]) / num("mid_transit_run"),
+                    rel_tol=1e-6), row
+assert math.isclose(num("mid_r_in_resolution"), band / num("mid_r_in_run"), rel_tol=1e-6), row
 print("fig19_compaction: %d model samples and %d front points recompute; mid-ring and Fig. 20 columns too" % (len(model), len(points)))
 PY
 echo "fig19_compaction: ok"

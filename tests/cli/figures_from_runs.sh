@@ -77,23 +77,32 @@ for name, file, columns in (("fig12_peak_decay", "peak_decay_metrics.csv", ["P_p
             assert r[c] != "" and math.isfinite(float(r[c])), (file, r)
             assert c in ("P_peak_tempered_rate", "Pd_peak_decay_rate", "Pd_peak_tempered_rate",
                          "front_widening") or float(r[c]) > 0, (file, c, r)
-# Figs. 10-11's table: the profile nearest t~ = 1.7 and 2.6 of each run (field.csv), its largest <P>,
-# the peak's height above the lowest <P> inside it, the largest <u_p> and <phi_p>.
+# Figs. 10-11's table: the profile nearest t~ = 1.7 and 2.6 of each run (field.csv), over the bands
+# beyond r~_in + 0.05: its largest <P>, the peak's height above the lowest <P> behind it, the largest
+# <u_p> and <phi_p>; empty once the BW has left the ring (waves.json's t~_BW,out).
 profiles = list(csv.DictReader(open(os.path.join(out, "figs", "wave_studies", "fig10_11_profiles", "profile_metrics.csv"))))
 assert sorted((r["label"], int(r["seed"])) for r in profiles) == sorted(seen), profiles
+read = 0
 for r in profiles:
-    field = [l.split(",") for l in open(os.path.join(out, "sweep", "runs", "%s-s%s" % (r["label"], r["seed"]), "field.csv"))
-             if l[0].isdigit()]
-    times = sorted({float(x[0]) for x in field})
+    run = os.path.join(out, "sweep", "runs", "%s-s%s" % (r["label"], r["seed"]))
+    field = [[float(x) for x in l.split(",")] for l in open(os.path.join(run, "field.csv")) if l[0].isdigit()]
+    t_out = json.load(open(os.path.join(run, "waves.json")))["t_BW_out"]
+    times = sorted({x[0] for x in field})
     for time, tag in ((1.7, "t17"), (2.6, "t26")):
+        names = [n % tag for n in ("P_peak_%s_Pa", "P_amplitude_%s_Pa", "u_p_peak_%s_m_s", "phi_peak_%s")]
+        if t_out is not None and time > t_out:
+            assert all(r[n] == "" for n in names), (r, t_out)
+            continue
         t = min(times, key=lambda x: abs(x - time))
-        sample = [(float(x[2]), float(x[4]), float(x[5])) for x in field if float(x[0]) == t]
-        P = [p for p, _, _ in sample if math.isfinite(p)]
+        sample = [x for x in field if x[0] == t and x[1] > x[6] + 0.05]  # r~ beyond r~_in + 0.05
+        P = [x[2] for x in sample if math.isfinite(x[2])]
         at = P.index(max(P))
-        want = (P[at], P[at] - min(P[: at + 1]), max(u for _, u, _ in sample if math.isfinite(u)),
-                max(f for _, _, f in sample if math.isfinite(f)))
-        for name, value in zip(("P_peak_%s_Pa", "P_amplitude_%s_Pa", "u_p_peak_%s_m_s", "phi_peak_%s"), want):
-            assert math.isclose(float(r[name % tag]), value, rel_tol=1e-9, abs_tol=1e-9), (r, name % tag, value)
+        want = (P[at], P[at] - min(P[: at + 1]), max(x[4] for x in sample if math.isfinite(x[4])),
+                max(x[5] for x in sample if math.isfinite(x[5])))
+        for name, value in zip(names, want):
+            assert math.isclose(float(r[name]), value, rel_tol=1e-9, abs_tol=1e-9), (r, name, value)
+        read += 1
+assert read >= len(profiles), (read, len(profiles))  # at t~ = 1.7 every run's BW is inside the ring
 report = open(os.path.join(out, "figs", "paper_comparison.md")).read()
 def claim_row(cid):
     return next(line for line in report.splitlines() if line.startswith("| %s |" % cid))

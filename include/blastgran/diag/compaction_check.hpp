@@ -40,10 +40,15 @@ struct CompactionCheck {
   double t_BW_out_model = 0.0;              // t0 + the model BW's transit time, in tau
   bool model_reached_outer = false;         // the model's BW reached R_out,0 within max_time
   // Up to mid-ring (Fig. 19's "good agreement"): when the BW reaches r~ = 0.5 in the run (its
-  // fit) and in the model, and the inner surface's r~ at the run's time in the run and the model.
-  double t_BW_mid_measured = 0.0, t_BW_mid_model = 0.0;  // t~
-  double r_in_mid_measured = 0.0, r_in_mid_model = 0.0;  // r~ (0 = the initial inner surface)
-  std::vector<model::BlastCompactionSample> model;       // t_s from t0
+  // trajectory) and in the model, and the inner surface's r~ at the run's time in the run and the
+  // model; what the field resolves of each, relative to the run's transit t~_BW,mid - t0 and to its
+  // inner-surface displacement: a band's crossing at the run's V~_BW plus one sample interval (the
+  // model's drive is held one sample: P_in of sample k0 + floor(t / interval) from t0 = t[k0 - 1]),
+  // and a band's width.
+  double t_BW_mid_measured = 0.0, t_BW_mid_model = 0.0;            // t~
+  double r_in_mid_measured = 0.0, r_in_mid_model = 0.0;            // r~ (0 = the initial inner surface)
+  double mid_transit_resolution = 0.0, mid_r_in_resolution = 0.0;  // relative
+  std::vector<model::BlastCompactionSample> model;                 // t_s from t0
 };
 
 /// Fig. 20: how the model's P_d,BW (Eq. 28) falls with the BW's r~, over 0.1 <= r~ <= 0.9.
@@ -52,8 +57,9 @@ struct DynamicPressureDecay {
   double exponent = std::nan("");        // b of ln P_d = a + b ln r~ (least squares)
   double power_r2 = std::nan("");        // R^2 of that fit ...
   double exponential_r2 = std::nan("");  // ... and of ln P_d = a + c r~ (the alternative decay)
-  // rho_p phi_comp u^2 at mid-ring: Eq. 28 with the grains' speed u in place of V_BW, the form of
-  // the runs' P_d (Eq. 33, a momentum flux); by Eq. 22 it is P_d,BW (phi_comp - phi0) / phi_comp.
+  // rho_p phi_comp u^2 at mid-ring: Eq. 28 with the grains' speed u behind the BW in place of V_BW,
+  // the form of the runs' P_d (Eq. 33, a momentum flux); by Eq. 22 it is P_d,BW (phi_comp - phi0) /
+  // phi_comp.
   double P_d_momentum_mid_Pa = std::nan("");
   int samples = 0;
 };
@@ -159,6 +165,10 @@ inline CompactionCheck compaction_check(const SpaceTimeField& f, const WaveTrack
   out.r_in_mid_model = at_run_mid == out.model.end() || !std::isfinite(t_run_mid)
                            ? std::nan("")
                            : xy.r_scaled(at_run_mid->R_in_m);
+  const double band = f.bands() > 1 ? f.r[1] - f.r[0] : std::nan("");
+  const double transit = t_run_mid - out.t0_scaled;
+  out.mid_transit_resolution = (band / out.V_BW_measured + dt_sample) / transit;
+  out.mid_r_in_resolution = band / out.r_in_mid_measured;
   return out;
 }
 
@@ -172,10 +182,12 @@ inline DynamicPressureDecay dynamic_pressure_decay(const CompactionCheck& check,
     if (const double x = xy.r_scaled(m.R_BW_m); x >= 0.1 && x <= 0.9 && m.P_d_BW_Pa > 0.0) {
       r.push_back(x);
       lnP.push_back(std::log(m.P_d_BW_Pa));
-      if (!std::isfinite(out.P_d_mid_Pa) && x >= 0.5) out.P_d_mid_Pa = m.P_d_BW_Pa;
+      if (!std::isfinite(out.P_d_mid_Pa) && x >= 0.5) {
+        out.P_d_mid_Pa = m.P_d_BW_Pa;
+        out.P_d_momentum_mid_Pa = m.P_d_BW_Pa * m.u_BW_m_s / m.V_BW_m_s;  // rho_p phi_comp V_BW u -> u^2
+      }
     }
   out.samples = int(r.size());
-  out.P_d_momentum_mid_Pa = out.P_d_mid_Pa * (check.phi_comp - check.phi0) / check.phi_comp;
   if (r.size() < 3) return out;
   // R^2 of the straight-line fit y = a + b x, and b.
   const auto fit = [&lnP](const std::vector<double>& x) {

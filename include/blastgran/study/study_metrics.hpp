@@ -155,11 +155,11 @@ inline std::vector<std::string> compaction_metric_columns() {
           "P_d_BW_exponent",
           "P_d_BW_power_r2",
           "P_d_BW_exponential_r2",
-          "P_d_momentum_mid_Pa"};
+          "P_d_momentum_mid_Pa",
+          "mid_transit_resolution",
+          "mid_r_in_resolution"};
 }
 
-/// The per-run tables under a wave-studies folder (render_figures.py's D/wave_studies) that exist;
-/// none found gives empty metrics (the claims then stay "needs a study").
 /// The wave studies' per-run tables: each file under the studies folder and its writer's columns
 /// after label and seed.
 struct StudyMetricsFile {
@@ -184,6 +184,8 @@ inline std::string study_metrics_list() {
   return out;
 }
 
+/// The per-run tables under a wave-studies folder (render_figures.py's D/wave_studies) that exist;
+/// none found gives empty metrics (the claims then stay "needs a study").
 inline StudyMetrics read_study_metrics(const std::filesystem::path& studies) {
   StudyMetrics metrics;
   for (const auto& [file, columns] : study_metrics_files()) {
