@@ -45,9 +45,22 @@ grep -q "C-12-50-0.52 seed 2: skipped, .*not complete (status running)" "$out/fi
 grep -q "C-12-84-0.84: no finished run in the sweeps given; its panel is left out" \
   "$out/figs/wave_studies/fig09_trajectories/study.log" || { echo "figures_from_runs: missing panel not reported" >&2; exit 1; }
 
-/usr/bin/python3 - "$out" <<'PY'
-import csv, json, math, os, sys
+/usr/bin/python3 - "$out" "$scripts" <<'PY'
+import csv, importlib.util, json, math, os, sys
+import numpy as np
 out = sys.argv[1]
+# The profile reading on a hand-made profile: the innermost band (r~ 0.02, inside the margin of
+# the inner surface at 0.0) holds the largest <P> and <u_p>; the peak is read beyond it, at
+# r~ = 0.3, with its height above the lowest <P> behind it (0.5 at r~ = 0.2); past t~_BW,out nothing.
+spec = importlib.util.spec_from_file_location("fig10_11", os.path.join(sys.argv[2], "plot_fig10_11_profiles.py"))
+fig10_11 = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(fig10_11)
+r = np.array([0.02, 0.1, 0.2, 0.3, 0.4])
+row = lambda v: np.array([v])
+field = {"P": row([9.0, 1.0, 0.5, 2.0, 1.5]), "u": row([50.0, 5.0, 4.0, 3.0, np.nan]),
+         "phi": row([0.5, 0.8, 0.85, 0.9, 0.7]), "r_inner": row([0.0] * 5)}
+assert fig10_11.profile_metrics(np.array([1.7]), r, field, 1.7, 3.0) == [2.0, 1.5, 5.0, 0.9]
+assert all(math.isnan(x) for x in fig10_11.profile_metrics(np.array([1.7]), r, field, 1.7, 1.6))
 study = os.path.join(out, "figs", "wave_studies", "fig13_inner_surface")
 labels = {r["system_index"]: r["label"] for r in csv.DictReader(open(os.path.join(study, "systems.csv")))}
 assert sorted(labels.values()) == ["C-12-50-0.52", "C-12-50-0.84"], labels
