@@ -398,6 +398,25 @@ std::string metrics_csv(const std::string& header, const std::vector<std::string
   return text;
 }
 
+/// Three seeds of `label` with `values` (one per column after label and seed), each value wobbling
+/// by -step, 0, +step across the seeds: mean as given, sample sd = step.
+std::vector<std::string> three_seeds(const std::string& label, const std::vector<double>& values,
+                                     double step) {
+  std::vector<std::string> out;
+  for (int seed = 1; seed <= 3; ++seed) {
+    std::string row = fmt::format("{},{}", label, seed);
+    for (double v : values) row += fmt::format(",{}", v + step * (seed - 2));
+    out.push_back(row);
+  }
+  return out;
+}
+
+std::string header_of(const std::vector<std::string>& columns) {
+  std::string out = "label,seed";
+  for (const auto& c : columns) out += "," + c;
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("the wave studies' per-run tables: read strictly, summarised per system", "[study][claims]") {
@@ -455,13 +474,7 @@ TEST_CASE("the Fig. 12-13 orderings from the studies' per-run tables", "[study][
   }
   // Three runs a system; rates 3 +- 0.1 (loosest) ... : every ordering clear by > 2 se.
   const auto rows = [](const std::string& label, double rate, double rate_d, double ratio) {
-    std::vector<std::string> out;
-    for (int seed = 1; seed <= 3; ++seed) {
-      const double wobble = 0.01 * (seed - 2);
-      out.push_back(
-          fmt::format("{},{},{},{},{}", label, seed, rate + wobble, rate_d + wobble, ratio + wobble));
-    }
-    return out;
+    return three_seeds(label, {rate, rate_d, ratio}, 0.01);
   };
   std::vector<std::string> decay;
   for (const auto& [label, rate, rate_d] :
@@ -512,9 +525,7 @@ TEST_CASE("the Fig. 12-13 orderings from the studies' per-run tables", "[study][
                                                               {"C-12-50-0.84", 0.10, 0.22},
                                                               {"C-48-150-0.84", 0.11, 0.18},
                                                               {"S-12-60-0.61", 0.21, 0.14}})
-      for (int seed = 1; seed <= 3; ++seed)
-        inner.push_back(
-            fmt::format("{},{},{},{}", label, seed, v + 0.001 * (seed - 2), half + 0.001 * (seed - 2)));
+      for (const auto& r : three_seeds(label, {v, half}, 0.001)) inner.push_back(r);
     study::StudyMetrics f;
     study::parse_study_metrics(metrics_csv("label,seed,V_in_peak,P_in_half_time", inner), "f.csv", f);
     const auto claims = study::paper_claims(study::Table2{}, f);
@@ -538,11 +549,8 @@ TEST_CASE("the Fig. 14 statements: the front widens, more in looser rings", "[st
   // Slopes 0.5 +- 0.01 (C-12-50-0.52) and 0.05 +- 0.01 (C-12-50-0.84): both widen (2 se = 0.012);
   // the looser more. A narrowing dense ring (-0.05) makes "widens" inconclusive.
   const auto table = [](double dense) {
-    std::vector<std::string> rows;
-    for (int seed = 1; seed <= 3; ++seed) {
-      rows.push_back(fmt::format("C-12-50-0.52,{},{}", seed, 0.5 + 0.01 * (seed - 2)));
-      rows.push_back(fmt::format("C-12-50-0.84,{},{}", seed, dense + 0.01 * (seed - 2)));
-    }
+    auto rows = three_seeds("C-12-50-0.52", {0.5}, 0.01);
+    for (const auto& r : three_seeds("C-12-50-0.84", {dense}, 0.01)) rows.push_back(r);
     study::StudyMetrics m;
     study::parse_study_metrics(metrics_csv("label,seed,front_widening", rows), "w.csv", m);
     return study::paper_claims(study::Table2{}, m);
@@ -556,29 +564,6 @@ TEST_CASE("the Fig. 14 statements: the front widens, more in looser rings", "[st
   CHECK_THAT(claim_of(narrowing, "front-widens").ours, Catch::StartsWith("1 of 2 systems widen, 1 narrow"));
   CHECK(claim_of(narrowing, "front-width").verdict == Verdict::agrees);  // 0.5 > -0.05
 }
-
-namespace {
-
-/// Three seeds of `label` with `values` (one per column after label and seed), each value wobbling
-/// by -step, 0, +step across the seeds: mean as given, sample sd = step.
-std::vector<std::string> three_seeds(const std::string& label, const std::vector<double>& values,
-                                     double step) {
-  std::vector<std::string> out;
-  for (int seed = 1; seed <= 3; ++seed) {
-    std::string row = fmt::format("{},{}", label, seed);
-    for (double v : values) row += fmt::format(",{}", v + step * (seed - 2));
-    out.push_back(row);
-  }
-  return out;
-}
-
-std::string header_of(const std::vector<std::string>& columns) {
-  std::string out = "label,seed";
-  for (const auto& c : columns) out += "," + c;
-  return out;
-}
-
-}  // namespace
 
 TEST_CASE("the Fig. 10-11 statements from the profiles' per-run table", "[study][claims]") {
   for (const char* id : {"peak-phi0", "peak-rin"})

@@ -12,6 +12,7 @@
 //  * front_dynamic_pressure_history: Eq. 29, the run's dynamic pressure <P_d> averaged over the blast front
 //    [R_BW^-, R_BW^+] (the bands whose pressure lies between 10 % and 90 % of the sample's peak,
 //    diag/profiles.hpp), against the model's P_d,BW of Eq. 28 (Fig. 20).
+#include <blastgran/diag/fits.hpp>
 #include <blastgran/diag/profiles.hpp>
 #include <blastgran/diag/space_time_field.hpp>
 #include <blastgran/diag/wave_tracking.hpp>
@@ -23,8 +24,6 @@
 #include <cmath>
 #include <optional>
 #include <string>
-#include <tuple>
-#include <utility>
 #include <vector>
 
 namespace blastgran::diag {
@@ -189,20 +188,19 @@ inline DynamicPressureDecay dynamic_pressure_decay(const CompactionCheck& check,
     }
   out.samples = int(r.size());
   if (r.size() < 3) return out;
-  // R^2 of the straight-line fit y = a + b x, and b.
-  const auto fit = [&lnP](const std::vector<double>& x) {
-    const double n = double(x.size());
-    double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
-    for (std::size_t k = 0; k < x.size(); ++k) {
-      sx += x[k], sy += lnP[k], sxx += x[k] * x[k], sxy += x[k] * lnP[k], syy += lnP[k] * lnP[k];
-    }
-    const double vx = sxx - sx * sx / n, vy = syy - sy * sy / n, cxy = sxy - sx * sy / n;
-    return std::pair{cxy / vx, vy > 0.0 ? cxy * cxy / (vx * vy) : 1.0};
+  // R^2 = 1 - (residual variance) / (variance of ln P_d) of each straight-line fit of ln P_d.
+  double mean = 0.0, variance = 0.0;
+  for (double y : lnP) mean += y / double(lnP.size());
+  for (double y : lnP) variance += (y - mean) * (y - mean) / double(lnP.size());
+  const auto r2 = [variance](const LineFit& f) {
+    return variance > 0.0 ? 1.0 - f.rms_residual * f.rms_residual / variance : 1.0;
   };
   std::vector<double> lnr(r.size());
   std::transform(r.begin(), r.end(), lnr.begin(), [](double x) { return std::log(x); });
-  std::tie(out.exponent, out.power_r2) = fit(lnr);
-  out.exponential_r2 = fit(r).second;
+  const LineFit power = fit_line(lnr, lnP), exponential = fit_line(r, lnP);
+  out.exponent = power.slope;
+  out.power_r2 = r2(power);
+  out.exponential_r2 = r2(exponential);
   return out;
 }
 

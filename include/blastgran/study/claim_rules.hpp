@@ -213,35 +213,28 @@ inline std::vector<std::string> verdict_rules() {
       "relative drop d = 1 - a/b, se_d = (a/b) sqrt((se_a/a)^2 + (se_b/b)^2) with se = sd/sqrt(n): agrees if "
       "|d - paper| <= 2 se_d; same trend, differs if d has the paper's sign; else opposite",
       "ordering (paper: A < B): agrees if B - A > 2 se (se = sqrt(se_A^2 + se_B^2)); opposite if B - A < -2 "
-      "se; "
-      "else inconclusive",
+      "se; else inconclusive",
       "trend along a series: agrees if every step between neighbours goes the paper's way; same trend, "
-      "differs "
-      "if most do; else opposite",
+      "differs if most do; else opposite",
       "wave events (RW reaches the inner surface, TEW_t catches the BW): agrees if every run does what the "
       "paper says; opposite if every run does the contrary; else inconclusive",
       fmt::format(
           "'about 1' (Gurney ratio): agrees if every system's mean lies within {:.0f} % of 1, else differs",
           100.0 * gurney_tolerance),
       "orderings of the wave studies' per-run quantities (Figs. 10-14 and 20; a trend with phi0 by the "
-      "series' "
-      "loosest against its densest system): each by the ordering rule (a system of one run has no se: its "
-      "ordering is judged on the difference alone); agrees if every one agrees, opposite if every one is "
-      "opposite, else inconclusive",
+      "series' loosest against its densest system): each by the ordering rule (a system of one run has no "
+      "se: its ordering is judged on the difference alone); agrees if every one agrees, opposite if every "
+      "one is opposite, else inconclusive",
       "'an order of magnitude below': agrees if every system's mean ratio lies within a factor sqrt(10) of "
-      "0.1, "
-      "else differs",
+      "0.1, else differs",
       "'consistent' (Fig. 17, durations against Eqs. 15-17): a system is if 0 lies between the seeds' mean "
       "quartiles of model / run - 1 over the bands or the median within the arrival times' resolution; "
-      "agrees "
-      "if every system is, inconclusive if most are, else differs",
+      "agrees if every system is, inconclusive if most are, else differs",
       "'good agreement' (Fig. 19, the compaction model): the model's mean relative difference within twice "
-      "the "
-      "run's realization scatter (sd / mean over the seeds) in each of the paper's Fig. 19 systems, else "
+      "the run's realization scatter (sd / mean over the seeds) in each of the paper's Fig. 19 systems, else "
       "differs",
       "'a power law' (Fig. 20): the exponent 2 se below 0 and a better fit than an exponential in each of "
-      "the "
-      "paper's Fig. 20 systems; agrees if all, differs if none, else inconclusive",
+      "the paper's Fig. 20 systems; agrees if all, differs if none, else inconclusive",
       "not measured: a system the statement needs is not in the sweep; needs a study: neither table2.csv nor "
       "the wave studies' per-run tables hold the quantity"};
 }

@@ -148,8 +148,8 @@ inline Claim profile_catch_up_claim(const Table2& table, std::string id, std::st
                                     bool expect_caught) {
   Claim c = open_claim(
       std::move(id), std::move(statement), std::move(source), std::move(paper),
-      "read off the radial profiles: the crest stands less than the caught-up cut above the plateau "
-      "behind it (catch_up.csv; docs/results/tew_t/profile/)");
+      "read off the radial profiles: the crest stands less than the caught-up cut above the plateau behind "
+      "it (catch_up.csv; docs/results/tew_t/profile/)");
   const auto* row = table.find(label);
   if (!row) {
     c.ours = label + " not in the sweep";
@@ -376,8 +376,8 @@ inline std::vector<Claim> paper_claims(const Table2& table, const StudyMetrics& 
   claims.push_back(presence_claim(
       table, "rcr-12-220", "the TEW_t catches the BW inside the thickest ring", "Sec. 5.3, Fig. 16a-b",
       "caught", "C-12-220-0.84", "r_cr", true,
-      "the Fig. 16 caption lists C-12-220-0.84 for both (a) and (b) (shared/reference/README.md, "
-      "section 2, item 7)"));
+      "the Fig. 16 caption lists C-12-220-0.84 for both (a) and (b) (shared/reference/README.md, section 2, "
+      "item 7)"));
   claims.push_back(
       presence_claim(table, "rcr-48-0.84", "the TEW_t does not catch the BW before the outer surface",
                      "Sec. 5.2, Fig. 12a; Sec. 5.3", "not caught", "C-48-150-0.84", "r_cr", false));
@@ -388,13 +388,13 @@ inline std::vector<Claim> paper_claims(const Table2& table, const StudyMetrics& 
   // --- The same catch-up read off the radial profiles, as Fig. 10 shows it.
   claims.push_back(
       profile_catch_up_claim(table, "rcr-profile-48-0.52",
-                             "the TEW_t catches the BW inside the ring: the profile's crest is worn "
-                             "down to the plateau",
+                             "the TEW_t catches the BW inside the ring: the profile's crest is worn down to "
+                             "the plateau",
                              "Sec. 5.2, Fig. 10d (by t~ = 3.98)", "caught", "C-48-150-0.52", true));
   claims.push_back(
       profile_catch_up_claim(table, "rcr-profile-48-0.69",
-                             "the TEW_t catches the BW inside the ring: the profile's crest is worn "
-                             "down to the plateau",
+                             "the TEW_t catches the BW inside the ring: the profile's crest is worn down to "
+                             "the plateau",
                              "Sec. 5.2, Fig. 10d (by t~ = 3.98)", "caught", "C-48-150-0.69", true));
   claims.push_back(profile_catch_up_claim(table, "rcr-profile-12-220",
                                           "the TEW_t catches the BW inside the thickest ring (profiles)",
@@ -477,8 +477,7 @@ inline std::vector<Claim> paper_claims(const Table2& table, const StudyMetrics& 
     Claim c = open_claim(
         fmt::format("gurney-{}d", dimension),
         fmt::format(
-            "the converged mean velocity matches the modified Gurney velocity, V_mean/V_G,phi about 1 "
-            "({})",
+            "the converged mean velocity matches the modified Gurney velocity, V_mean/V_G,phi about 1 ({})",
             dimension == 2 ? "2D rings" : "3D shells"),
         "Sec. 4, Fig. 5b-c", "about 1", {});
     int systems = 0, inside = 0;

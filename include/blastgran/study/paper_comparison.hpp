@@ -44,18 +44,15 @@ inline std::vector<ReportFigure> report_figures() {
        false},
       {"figures/vbw_mc.png",
        "V~_BW against M/C for C-12-X-0.84 (2D) and S-12-X (3D, if present), mean +- sd (table2.csv), with "
-       "the "
-       "paper's 22.2 % and 15.4 % drops anchored at the thinnest ring",
+       "the paper's 22.2 % and 15.4 % drops anchored at the thinnest ring",
        false},
       {"figures/wave_speeds.png",
        "V~_TEW_t and V~_RW beside V~_BW for every system, mean +- sd (table2.csv); a missing bar is a wave "
-       "not "
-       "found",
+       "not found",
        false},
       {"figures/fig17_thresholds.png",
        "Fig. 17-like thresholds R_out,th^I and R_out,th^II (scaled by R_in,0) against phi0, from Eqs. 6-8 "
-       "with "
-       "each system's mean velocities (table2.csv); the systems' own R_out,0/R_in,0 as crosses",
+       "with each system's mean velocities (table2.csv); the systems' own R_out,0/R_in,0 as crosses",
        false},
       {"figures/gurney_ratio.png",
        "Fig. 5c-like Gurney ratio V_mean/V_G,phi per system at the end of each run, mean +- sd (table2.csv), "
@@ -104,8 +101,8 @@ namespace detail {
 
 inline std::string sweep_sentence(const SweepDescription& sweep) {
   return fmt::format(
-      "Sweep `{}`: systems {}; {} seed(s) each; t_end {} tau (0: automatic per system); 2D sector "
-      "{} deg; 3D domain {}{}. Sweep made by blastgran {} (sweep.json records the version, no commit)",
+      "Sweep `{}`: systems {}; {} seed(s) each; t_end {} tau (0: automatic per system); 2D sector {} deg; 3D "
+      "domain {}{}. Sweep made by blastgran {} (sweep.json records the version, no commit)",
       sweep.folder, sweep.systems, sweep.seeds, sweep.t_end_tau, sweep.sector_deg, sweep.domain,
       sweep.scene_fnv1a.empty()
           ? std::string()
@@ -127,9 +124,9 @@ inline std::string comparison_markdown(const std::vector<SweepDescription>& swee
                            : "# The paper's statements beside these sweeps\n\n";
   for (const auto& sweep : sweeps) md += detail::sweep_sentence(sweep) + ". ";
   md += fmt::format(
-      "Report by blastgran {} (`blastgran report`). "
-      "Numbers from `table2.csv` (mean +- sample sd over the runs that found the quantity, n of "
-      "them); paper numbers cite the paper's section, figure or table.\n\n",
+      "Report by blastgran {} (`blastgran report`). Numbers from `table2.csv` (mean +- sample sd over the "
+      "runs that found the quantity, n of them); paper numbers cite the paper's section, figure or "
+      "table.\n\n",
       sweeps.empty() ? std::string("?") : sweeps.front().report_version);
   if (!note.empty()) md += note + (note.ends_with('\n') ? "\n" : "\n\n");
   if (!studies.empty())
@@ -169,8 +166,7 @@ inline std::string detail::comparison_body(const Table2& table, const RunStatusC
   md += "\n## Systems\n\n";
   md +=
       "Scaled velocities V~ = V / varsigma (Eq. 5), mean +- sd (n = runs that found it); thresholds from "
-      "Eqs. "
-      "6-8 with the system's mean velocities, as R_out,th / R_in,0 (inf: never reached); Gurney ratio "
+      "Eqs. 6-8 with the system's mean velocities, as R_out,th / R_in,0 (inf: never reached); Gurney ratio "
       "V_mean/V_G,phi at the end of the runs; runs: complete / failed / other.\n\n";
   md += markdown_row({"system", "M/C", "V~_BW", "V~_TEW_t", "V~_RW", "r~_cr", "R_out,th^I/R_in,0",
                       "R_out,th^II/R_in,0", "V_mean/V_G,phi", "runs"});

@@ -12,8 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <optional>
-#include <set>
 #include <string>
 #include <string_view>
 #include <tuple>
@@ -142,13 +142,24 @@ inline std::vector<Ordering> rin_orderings(const StudyMetrics& metrics, std::str
   return out;
 }
 
+/// The phi0 orderings (phi0_orderings) of the 2D rings' series, given as (R_in, R_out) [mm], in
+/// that order: C-12-50-X, then C-48-150-X unless told otherwise.
+inline std::vector<Ordering> ring_phi0_orderings(const StudyMetrics& metrics, std::string_view quantity,
+                                                 bool looser_higher,
+                                                 std::initializer_list<std::pair<double, double>> rings = {
+                                                     {12.0, 50.0}, {48.0, 150.0}}) {
+  std::vector<Ordering> out;
+  for (const auto& [R_in, R_out] : rings)
+    for (const auto& o : phi0_orderings(series_of(metrics, quantity, 2, R_in, R_out), looser_higher))
+      out.push_back(o);
+  return out;
+}
+
 /// The orderings "higher with smaller phi0 and R_in,0" (`smaller_higher`) or lower, of `quantity`
 /// in the C-12-50 and C-48-150 series.
 inline std::vector<Ordering> phi0_and_rin_orderings(const StudyMetrics& metrics, std::string_view quantity,
                                                     bool smaller_higher) {
-  auto out = phi0_orderings(series_of(metrics, quantity, 2, 12.0, 50.0), smaller_higher);
-  for (const auto& o : phi0_orderings(series_of(metrics, quantity, 2, 48.0, 150.0), smaller_higher))
-    out.push_back(o);
+  auto out = ring_phi0_orderings(metrics, quantity, smaller_higher);
   for (const auto& o : rin_orderings(metrics, quantity, smaller_higher)) out.push_back(o);
   return out;
 }
@@ -231,18 +242,14 @@ inline std::vector<Claim> profile_claims(const StudyMetrics& m) {
   const std::string note =
       "per run, from the profile at the sample nearest t~, over the bands beyond r~_in + 0.05 "
       "(wave_studies/fig10_11_profiles/profile_metrics.csv): P_peak the largest <P>, P_amplitude its height "
-      "above "
-      "the lowest <P> behind it, u_p_peak the largest <u_p>, phi_peak the largest <phi_p>; none once the BW "
-      "has "
-      "left the ring (t~ > t~_BW,out)";
+      "above the lowest <P> behind it, u_p_peak the largest <u_p>, phi_peak the largest <phi_p>; none once "
+      "the BW has left the ring (t~ > t~_BW,out)";
   std::vector<QuantityOrderings> phi0;
   for (const auto& [q, looser_higher] :
        {std::pair{"P_peak_t17_Pa", false}, std::pair{"P_amplitude_t17_Pa", false},
         std::pair{"u_p_peak_t17_m_s", true}}) {
-    auto orderings = detail::phi0_orderings(detail::series_of(m, q, 2, 48.0, 150.0), looser_higher);
-    for (const auto& o : detail::phi0_orderings(detail::series_of(m, q, 2, 12.0, 50.0), looser_higher))
-      orderings.push_back(o);
-    phi0.push_back({q, orderings});
+    // Fig. 10's series first.
+    phi0.push_back({q, detail::ring_phi0_orderings(m, q, looser_higher, {{48.0, 150.0}, {12.0, 50.0}})});
   }
   Claim a =
       phi0_statement.open(note + "; at t~ = 1.7, the loosest against the densest C-48-150-X and C-12-50-X");
@@ -282,16 +289,11 @@ inline std::vector<Claim> duration_claims(const StudyMetrics& m) {
     }
     Claim c = statement.open(
         "per run, over its bands: the quartiles of model / run - 1 (the model from the run's own tracked "
-        "waves; "
-        "wave_studies/fig17_durations/duration_metrics.csv), means over the seeds; a system is consistent if "
-        "the "
-        "line passes through the middle half of its points (lower quartile <= 0 <= upper quartile) or else "
-        "if its "
-        "median lies within the arrival times' resolution (half a band's crossing by each of the duration's "
-        "two "
-        "waves plus one sample interval, relative to the duration); agrees if every system is, most through "
-        "the "
-        "spread");
+        "waves; wave_studies/fig17_durations/duration_metrics.csv), means over the seeds; a system is "
+        "consistent if the line passes through the middle half of its points (lower quartile <= 0 <= upper "
+        "quartile) or else if its median lies within the arrival times' resolution (half a band's crossing "
+        "by each of the duration's two waves plus one sample interval, relative to the duration); agrees if "
+        "every system is, most through the spread");
     int judged = 0, by_spread = 0, by_resolution = 0, below = 0;
     std::string listing;
     for (const auto& s : m.systems_with(d + "_rel_median")) {
@@ -314,9 +316,8 @@ inline std::vector<Claim> duration_claims(const StudyMetrics& m) {
     }
     const int consistent = by_spread + by_resolution;
     c.ours = fmt::format(
-        "{} of {} systems consistent, {} through the spread and {} only within the resolution; "
-        "the model below the run in {} of {} (model / run - 1: median [quartiles] over the "
-        "bands): {}",
+        "{} of {} systems consistent, {} through the spread and {} only within the resolution; the model "
+        "below the run in {} of {} (model / run - 1: median [quartiles] over the bands): {}",
         consistent, judged, by_spread, by_resolution, below, judged, listing);
     c.verdict = judged == 0                                          ? Verdict::not_measured
                 : consistent == judged && by_spread >= by_resolution ? Verdict::agrees
@@ -343,19 +344,14 @@ inline std::vector<Claim> compaction_claims(const StudyMetrics& m) {
             power_statement.needs("needs the fig19 study")};
   Claim c = model_statement.open(
       "per run (wave_studies/fig19_compaction/compaction.csv): model / run - 1 of the BW's transit from the "
-      "DW's "
-      "arrival to r~ = 0.5 and of the inner surface's displacement then; agrees where the seeds' mean lies "
-      "within "
-      "twice the run's own realization scatter (sd / mean over the seeds) or the measurement's resolution (a "
-      "band's crossing at the run's V~_BW plus one sample interval for the transit, a band's width for the "
-      "displacement, relative), whichever is larger, in each of the paper's Fig. 19 systems (C-48-150-0.52, "
-      "0.69, "
-      "0.84 and C-12-50-0.84); the other systems are listed");
+      "DW's arrival to r~ = 0.5 and of the inner surface's displacement then; agrees where the seeds' mean "
+      "lies within twice the run's own realization scatter (sd / mean over the seeds) or the measurement's "
+      "resolution (a band's crossing at the run's V~_BW plus one sample interval for the transit, a band's "
+      "width for the displacement, relative), whichever is larger, in each of the paper's Fig. 19 systems "
+      "(C-48-150-0.52, 0.69, 0.84 and C-12-50-0.84); the other systems are listed");
   int judged = 0, within = 0;
-  std::set<std::string> systems;
-  for (const auto& s : m.systems_with("mid_transit_model_over_run_minus_1"))
-    systems.insert(model::format_label(s));
-  for (const auto& label : systems) {
+  for (const auto& s : m.systems_with("mid_transit_model_over_run_minus_1")) {
+    const auto label = model::format_label(s);
     const bool figure = detail::listed(detail::compaction_figure_systems(), label);
     std::string row;
     for (const auto& [name, difference, run, resolution] :
@@ -383,8 +379,8 @@ inline std::vector<Claim> compaction_claims(const StudyMetrics& m) {
 
   Claim level = level_statement.open(
       "the model's P_d,BW when its BW is at r~ = 0.5, per run "
-      "(wave_studies/fig19_compaction/compaction.csv); the "
-      "loosest against the densest C-12-50-X and C-48-150-X, and C-12-50-X against C-48-150-X at each phi0");
+      "(wave_studies/fig19_compaction/compaction.csv); the loosest against the densest C-12-50-X and "
+      "C-48-150-X, and C-12-50-X against C-48-150-X at each phi0");
   const auto eq28 =
       tally_orderings(m, {{"P_d_BW_mid_Pa", detail::phi0_and_rin_orderings(m, "P_d_BW_mid_Pa", true)}});
   level.ours = eq28.summary() + detail::ring_series_means(m, "P_d_BW_mid_Pa");
@@ -401,8 +397,7 @@ inline std::vector<Claim> compaction_claims(const StudyMetrics& m) {
   Claim power = power_statement.open(
       "the model's P_d,BW over 0.1 <= r~ <= 0.9 per run: ln P_d against ln r~ (power law) and against r~ "
       "(exponential), least squares; a system agrees if its exponent lies 2 se below 0 and the power law "
-      "fits "
-      "better (larger mean R^2); judged in the paper's Fig. 20 systems (C-48-150-0.52, C-48-150-0.84, "
+      "fits better (larger mean R^2); judged in the paper's Fig. 20 systems (C-48-150-0.52, C-48-150-0.84, "
       "C-12-50-0.84), the others listed");
   int systems_power = 0, agree_power = 0;
   for (const auto& s : m.systems_with("P_d_BW_exponent")) {
@@ -462,18 +457,14 @@ inline std::vector<Claim> study_claims(const StudyMetrics& m) {
           fmt::format("rate k of ln P = c - k r~ fitted over the bands {} <= r~ <= 0.8 per "
                       "run (wave_studies/fig12_peak_decay/peak_decay_metrics.csv)",
                       window));
-      for (const auto& [R_in, R_out] : {std::pair{12.0, 50.0}, std::pair{48.0, 150.0}})
-        if (const auto means =
-                detail::series_means(m, quantity, detail::series_of(m, quantity, 2, R_in, R_out));
-            !means.empty())
-          c.ours += "; " + means;
+      c.ours += detail::ring_series_means(m, quantity);
       claims.push_back(std::move(c));
     }
     Claim c = open_claim(
         "pd-order", "<P_d,peak> is an order of magnitude below <P_peak> in all systems", "Sec. 5.2, Fig. 12b",
         "x0.1",
-        "median over the bands 0.1 <= r~ <= 0.8 of P_d,peak / P_peak per run; agrees if every system's "
-        "mean lies within a factor sqrt(10) of 0.1");
+        "median over the bands 0.1 <= r~ <= 0.8 of P_d,peak / P_peak per run; agrees if every system's mean "
+        "lies within a factor sqrt(10) of 0.1");
     int within = 0, systems = 0;
     for (const auto& s : m.systems_with("Pd_over_P")) {
       const auto e = summarise(m.runs(model::format_label(s), "Pd_over_P"));
@@ -537,8 +528,8 @@ inline std::vector<Claim> study_claims(const StudyMetrics& m) {
     Claim c =
         open_claim("front-widens", "the blast front widens with distance", "Sec. 5.2, Fig. 14", "widens",
                    width_note +
-                       "; agrees if every system's slope exceeds 0 by 2 se, opposite "
-                       "if every one lies 2 se below");
+                       "; agrees if every system's slope exceeds 0 by 2 se, opposite if every one lies 2 se "
+                       "below");
     int systems = 0, above = 0, below = 0;
     for (const auto& s : m.systems_with("front_widening")) {
       const auto e = summarise(m.runs(model::format_label(s), "front_widening"));
@@ -559,11 +550,7 @@ inline std::vector<Claim> study_claims(const StudyMetrics& m) {
         m, "front-width", "the blast front widens more for smaller phi0 and R_in,0", "Sec. 5.2, Fig. 14",
         "ordering", {{"front_widening", detail::phi0_and_rin_orderings(m, "front_widening", true)}},
         width_note);
-    for (const auto& [R_in, R_out] : {std::pair{12.0, 50.0}, std::pair{48.0, 150.0}})
-      if (const auto means = detail::series_means(m, "front_widening",
-                                                  detail::series_of(m, "front_widening", 2, R_in, R_out));
-          !means.empty())
-        more.ours += "; " + means;
+    more.ours += detail::ring_series_means(m, "front_widening");
     claims.push_back(std::move(more));
   }
   for (auto& c : duration_claims(m)) claims.push_back(std::move(c));
