@@ -34,9 +34,12 @@ asan_tests=(test_label test_io_files test_io_vtk test_dem_checkpoint test_dem_co
   test_dem_engine test_dem_history_carry test_dem_ghosts test_dem_contact_list test_dem_contact_law
   test_couple_facet_penalty test_fem_jwl test_fem_mesh test_fem_radial_charge test_pack_size_distribution
   test_diag_stress test_diag_waves test_diag_profile_catch_up test_model_systems test_scene_option_table test_sweep_table
-  test_study_claims)
+  test_study_claims test_dem_remote_ghosts)
 asan_run="^($(IFS='|'; echo "${asan_tests[*]}")):|^cli:(bad_input|stability_map)$"
-asan_skip='^test_dem_engine:elastic frictionless assembly conserves energy - 3'
+# Skipped there (minutes under ASan, run in the Release pass): the 3D energy drift over 1e4 steps,
+# and the two-part scenes stepped beside the whole one over 1e4 steps (their checkpoint case,
+# which steps the parts through rebuilds and the remote history carry, stays).
+asan_skip='^(test_dem_engine:elastic frictionless assembly conserves energy - 3|test_dem_remote_ghosts:two parts with remote ghosts step as the whole scene.*)$'
 asan="${BLASTGRAN_ASAN_DIR:-$here/build-asan}"
 export CCACHE_BASEDIR="$here" CCACHE_NOHASHDIR=true  # a clone in another folder hits the same cache
 launcher=(); command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)

@@ -11,6 +11,12 @@
 // under a reflection (T = T^-1) is a contact that the symmetry maps onto itself: the force acts
 // on i only and its energy counts half, so that the reduced domain holds exactly its share of
 // the full body's energy.
+//
+// An engine may hold one part of a decomposed scene (docs/design_mpi_scene.md): copies of the
+// grains of the neighbouring parts near its edges, its remote ghosts (dem/remote_ghosts.hpp),
+// then share the cell grid, and their pairs with owned grains are evaluated on both sides. The
+// parts step together through begin_step / prepare_rebuild / end_step, their caller moving the
+// ghosts between the phases; step() is the three phases of a whole scene.
 #include <blastgran/core/blocks.hpp>
 #include <blastgran/core/error.hpp>
 #include <blastgran/core/vec.hpp>
@@ -20,10 +26,12 @@
 #include <blastgran/dem/ghosts.hpp>
 #include <blastgran/dem/history_carry.hpp>
 #include <blastgran/dem/particle_set.hpp>
+#include <blastgran/dem/remote_ghosts.hpp>
 #include <blastgran/dem/symmetry.hpp>
 #include <blastgran/dem/wall.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -50,6 +58,10 @@ struct EngineSettings {
   // project's 2-core VM: 6,486 discs 1.23x on two threads (median of five interleaved pairs),
   // 3,243 discs 0.8-1.0x.
   int min_grains_per_thread = 3000;
+  // Grain ids lie below this: the whole scene's grain count when the engine holds one part of
+  // it (its ids then need not be 0..n-1). 0: the engine's own count, its ids a permutation of
+  // 0..n-1 (they index the history carry).
+  std::int64_t id_count = 0;
 };
 
 /// Energy bookkeeping [J] (2D: J per metre of depth). total() is conserved when all sources
@@ -68,7 +80,9 @@ struct EnergyBudget {
 };
 
 /// A contact as seen by diagnostics: the force acts on grain i; partner is a grain index
-/// (for a ghost partner, the owner's index), or -1 - wall index for a wall.
+/// (for a ghost partner, the owner's index), or -1 - wall index for a wall, or
+/// -1 - walls - k for remote ghost k (a grain of another part: the force acts on i alone, and
+/// the weight 1/2 is this part's share of the pair).
 template <int D>
 struct ContactView {
   std::uint32_t i;
@@ -154,6 +168,21 @@ class Engine {
 
   // ---- stepping ----------------------------------------------------------------------
   void step() {
+    const bool rebuild_lists = begin_step();
+    if (rebuild_lists) prepare_rebuild();
+    end_step(rebuild_lists);
+  }
+
+  // ---- stepping a part of a decomposed scene -------------------------------------------
+  // step() = begin_step, prepare_rebuild if the lists are due, end_step. The parts of a scene
+  // call the phases in step with each other: the lists are rebuilt on all parts when any part
+  // asks (its halo grains may be another part's ghosts), and between the phases the caller hands
+  // over the ghosts: new ones (set_remote_ghosts) after prepare_rebuild, else the same ghosts'
+  // positions and half-step velocities (update_remote_ghosts).
+
+  /// First half kick and drift (velocity Verlet), walls and clock. Returns whether this engine's
+  /// lists are due: a grain moved half the skin from its build position, or invalidate().
+  bool begin_step() {
     const double half = 0.5 * dt_;
     auto& p = particles_;
     const std::size_t n = p.size();
@@ -174,10 +203,87 @@ class Engine {
     time_ += dt_;
     ++steps_;
     if (moved_far) check_finite_positions();
-    if (force_rebuild_ || moved_far) rebuild();
+    return force_rebuild_ || moved_far;
+  }
+
+  /// The first half of a list rebuild: saves the contact histories, wraps grains into a periodic
+  /// domain and reorders them along the cell grid. The grains have their new order afterwards
+  /// (a part picks the halo it sends from it); end_step(true) or complete_rebuild() finishes.
+  void prepare_rebuild() {
+    auto& p = particles_;
+    const std::size_t n = p.size();
+    // 1. Save the tangential history of open contacts, indexed by grain id.
+    carry_ = HistoryCarry<D>(p.id, id_count(), grain_list_, image_list_, ghosts_, wall_list_, remote_list_,
+                             remote_.id, step_threads());
+    // 2. Wrap grains that left a periodic domain; rotate their history along.
+    if (symmetry_.kind() == Symmetry<D>::Kind::periodic_box ||
+        symmetry_.kind() == Symmetry<D>::Kind::rotational_sector) {
+      std::vector<int> wrap_of_id(id_count(), 0);
+      for (std::size_t i = 0; i < n; ++i) {
+        const int wrap = symmetry_.wrap(p.position[i], p.velocity[i]);
+        if (wrap < 0)  // more than one period away: not an image in the table (a blown-up state)
+          fail<NumericalError>(
+              "grain {} at |x| = {:.6g} m left the periodic domain by more than one period at step {}",
+              p.id[i], p.position[i].norm(), steps_);
+        wrap_of_id[std::size_t(p.id[i])] = wrap;
+      }
+      carry_.rewrap(wrap_of_id, symmetry_);
+    }
+    // 3. Reorder grains along the cell grid for memory locality.
+    if (settings_.reorder_every > 0 && builds_ % settings_.reorder_every == 0) {
+      CellGrid<D> grid;
+      grid.build(std::span<const VecD>(p.position), neighbour_reach());
+      p.permute(grid.order());
+    }
+    rebuild_prepared_ = true;
+  }
+
+  /// The grains of other parts near this one's edges, chosen at a list rebuild: between
+  /// prepare_rebuild() and end_step(true) (their pairs are listed by the rebuild).
+  void set_remote_ghosts(RemoteGhosts<D> ghosts) {
+    require(rebuild_prepared_, "remote ghosts replaced outside a list rebuild (call prepare_rebuild first)");
+    require(ghosts.valid(id_count()),
+            "remote ghosts: {} ghosts with arrays of different lengths, an id "
+            "not below the scene's {} grains, or a non-finite or non-positive state",
+            ghosts.size(), id_count());
+    remote_ = std::move(ghosts);
+  }
+
+  /// The same remote ghosts' positions [m] and half-step velocities [m/s], in their order, before
+  /// end_step(false).
+  void update_remote_ghosts(std::span<const VecD> x_m, std::span<const VecD> v_m_s) {
+    require(x_m.size() == remote_.size() && v_m_s.size() == remote_.size(),
+            "remote ghosts: {} positions and {} velocities for {} ghosts", x_m.size(), v_m_s.size(),
+            remote_.size());
+    std::copy(x_m.begin(), x_m.end(), remote_.position.begin());
+    std::copy(v_m_s.begin(), v_m_s.end(), remote_.velocity.begin());
+  }
+  const RemoteGhosts<D>& remote_ghosts() const {
+    return remote_;
+  }
+
+  /// Lists rebuilt (after prepare_rebuild) when `rebuild_lists`, then forces and the second
+  /// half kick.
+  void end_step(bool rebuild_lists) {
+    if (rebuild_lists) complete_rebuild();
     compute_forces(dt_);
+    auto& p = particles_;
+    const std::size_t n = p.size();
+    const double half = 0.5 * dt_;
+    [[maybe_unused]] const int threads = step_threads();
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
     for (std::size_t i = 0; i < n; ++i) p.velocity[i] += half * p.inv_mass[i] * p.force[i];
+  }
+
+  /// The second half of a list rebuild (images, cell grid, the lists with their carried
+  /// histories), after prepare_rebuild() and any set_remote_ghosts(). A part that sets its first
+  /// ghosts after construction calls prepare_rebuild, set_remote_ghosts, complete_rebuild and
+  /// refresh_forces.
+  void complete_rebuild() {
+    require(rebuild_prepared_, "list rebuild completed without prepare_rebuild");
+    build_lists();
+    rebuild_prepared_ = false;
+    carry_ = HistoryCarry<D>();
   }
 
   void run(std::int64_t count) {
@@ -210,6 +316,8 @@ class Engine {
     image_list_.save(out);
     ghosts_.save(out);
     wall_list_.save(out);
+    remote_.save(out);
+    remote_list_.save(out);
     std::vector<VecD> wall_points;
     for (const auto& w : walls_) wall_points.push_back(w.point);
     out.vector(wall_points);
@@ -231,12 +339,13 @@ class Engine {
     require(p.velocity.size() == n && p.force.size() == n && p.radius.size() == n && p.inv_mass.size() == n &&
                 p.id.size() == n,
             "checkpoint '{}' is corrupt: grain arrays of different lengths", in.source());
-    {  // grains: ids a permutation of 0..n-1 (they index the history carry), sane sizes and state
-      std::vector<char> seen(n, 0);
+    {  // grains: distinct ids below id_count (they index the history carry), sane sizes and state
+      const std::size_t ids = id_count();
+      std::vector<char> seen(ids, 0);
       bool grains_ok = n > 0;
       for (std::size_t i = 0; i < n && grains_ok; ++i) {
         const auto id = p.id[i];
-        grains_ok = id >= 0 && std::size_t(id) < n && !seen[std::size_t(id)] && p.radius[i] > 0.0 &&
+        grains_ok = id >= 0 && std::size_t(id) < ids && !seen[std::size_t(id)] && p.radius[i] > 0.0 &&
                     std::isfinite(p.radius[i]) && std::isfinite(p.inv_mass[i]) && p.inv_mass[i] >= 0.0 &&
                     p.position[i].allFinite() && p.velocity[i].allFinite() && p.force[i].allFinite();
         if (grains_ok && (symmetry_.kind() == Symmetry<D>::Kind::periodic_box ||
@@ -248,9 +357,9 @@ class Engine {
       }
       require(
           grains_ok,
-          "checkpoint '{}' is corrupt: grain ids not a permutation of 0..{} or a grain with a non-positive "
+          "checkpoint '{}' is corrupt: grain ids not distinct or not below {} or a grain with a non-positive "
           "size or mass, a non-finite state or a position beyond one period of the domain",
-          in.source(), n == 0 ? 0 : n - 1);
+          in.source(), ids);
     }
     time_ = in.template value<double>();
     steps_ = in.template value<std::int64_t>();
@@ -269,6 +378,8 @@ class Engine {
     image_list_.load(in);
     ghosts_.load(in);
     wall_list_.load(in);
+    remote_.load(in);
+    remote_list_.load(in);
     std::vector<VecD> wall_points;
     in.vector(wall_points);
     require(wall_points.size() == walls_.size(), "checkpoint '{}' has {} walls, the scene {}", in.source(),
@@ -276,7 +387,8 @@ class Engine {
     for (std::size_t w = 0; w < walls_.size(); ++w) walls_[w].point = wall_points[w];
     // Cross-check the lists against the grain count so that a damaged file cannot index out of range.
     const bool ok = grain_list_.valid(n, n) && image_list_.valid(n, ghosts_.size()) &&
-                    wall_list_.valid(n, walls_.size()) && build_position_.size() == n &&
+                    wall_list_.valid(n, walls_.size()) && remote_.valid(id_count()) &&
+                    remote_list_.valid(n, remote_.size()) && build_position_.size() == n &&
                     ghosts_.valid(n, symmetry_);
     require(ok, "checkpoint '{}' does not match this scene (lists, ghosts or walls out of range)",
             in.source());
@@ -339,6 +451,11 @@ class Engine {
                              VecD(p.position[i] - (p.radius[i] - overlap) * wall.normal), 1.0},
               history);
       }
+      for (std::uint32_t e = remote_list_.begin(i); e < remote_list_.end(i); ++e) {
+        const std::uint32_t r = remote_list_.partner[e];
+        emit(i, remote_.position[r], remote_.velocity[r], remote_.radius[r], remote_.inv_mass[r],
+             -1 - std::int64_t(walls_.size()) - std::int64_t(r), 0, 0.5, remote_list_.history[e], visit);
+      }
     }
   }
 
@@ -351,7 +468,7 @@ class Engine {
   }
 
   std::size_t neighbour_pairs() const {
-    return grain_list_.size() + image_list_.size();
+    return grain_list_.size() + image_list_.size() + remote_list_.size();
   }
   std::size_t ghosts() const {
     return ghosts_.size();
@@ -362,14 +479,14 @@ class Engine {
   double bytes_per_particle() const {
     const double n = std::max<double>(1.0, double(particles_.size()));
     double bytes = double(particles_.size()) * (3 * sizeof(VecD) + 2 * sizeof(double) + sizeof(std::int64_t));
-    for (const auto* list : {&grain_list_, &image_list_, &wall_list_})
+    for (const auto* list : {&grain_list_, &image_list_, &wall_list_, &remote_list_})
       bytes += double(list->partner.capacity() * sizeof(std::uint32_t) +
                       list->history.capacity() * sizeof(StoredHistory<D>));
     bytes += double(build_position_.capacity()) * sizeof(build_position_[0]);
-    bytes +=
-        double(grain_list_.start.capacity() + image_list_.start.capacity() + wall_list_.start.capacity()) *
-        sizeof(std::uint32_t);
-    bytes += double(ghosts_.bytes());
+    bytes += double(grain_list_.start.capacity() + image_list_.start.capacity() +
+                    wall_list_.start.capacity() + remote_list_.start.capacity()) *
+             sizeof(std::uint32_t);
+    bytes += double(ghosts_.bytes() + remote_.bytes());
     for (const auto& o : overflow_)
       bytes += double(o.force.capacity() * sizeof(VecD) + o.spill.capacity() * sizeof(o.spill[0]));
     return bytes / n;
@@ -418,6 +535,14 @@ class Engine {
         if (overlap <= 0.0) continue;
         spring(i, Wall<D>::radius_m, overlap, 1.0, wall_list_.history[k]);
       }
+      for (std::uint32_t k = remote_list_.begin(i); k < remote_list_.end(i);
+           ++k) {  // half: the other part's half
+        const std::uint32_t r = remote_list_.partner[k];
+        const double dist = VecD(p.position[i] - remote_.position[r]).norm();
+        const double overlap = p.radius[i] + remote_.radius[r] - dist;
+        if (overlap <= 0.0 || dist <= 0.0) continue;
+        spring(i, remote_.radius[r], overlap, 0.5, remote_list_.history[k]);
+      }
     }
     return sum;
   }
@@ -429,12 +554,19 @@ class Engine {
     require(settings_.skin_m > 0.0, "neighbour skin {} m must be positive", settings_.skin_m);
     require(settings_.max_overlap_fraction > 0.0 && settings_.max_overlap_fraction <= 1.0,
             "max_overlap_fraction {} must lie in (0, 1]", settings_.max_overlap_fraction);
-    // Identities must be 0..N-1 (each once): the history carry is indexed by them.
-    std::vector<char> seen(p.size(), 0);
+    // Identities must be distinct and below id_count (0..N-1 for a whole scene): the history
+    // carry is indexed by them.
+    require(settings_.id_count == 0 || settings_.id_count >= std::int64_t(p.size()),
+            "id_count {} is below the engine's {} grains", settings_.id_count, p.size());
+    std::vector<char> seen(id_count(), 0);
     for (std::size_t i = 0; i < p.size(); ++i) {
       const auto id = p.id[i];
-      require(id >= 0 && std::size_t(id) < p.size() && !seen[std::size_t(id)],
-              "grain ids must be a permutation of 0..{} (grain {} has id {})", p.size() - 1, i, id);
+      if (settings_.id_count == 0)
+        require(id >= 0 && std::size_t(id) < p.size() && !seen[std::size_t(id)],
+                "grain ids must be a permutation of 0..{} (grain {} has id {})", p.size() - 1, i, id);
+      else
+        require(id >= 0 && std::size_t(id) < id_count() && !seen[std::size_t(id)],
+                "grain ids must be distinct and below id_count {} (grain {} has id {})", id_count(), i, id);
       seen[std::size_t(id)] = 1;
     }
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -515,83 +647,78 @@ class Engine {
   }
 
   void rebuild() {
+    prepare_rebuild();
+    complete_rebuild();
+  }
+
+  /// Cell size and image reach [m]: the largest pair's contact distance plus the skin (remote
+  /// ghosts included: a neighbour's grains may be larger).
+  double neighbour_reach() const {
+    double r_max = particles_.max_radius();
+    for (const double r : remote_.radius) r_max = std::max(r_max, r);
+    return 2.0 * r_max + settings_.skin_m;
+  }
+
+  /// Ids lie below this (EngineSettings::id_count).
+  std::size_t id_count() const {
+    return settings_.id_count > 0 ? std::size_t(settings_.id_count) : particles_.size();
+  }
+
+  /// Images, cell grid and lists of a prepared rebuild (the histories from carry_).
+  void build_lists() {
     auto& p = particles_;
     const std::size_t n = p.size();
-    // 1. Save the tangential history of open contacts, indexed by grain id.
-    HistoryCarry<D> carry(p.id, grain_list_, image_list_, ghosts_, wall_list_, step_threads());
-    // 2. Wrap grains that left a periodic domain; rotate their history along.
-    if (symmetry_.kind() == Symmetry<D>::Kind::periodic_box ||
-        symmetry_.kind() == Symmetry<D>::Kind::rotational_sector) {
-      std::vector<int> wrap_of_id(n, 0);
-      for (std::size_t i = 0; i < n; ++i) {
-        const int wrap = symmetry_.wrap(p.position[i], p.velocity[i]);
-        if (wrap < 0)  // more than one period away: not an image in the table (a blown-up state)
-          fail<NumericalError>(
-              "grain {} at |x| = {:.6g} m left the periodic domain by more than one period at step {}",
-              p.id[i], p.position[i].norm(), steps_);
-        wrap_of_id[std::size_t(p.id[i])] = wrap;
-      }
-      carry.rewrap(wrap_of_id, symmetry_);
-    }
-    // 3. Reorder grains along the cell grid for memory locality. The grid lives for the build
-    //    only (its arrays are not needed between builds).
-    const double reach = 2.0 * p.max_radius() + settings_.skin_m;
-    CellGrid<D> grid;
-    if (settings_.reorder_every > 0 && builds_ % settings_.reorder_every == 0) {
-      grid.build(std::span<const VecD>(p.position), reach);
-      const auto order = grid.order();
-      p.permute(order);
-    }
+    const double reach = neighbour_reach();
     // 4. Ghost images near the symmetry boundaries.
     ghosts_.make(symmetry_, p.position, reach, step_threads());
-    // 5. Bin grains and ghosts together; build the half list (grain pairs), the ghost list and
-    //    the wall list, carrying the history over.
+    // 5. Bin grains, images and remote ghosts together (the grid lives for the build only); build
+    //    the half list (grain pairs), the image list, the wall list and the remote list, carrying
+    //    the history over.
     std::vector<VecD> all;
-    all.reserve(n + ghosts_.size());
+    all.reserve(n + ghosts_.size() + remote_.size());
     all.insert(all.end(), p.position.begin(), p.position.end());
     for (std::size_t g = 0; g < ghosts_.size(); ++g)
       all.push_back(ghosts_.position_of(g, symmetry_, p.position));
+    all.insert(all.end(), remote_.position.begin(), remote_.position.end());
+    CellGrid<D> grid;
     grid.build(std::span<const VecD>(all), reach);
     // Rows are built in contiguous blocks, one per thread (the carry, grid and images are only
     // read); the blocks are joined in order, so the lists are those of one thread, bit for bit.
     const int threads = step_threads();
     const auto rows = [&](int t) { return block_begin(t, threads); };
-    grain_list_.reset(rows(1));
-    image_list_.reset(rows(1));
-    wall_list_.reset(rows(1));
-    std::vector<ContactList<D>> pieces(3 * std::size_t(threads - 1));
+    const std::array<ContactList<D>*, 4> lists{&grain_list_, &image_list_, &wall_list_, &remote_list_};
+    for (auto* list : lists) list->reset(rows(1));
+    std::vector<std::array<ContactList<D>, 4>> pieces(std::size_t(threads - 1));
 #pragma omp parallel for schedule(static, 1) num_threads(threads) if (threads > 1)
     for (int t = 0; t < threads; ++t) {
       if (t == 0) {
-        build_rows(0, rows(1), grid, all, carry, grain_list_, image_list_, wall_list_);
+        build_rows(0, rows(1), grid, all, grain_list_, image_list_, wall_list_, remote_list_);
       } else {
-        auto* piece = &pieces[3 * std::size_t(t - 1)];
-        for (int k = 0; k < 3; ++k) piece[k].reset(rows(t + 1) - rows(t));
-        build_rows(rows(t), rows(t + 1), grid, all, carry, piece[0], piece[1], piece[2]);
+        auto& piece = pieces[std::size_t(t - 1)];
+        for (auto& list : piece) list.reset(rows(t + 1) - rows(t));
+        build_rows(rows(t), rows(t + 1), grid, all, piece[0], piece[1], piece[2], piece[3]);
       }
     }
-    for (int t = 1; t < threads; ++t) {
-      grain_list_.append(pieces[3 * std::size_t(t - 1)]);
-      image_list_.append(pieces[3 * std::size_t(t - 1) + 1]);
-      wall_list_.append(pieces[3 * std::size_t(t - 1) + 2]);
-    }
-    grain_list_.trim();
-    image_list_.trim();
-    wall_list_.trim();
+    for (const auto& piece : pieces)
+      for (std::size_t k = 0; k < lists.size(); ++k) lists[k]->append(piece[k]);
+    for (auto* list : lists) list->trim();
     build_position_.resize(n);
     for (std::size_t i = 0; i < n; ++i) build_position_[i] = p.position[i].template cast<float>();
     force_rebuild_ = false;
     ++builds_;
   }
 
-  /// Rows [begin, end) of the three lists (grain pairs within the skin, grain-image pairs,
-  /// walls), with the carried histories, appended to `grains`, `images` and `walls` as their
-  /// rows from 0. `all` holds the grains' positions and then the images' (as binned in `grid`).
+  /// Rows [begin, end) of the four lists (grain pairs within the skin, grain-image pairs,
+  /// walls, remote ghosts), with the carried histories, appended to `grains`, `images`, `walls`
+  /// and `remote` as their rows from 0. `all` holds the grains' positions, then the images', then
+  /// the remote ghosts' (as binned in `grid`).
   void build_rows(std::uint32_t begin, std::uint32_t end, const CellGrid<D>& grid,
-                  const std::vector<VecD>& all, const HistoryCarry<D>& carry, ContactList<D>& grains,
-                  ContactList<D>& images, ContactList<D>& walls) const {
+                  const std::vector<VecD>& all, ContactList<D>& grains, ContactList<D>& images,
+                  ContactList<D>& walls, ContactList<D>& remote) const {
     const auto& p = particles_;
+    const auto& carry = carry_;
     const std::size_t n = p.size();
+    const std::size_t first_remote = n + ghosts_.size();
     const double skin = settings_.skin_m;
     for (std::uint32_t i = begin; i < end; ++i) {
       const VecD xi = p.position[i];
@@ -603,6 +730,12 @@ class Engine {
           if (k <= i) return;
           const double cut = ri + p.radius[k] + skin;
           if ((xi - p.position[k]).squaredNorm() < cut * cut) grains.partner.push_back(k);
+        } else if (k >= first_remote) {
+          const std::size_t r = k - first_remote;
+          const double cut = ri + remote_.radius[r] + skin;
+          if ((xi - all[k]).squaredNorm() >= cut * cut) return;
+          remote.partner.push_back(std::uint32_t(r));
+          remote.history.push_back(carry.find(id_i, remote_.id[r], 0, symmetry_));
         } else {
           const std::uint32_t g = k - std::uint32_t(n);
           const std::uint32_t o = ghosts_.owner[g];
@@ -622,6 +755,7 @@ class Engine {
         grains.history.push_back(carry.find(id_i, p.id[grains.partner[e]], 0, symmetry_));
       grains.close_row(i - begin);
       images.close_row(i - begin);
+      remote.close_row(i - begin);
       for (std::uint32_t w = 0; w < walls_.size(); ++w) {
         if (walls_[w].distance(xi) < ri + skin) {
           walls.partner.push_back(w);
@@ -783,7 +917,8 @@ class Engine {
       }
       const double candidates = double(grain_list_.end(i) - grain_list_.begin(i)) +
                                 double(image_list_.end(i) - image_list_.begin(i)) +
-                                double(wall_list_.end(i) - wall_list_.begin(i));
+                                double(wall_list_.end(i) - wall_list_.begin(i)) +
+                                double(remote_list_.end(i) - remote_list_.begin(i));
       work[i] = 1.0 + candidates + touching_pair_cost * touching;  // 1: the row's own loads and stores
     }
     const auto bounds = balanced_blocks(work, threads);
@@ -891,6 +1026,34 @@ class Engine {
         tally.friction_loss += weight * c.friction_loss;
       }
     }
+    // Pairs with remote ghosts: the force on the owned grain only (the other part evaluates the
+    // pair too, for its grain), and half the dissipation each.
+    for (std::uint32_t i = begin; i < end; ++i) {
+      for (std::uint32_t e = remote_list_.begin(i); e < remote_list_.end(i); ++e) {
+        const std::uint32_t r = remote_list_.partner[e];
+        const VecD d = p.position[i] - remote_.position[r];
+        const double r2 = d.squaredNorm();
+        const double rsum = p.radius[i] + remote_.radius[r];
+        if (r2 >= rsum * rsum) {
+          remote_list_.history[e].setZero();
+          continue;
+        }
+        const double dist = std::sqrt(r2);
+        if (dist <= 0.0) {
+          tally.track(std::numeric_limits<double>::infinity(), 1.0, i, std::int64_t(p.size() + r));
+          continue;
+        }
+        const double overlap = rsum - dist;
+        const double r_small = std::min(p.radius[i], remote_.radius[r]);
+        if (overlap > limit * r_small) tally.track(overlap, r_small, i, std::int64_t(p.size() + r));
+        const auto c = law_.evaluate(d * (1.0 / dist), overlap, VecD(p.velocity[i] - remote_.velocity[r]),
+                                     p.radius[i], remote_.radius[r], p.inv_mass[i] + remote_.inv_mass[r],
+                                     remote_list_.history[e], history_dt);
+        force[i] += c.force;
+        tally.damping_power += 0.5 * c.damping_power;
+        tally.friction_loss += 0.5 * c.friction_loss;
+      }
+    }
     // Walls.
     for (std::uint32_t i = begin; i < end; ++i) {
       for (std::uint32_t e = wall_list_.begin(i); e < wall_list_.end(i); ++e) {
@@ -915,8 +1078,12 @@ class Engine {
   [[noreturn]] void report_overlap(double ratio, std::int64_t i, std::int64_t j) const {
     const auto& p = particles_;
     const VecD x = p.position[std::size_t(i)];
-    std::string partner =
-        j >= 0 ? fmt::format("grain {}", p.id[std::size_t(j)]) : fmt::format("wall {}", -1 - j);
+    // j: a grain index, n + k for remote ghost k, or -1 - wall index.
+    const std::size_t n = p.size();
+    std::string partner = j < 0 ? fmt::format("wall {}", -1 - j)
+                          : std::size_t(j) < n
+                              ? fmt::format("grain {}", p.id[std::size_t(j)])
+                              : fmt::format("grain {} (of another part)", remote_.id[std::size_t(j) - n]);
     fail<NumericalError>(
         "overlap of grain {} with {} is {:.3g} of the smaller radius, above the limit {:.3g} "
         "(at x = {:.6g} m, step {}, t = {:.6g} s): the time step is too large or the grains too soft",
@@ -946,6 +1113,13 @@ class Engine {
   // partner j > i), grain-image pairs (partner a ghost index) and walls (partner a wall index).
   ContactList<D> grain_list_, image_list_, wall_list_;
   GhostImages<D> ghosts_;  // images of the grains near the symmetry boundaries
+  // Part of a decomposed scene: the other parts' grains near this one, and the candidate
+  // contacts of owned grains with them (partner a remote ghost index). Empty for a whole scene.
+  RemoteGhosts<D> remote_;
+  ContactList<D> remote_list_;
+  // Between prepare_rebuild and complete_rebuild: the histories saved and the grains reordered.
+  HistoryCarry<D> carry_;
+  bool rebuild_prepared_ = false;
 };
 
 }  // namespace blastgran::dem

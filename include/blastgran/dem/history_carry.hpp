@@ -1,8 +1,9 @@
 #pragma once
 // HistoryCarry<D>: the tangential spring history of the open contacts, saved before a
 // neighbour-list rebuild and looked up while the new lists are built. Grains are reordered
-// and wrapped at a rebuild, so the carry is indexed by grain identity (ids 0..N-1), not by
-// position in the arrays, and names a contact by (partner id, image transform).
+// and wrapped at a rebuild, so the carry is indexed by grain identity (ids below the scene's
+// grain count), not by position in the arrays, and names a contact by (partner id, image
+// transform).
 //
 // A pair of grain i with the image T(o) of grain o is listed on one side only, and the side
 // may change between builds (after a wrap or a reorder). Seen from o the same contact is the
@@ -37,19 +38,31 @@ class HistoryCarry {
   /// partners wall indices. Lists of another grain count (none built yet) carry nothing. Each row
   /// writes only its own grain's entries, so `threads` share the rows with the result of one.
   HistoryCarry(std::span<const std::int64_t> id, const ContactList<D>& grains, const ContactList<D>& images,
-               const GhostImages<D>& ghosts, const ContactList<D>& walls, [[maybe_unused]] int threads = 1) {
+               const GhostImages<D>& ghosts, const ContactList<D>& walls, int threads = 1)
+      : HistoryCarry(id, id.size(), grains, images, ghosts, walls, ContactList<D>{}, {}, threads) {}
+
+  /// The same for a part of a decomposed scene: ids below `id_count` (the scene's grain count),
+  /// and the pairs with remote ghosts (`remote` lists partners into `remote_id`, their ids), whose
+  /// histories each part keeps on its own side.
+  HistoryCarry(std::span<const std::int64_t> id, std::size_t id_count, const ContactList<D>& grains,
+               const ContactList<D>& images, const GhostImages<D>& ghosts, const ContactList<D>& walls,
+               const ContactList<D>& remote, std::span<const std::int64_t> remote_id,
+               [[maybe_unused]] int threads = 1) {
     const std::size_t n = id.size();
     if (grains.start.size() != n + 1) return;
-    std::vector<std::uint32_t> per_id(n, 0);
+    const bool with_remote = remote.start.size() == n + 1;
+    std::vector<std::uint32_t> per_id(id_count, 0);
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
     for (std::uint32_t i = 0; i < n; ++i) {
       auto& c = per_id[std::size_t(id[i])];
       for (auto e = grains.begin(i); e < grains.end(i); ++e) c += nonzero<D>(grains.history[e]);
       for (auto e = images.begin(i); e < images.end(i); ++e) c += nonzero<D>(images.history[e]);
       for (auto e = walls.begin(i); e < walls.end(i); ++e) c += nonzero<D>(walls.history[e]);
+      if (with_remote)
+        for (auto e = remote.begin(i); e < remote.end(i); ++e) c += nonzero<D>(remote.history[e]);
     }
-    start_.assign(n + 1, 0);
-    for (std::size_t k = 0; k < n; ++k) start_[k + 1] = start_[k] + per_id[k];
+    start_.assign(id_count + 1, 0);
+    for (std::size_t k = 0; k < id_count; ++k) start_[k + 1] = start_[k] + per_id[k];
     entries_.resize(start_.back());
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
     for (std::uint32_t i = 0; i < n; ++i) {
@@ -64,6 +77,10 @@ class HistoryCarry {
       for (auto e = walls.begin(i); e < walls.end(i); ++e)
         if (nonzero<D>(walls.history[e]))
           entries_[f++] = {-1 - std::int64_t(walls.partner[e]), 0, walls.history[e]};
+      if (with_remote)
+        for (auto e = remote.begin(i); e < remote.end(i); ++e)
+          if (nonzero<D>(remote.history[e]))
+            entries_[f++] = {remote_id[remote.partner[e]], 0, remote.history[e]};
     }
   }
 

@@ -25,8 +25,9 @@ namespace blastgran::io {
 
 inline constexpr std::string_view checkpoint_magic = "BLASTGRAN-CHECKPOINT\n";
 // 2: charge mesh inner fraction and grading; 3: tangential history in single precision, grain
-// masses kept as their inverses only, images as (owner, transform).
-inline constexpr std::uint32_t checkpoint_version = 3;
+// masses kept as their inverses only, images as (owner, transform); 4: the DEM state holds the
+// remote ghosts of a part of a decomposed scene and their contact list.
+inline constexpr std::uint32_t checkpoint_version = 4;
 /// Largest checkpoint file read [bytes]: far above the largest scene the driver runs (a scene
 /// checkpoint takes a few hundred bytes per grain and contact).
 inline constexpr std::uint64_t max_checkpoint_bytes = 4 * gib;

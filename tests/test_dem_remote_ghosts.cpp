@@ -1,0 +1,326 @@
+// Remote ghosts (dem/remote_ghosts.hpp): a scene cut into two parts, each an engine holding the
+// other's grains near the cut, steps as the whole scene does (docs/design_mpi_scene.md, step 2).
+// The parts exchange through plain buffers in one process, as MPI ranks will through messages.
+#include "dem_fixtures.hpp"
+
+#include <blastgran/dem/remote_ghosts.hpp>
+#include <blastgran/io/checkpoint.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <utility>
+
+using namespace blastgran;
+using namespace blastgran::dem;
+using blastgran::test::dense_lattice;
+using blastgran::test::paper_law;
+
+namespace {
+
+constexpr double radius_m = 250e-6;
+
+/// Walls on every face of the cube [0, side)^D, facing in.
+template <int D>
+std::vector<Wall<D>> box_walls(double side_m) {
+  std::vector<Wall<D>> walls;
+  for (int d = 0; d < D; ++d) {
+    const Vec<D> e = Vec<D>::Unit(d);
+    walls.emplace_back(Vec<D>::Zero(), e);
+    walls.emplace_back(side_m * e, -e);
+  }
+  return walls;
+}
+
+/// The grains of `all` for which keep(x) holds, with their ids.
+template <int D>
+ParticleSet<D> subset(const ParticleSet<D>& all, bool lower, double cut_m) {
+  ParticleSet<D> part;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if ((all.position[i][0] < cut_m) == lower)
+      part.add(all.position[i], all.velocity[i], all.radius[i], all.mass(i), all.id[i]);
+  return part;
+}
+
+/// A jammed, agitated lattice in a walled box, whole (on one thread) and cut at x = side/2 into
+/// two engines on `part_threads` each.
+template <int D>
+struct TwoParts {
+  explicit TwoParts(int part_threads = 1) {
+    if (part_threads == 1) return;
+    part_settings.threads = part_threads;
+    part_settings.min_grains_per_thread = 50;  // the parts' 288 and 256 grains shared
+    lower = Engine<D>(subset(grains, true, cut_m), paper_law<D>(0.2, 0.5), part_settings, Symmetry<D>::none(),
+                      box_walls<D>(side_m));
+    upper = Engine<D>(subset(grains, false, cut_m), paper_law<D>(0.2, 0.5), part_settings,
+                      Symmetry<D>::none(), box_walls<D>(side_m));
+  }
+  int n_side = D == 2 ? 24 : 8;
+  double side_m = n_side * 2.0 * radius_m * 0.99;
+  double cut_m = 0.5 * side_m;
+  ParticleSet<D> grains = dense_lattice<D>(n_side, radius_m, 0.99, 0.5, 17, 0.05, 0.01);
+  EngineSettings settings = [this] {
+    EngineSettings s;
+    s.skin_m = 0.1 * radius_m;
+    s.threads = 1;
+    return s;
+  }();
+  Engine<D> whole{grains, paper_law<D>(0.2, 0.5), settings, Symmetry<D>::none(), box_walls<D>(side_m)};
+  EngineSettings part_settings = [this] {
+    EngineSettings s = settings;
+    s.dt_s = whole.dt();  // one step for the scene (an MPI run agrees on it once)
+    s.id_count = std::int64_t(grains.size());
+    return s;
+  }();
+  Engine<D> lower{subset(grains, true, cut_m), paper_law<D>(0.2, 0.5), part_settings, Symmetry<D>::none(),
+                  box_walls<D>(side_m)};
+  Engine<D> upper{subset(grains, false, cut_m), paper_law<D>(0.2, 0.5), part_settings, Symmetry<D>::none(),
+                  box_walls<D>(side_m)};
+  std::vector<std::uint32_t> halo_lower, halo_upper;  // what each part sends the other
+
+  double reach() const {
+    return 2.0 * std::max(lower.particles().max_radius(), upper.particles().max_radius()) + settings.skin_m;
+  }
+
+  /// New halos from the parts' (prepared) grains, exchanged.
+  void exchange_new_halos() {
+    halo_lower = select_halo<D>(lower.particles(), reach(), [this](const Vec<D>& x) { return cut_m - x[0]; });
+    halo_upper = select_halo<D>(upper.particles(), reach(), [this](const Vec<D>& x) { return x[0] - cut_m; });
+    lower.set_remote_ghosts(pack_halo(upper.particles(), halo_upper));
+    upper.set_remote_ghosts(pack_halo(lower.particles(), halo_lower));
+  }
+
+  /// The first halos, after construction.
+  void start() {
+    lower.prepare_rebuild();
+    upper.prepare_rebuild();
+    exchange_new_halos();
+    lower.complete_rebuild();
+    upper.complete_rebuild();
+    lower.refresh_forces();
+    upper.refresh_forces();
+  }
+
+  /// One step of both parts, lists rebuilt on both when either asks.
+  void step() {
+    const bool a = lower.begin_step(), b = upper.begin_step();
+    const bool rebuild = a || b;
+    if (rebuild) {
+      lower.prepare_rebuild();
+      upper.prepare_rebuild();
+      exchange_new_halos();
+    } else {
+      std::vector<Vec<D>> x, v;
+      pack_halo_state(upper.particles(), halo_upper, x, v);
+      lower.update_remote_ghosts(x, v);
+      pack_halo_state(lower.particles(), halo_lower, x, v);
+      upper.update_remote_ghosts(x, v);
+    }
+    lower.end_step(rebuild);
+    upper.end_step(rebuild);
+  }
+
+  /// Whether every grain is still on its part's side of the cut (without migration the halo
+  /// covers only grains that are).
+  bool sides_kept() const {
+    bool ok = true;
+    for (const auto& x : lower.particles().position) ok = ok && x[0] < cut_m;
+    for (const auto& x : upper.particles().position) ok = ok && x[0] >= cut_m;
+    return ok;
+  }
+};
+
+/// Grain id -> (position, force) of an engine's grains.
+template <int D>
+void by_id(const Engine<D>& engine, std::map<std::int64_t, std::pair<Vec<D>, Vec<D>>>& out) {
+  const auto& p = engine.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) out[p.id[i]] = {p.position[i], p.force[i]};
+}
+
+/// Largest distance [m] between the same grain's positions in two engines' states, and the largest
+/// force difference [N] relative to the largest force.
+template <int D>
+std::pair<double, double> worst_difference(const std::map<std::int64_t, std::pair<Vec<D>, Vec<D>>>& a,
+                                           const std::map<std::int64_t, std::pair<Vec<D>, Vec<D>>>& b) {
+  double dx = 0.0, df = 0.0, f_max = 0.0;
+  for (const auto& [id, state] : a) {
+    const auto& other = b.at(id);
+    dx = std::max(dx, (state.first - other.first).norm());
+    df = std::max(df, (state.second - other.second).norm());
+    f_max = std::max(f_max, state.second.norm());
+  }
+  return {dx, df / f_max};
+}
+
+/// Sum of two parts' energy budgets.
+EnergyBudget sum(const EnergyBudget& a, const EnergyBudget& b) {
+  EnergyBudget s;
+  s.kinetic = a.kinetic + b.kinetic;
+  s.elastic_normal = a.elastic_normal + b.elastic_normal;
+  s.elastic_tangential = a.elastic_tangential + b.elastic_tangential;
+  s.potential = a.potential + b.potential;
+  s.dissipated_damping = a.dissipated_damping + b.dissipated_damping;
+  s.dissipated_friction = a.dissipated_friction + b.dissipated_friction;
+  s.external_work = a.external_work + b.external_work;
+  return s;
+}
+
+/// (owned id, remote id) -> tangential history of the remote pairs an engine holds.
+template <int D>
+std::map<std::pair<std::int64_t, std::int64_t>, Vec<D>> remote_histories(const Engine<D>& engine) {
+  std::map<std::pair<std::int64_t, std::int64_t>, Vec<D>> out;
+  const auto walls = std::int64_t(engine.walls().size());
+  engine.for_each_contact([&](const ContactView<D>& c, const Vec<D>& history) {
+    if (c.partner >= -walls) return;  // a grain pair or a wall
+    const auto k = std::size_t(-1 - walls - c.partner);
+    out[{engine.particles().id[c.i], engine.remote_ghosts().id[k]}] = history;
+  });
+  return out;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("two parts with remote ghosts step as the whole scene", "[dem][remote]", ((int D), D),
+                       2, 3) {
+  const int part_threads = GENERATE(1, 2);
+  INFO("the parts on " << part_threads << " thread(s)");
+  TwoParts<D> scene(part_threads);
+  scene.start();
+  REQUIRE(scene.lower.threads() == part_threads);
+  const std::size_t n = scene.grains.size();
+  REQUIRE(scene.lower.particles().size() + scene.upper.particles().size() == n);
+  REQUIRE(!scene.lower.remote_ghosts().empty());
+  REQUIRE(!scene.upper.remote_ghosts().empty());
+
+  // At the start every grain's force is the whole scene's, up to the order of the sums (a
+  // grain's contacts are added in another order: a few roundings of the largest force).
+  std::map<std::int64_t, std::pair<Vec<D>, Vec<D>>> whole, parts;
+  by_id(scene.whole, whole);
+  by_id(scene.lower, parts);
+  by_id(scene.upper, parts);
+  REQUIRE(parts.size() == n);
+  CHECK(worst_difference<D>(whole, parts).second < 1e-13);
+  const auto e0 = scene.whole.energy(), e0_parts = sum(scene.lower.energy(), scene.upper.energy());
+  CHECK(e0_parts.elastic() == Approx(e0.elastic()).epsilon(1e-13));
+  CHECK(e0_parts.kinetic == Approx(e0.kinetic).epsilon(1e-13));
+
+  // The yardstick for later steps: the whole scene with another grain order (no reordering),
+  // which differs from it by the order of the sums alone. Contacts that open and close amplify
+  // roundings, so after many steps two such runs part by more than one rounding.
+  EngineSettings unordered = scene.settings;
+  unordered.reorder_every = 0;
+  unordered.dt_s = scene.whole.dt();
+  Engine<D> whole_unordered(scene.grains, paper_law<D>(0.2, 0.5), unordered, Symmetry<D>::none(),
+                            box_walls<D>(scene.side_m));
+  // How far the cut may part from the whole at each horizon: a few roundings at first (of a
+  // position, 1e-14 of a radius; of an energy summed over some 3,000 contacts in another order,
+  // 1e-12 of it). Contacts that open and close then amplify roundings: the grain order alone parts
+  // two whole runs by 2e-18 m at 1,000 steps and 1e-7 m at 10,000, and the cut on two threads by
+  // up to 100 times more (the order of every shared grain's sums changes), while the energies stay
+  // within 3e-7 of each other. A lost force, a history reset at a rebuild or a miscounted half
+  // share moves the energies by 1e-4 or more.
+  struct Bound {
+    int steps;
+    double position_per_radius, energy_relative;
+  };
+  const std::array<Bound, 4> bounds{
+      {{10, 1e-14, 1e-12}, {100, 1e-14, 1e-12}, {1000, 1e-10, 1e-10}, {10000, 1e-2, 3e-6}}};
+  bool sides_kept = true;
+  int done = 0;
+  for (const auto& bound : bounds) {
+    const int horizon = bound.steps;
+    for (; done < horizon; ++done) {
+      scene.whole.step();
+      whole_unordered.step();
+      scene.step();
+      sides_kept = sides_kept && scene.sides_kept();
+    }
+    REQUIRE(sides_kept);  // the test's premise: no grain needed to migrate
+    whole.clear();
+    parts.clear();
+    std::map<std::int64_t, std::pair<Vec<D>, Vec<D>>> reordered;
+    by_id(scene.whole, whole);
+    by_id(whole_unordered, reordered);
+    by_id(scene.lower, parts);
+    by_id(scene.upper, parts);
+    const auto [dx_order, df_order] = worst_difference<D>(whole, reordered);
+    const auto [dx_parts, df_parts] = worst_difference<D>(whole, parts);
+    const auto e = scene.whole.energy(), e_order = whole_unordered.energy();
+    const auto e_parts = sum(scene.lower.energy(), scene.upper.energy());
+    INFO("after " << horizon << " steps: the grain order alone moves grains by " << dx_order << " m (forces "
+                  << df_order << " of the largest), the cut by " << dx_parts << " m (" << df_parts
+                  << "); elastic energy " << e.elastic() << " J: " << e_order.elastic() - e.elastic() << " / "
+                  << e_parts.elastic() - e.elastic() << " J; dissipated " << e.dissipated() << " J: "
+                  << e_order.dissipated() - e.dissipated() << " / " << e_parts.dissipated() - e.dissipated());
+    CHECK(dx_parts <= bound.position_per_radius * radius_m);
+    const double energy_bound = bound.energy_relative * e0.elastic();
+    CHECK(std::abs(e_parts.elastic() - e.elastic()) <= energy_bound);
+    CHECK(std::abs(e_parts.dissipated() - e.dissipated()) <= energy_bound);
+    CHECK(std::abs(e_parts.kinetic - e.kinetic) <= energy_bound);
+    CHECK(std::abs(e_parts.total() - e.total()) <= energy_bound);
+  }
+  CHECK(scene.lower.list_builds() > 3);
+  CHECK(scene.lower.list_builds() == scene.upper.list_builds());
+  CHECK(scene.whole.energy().dissipated() > 0.1 * e0.elastic());  // the half shares are exercised
+
+  // The two copies of every shared pair's history are exact negatives, bit for bit.
+  const auto of_lower = remote_histories(scene.lower), of_upper = remote_histories(scene.upper);
+  REQUIRE(of_lower.size() == of_upper.size());
+  std::size_t sliding_or_stuck = 0;
+  bool negated = true;
+  for (const auto& [pair, history] : of_lower) {
+    const auto other = of_upper.find({pair.second, pair.first});
+    REQUIRE(other != of_upper.end());
+    negated = negated && history == -other->second;
+    sliding_or_stuck += history.squaredNorm() > 0.0;
+  }
+  CHECK(sliding_or_stuck > 0);
+  CHECK(negated);
+}
+
+TEST_CASE("a part with remote ghosts continues bit for bit from a checkpoint", "[dem][remote][checkpoint]") {
+  TwoParts<3> scene;
+  scene.start();
+  for (int k = 0; k < 500; ++k) scene.step();
+  io::BinaryWriter lower_file, upper_file;
+  scene.lower.save(lower_file);
+  scene.upper.save(upper_file);
+  TwoParts<3> resumed;  // built from the same inputs, then loaded
+  io::BinaryReader lower_in(lower_file.bytes(), "lower"), upper_in(upper_file.bytes(), "upper");
+  resumed.lower.load(lower_in);
+  resumed.upper.load(upper_in);
+  CHECK(lower_in.done());
+  resumed.halo_lower = scene.halo_lower;  // the caller's halo lists are its own state
+  resumed.halo_upper = scene.halo_upper;
+  for (int k = 0; k < 1000; ++k) {
+    scene.step();
+    resumed.step();
+  }
+  CHECK(scene.lower.particles().position == resumed.lower.particles().position);
+  CHECK(scene.upper.particles().velocity == resumed.upper.particles().velocity);
+  CHECK(scene.lower.energy().total() == resumed.lower.energy().total());
+}
+
+TEST_CASE("remote ghosts: misuse and bad buffers are refused with one line", "[dem][remote]") {
+  TwoParts<2> scene;
+  RemoteGhosts<2> ghosts = pack_halo(scene.upper.particles(), std::vector<std::uint32_t>{0, 1});
+  CHECK_THROWS_WITH(scene.lower.set_remote_ghosts(ghosts), Catch::Contains("outside a list rebuild"));
+  scene.lower.prepare_rebuild();
+  RemoteGhosts<2> bad = ghosts;
+  bad.id[1] = std::int64_t(scene.grains.size());  // beyond the scene
+  CHECK_THROWS_WITH(scene.lower.set_remote_ghosts(bad), Catch::Contains("not below the scene's"));
+  bad = ghosts;
+  bad.radius.pop_back();
+  CHECK_THROWS_WITH(scene.lower.set_remote_ghosts(bad), Catch::Contains("different lengths"));
+  scene.lower.set_remote_ghosts(ghosts);
+  scene.lower.complete_rebuild();
+  std::vector<Vec<2>> x(1, Vec<2>::Zero()), v(1, Vec<2>::Zero());
+  CHECK_THROWS_WITH(scene.lower.update_remote_ghosts(x, v),
+                    Catch::Contains("1 positions and 1 velocities for 2"));
+  CHECK_THROWS_WITH(scene.lower.complete_rebuild(), Catch::Contains("without prepare_rebuild"));
+  EngineSettings small = scene.part_settings;
+  small.id_count = 3;
+  CHECK_THROWS_WITH((Engine<2>(scene.grains, paper_law<2>(), small)), Catch::Contains("id_count 3 is below"));
+}
