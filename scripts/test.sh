@@ -37,9 +37,9 @@ asan_tests=(test_label test_io_files test_io_vtk test_dem_checkpoint test_dem_co
   test_study_claims test_dem_remote_ghosts)
 asan_run="^($(IFS='|'; echo "${asan_tests[*]}")):|^cli:(bad_input|stability_map)$"
 # Skipped there (minutes under ASan, run in the Release pass): the 3D energy drift over 1e4 steps,
-# and the two-part scenes stepped beside the whole one over 1e4 steps (their checkpoint case,
-# which steps the parts through rebuilds and the remote history carry, stays).
-asan_skip='^(test_dem_engine:elastic frictionless assembly conserves energy - 3|test_dem_remote_ghosts:two parts with remote ghosts step as the whole scene.*)$'
+# and the two-part scenes stepped beside the whole one (their checkpoint case, which steps the
+# parts through rebuilds, migrations and the remote history carry, stays).
+asan_skip='^(test_dem_engine:elastic frictionless assembly conserves energy - 3|test_dem_remote_ghosts:(two parts with remote ghosts step as the whole scene|grains that cross the cut migrate).*)$'
 asan="${BLASTGRAN_ASAN_DIR:-$here/build-asan}"
 export CCACHE_BASEDIR="$here" CCACHE_NOHASHDIR=true  # a clone in another folder hits the same cache
 launcher=(); command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)

@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <span>
 #include <utility>
 
 using namespace blastgran;
@@ -22,11 +23,11 @@ namespace {
 
 constexpr double radius_m = 250e-6;
 
-/// Walls on every face of the cube [0, side)^D, facing in.
+/// Walls on the faces of the cube [0, side)^D, facing in (not those across x when `open_along_x`).
 template <int D>
-std::vector<Wall<D>> box_walls(double side_m) {
+std::vector<Wall<D>> box_walls(double side_m, bool open_along_x = false) {
   std::vector<Wall<D>> walls;
-  for (int d = 0; d < D; ++d) {
+  for (int d = open_along_x ? 1 : 0; d < D; ++d) {
     const Vec<D> e = Vec<D>::Unit(d);
     walls.emplace_back(Vec<D>::Zero(), e);
     walls.emplace_back(side_m * e, -e);
@@ -44,48 +45,70 @@ ParticleSet<D> subset(const ParticleSet<D>& all, bool lower, double cut_m) {
   return part;
 }
 
-/// A jammed, agitated lattice in a walled box, whole (on one thread) and cut at x = side/2 into
-/// two engines on `part_threads` each.
+/// The box's grains: a jammed, shaken lattice, walled on every face and cut between two planes
+/// of grains (none crosses the cut in 1e4 steps); or the same lattice drifting along x, open there
+/// and cut through a plane of grains, which cross it while their contacts hold.
+struct Box {
+  int part_threads = 1;
+  double drift_m_s = 0.0;  // along x, added to the shaking (0.5 m/s per component at most)
+  bool flowing() const { return drift_m_s != 0.0; }
+};
+
+/// A lattice in a walled box, whole (on one thread) and cut at x = side/2 into two engines; at
+/// each list rebuild the grains that crossed the cut migrate to the other part.
 template <int D>
 struct TwoParts {
-  explicit TwoParts(int part_threads = 1) {
-    if (part_threads == 1) return;
-    part_settings.threads = part_threads;
+  explicit TwoParts(Box box = {}) : box(box) {
+    if (box.part_threads == 1) return;
+    part_settings.threads = box.part_threads;
     part_settings.min_grains_per_thread = 50;  // the parts' 288 and 256 grains shared
-    lower = Engine<D>(subset(grains, true, cut_m), paper_law<D>(0.2, 0.5), part_settings, Symmetry<D>::none(),
-                      box_walls<D>(side_m));
-    upper = Engine<D>(subset(grains, false, cut_m), paper_law<D>(0.2, 0.5), part_settings,
-                      Symmetry<D>::none(), box_walls<D>(side_m));
+    lower = part(true);
+    upper = part(false);
   }
+  Box box;
   int n_side = D == 2 ? 24 : 8;
-  double side_m = n_side * 2.0 * radius_m * 0.99;
-  double cut_m = 0.5 * side_m;
-  ParticleSet<D> grains = dense_lattice<D>(n_side, radius_m, 0.99, 0.5, 17, 0.05, 0.01);
+  double spacing_m = 2.0 * radius_m * 0.99;
+  double side_m = n_side * spacing_m;
+  double cut_m = 0.5 * side_m + (box.flowing() ? 0.5 * spacing_m : 0.0);
+  ParticleSet<D> grains = [this] {
+    auto p = dense_lattice<D>(n_side, radius_m, 0.99, 0.5, 17, 0.05, 0.01);
+    for (auto& v : p.velocity) v[0] += box.drift_m_s;
+    return p;
+  }();
   EngineSettings settings = [this] {
     EngineSettings s;
     s.skin_m = 0.1 * radius_m;
     s.threads = 1;
     return s;
   }();
-  Engine<D> whole{grains, paper_law<D>(0.2, 0.5), settings, Symmetry<D>::none(), box_walls<D>(side_m)};
+  Engine<D> whole{grains, paper_law<D>(0.2, 0.5), settings, Symmetry<D>::none(),
+                  box_walls<D>(side_m, box.flowing())};
   EngineSettings part_settings = [this] {
     EngineSettings s = settings;
     s.dt_s = whole.dt();  // one step for the scene (an MPI run agrees on it once)
     s.id_count = std::int64_t(grains.size());
     return s;
   }();
-  Engine<D> lower{subset(grains, true, cut_m), paper_law<D>(0.2, 0.5), part_settings, Symmetry<D>::none(),
-                  box_walls<D>(side_m)};
-  Engine<D> upper{subset(grains, false, cut_m), paper_law<D>(0.2, 0.5), part_settings, Symmetry<D>::none(),
-                  box_walls<D>(side_m)};
+  Engine<D> lower = part(true), upper = part(false);
   std::vector<std::uint32_t> halo_lower, halo_upper;  // what each part sends the other
+  std::size_t migrated = 0;                           // grains that changed part so far
 
+  Engine<D> part(bool is_lower) const {
+    return Engine<D>(subset(grains, is_lower, cut_m), paper_law<D>(0.2, 0.5), part_settings,
+                     Symmetry<D>::none(), box_walls<D>(side_m, box.flowing()));
+  }
   double reach() const {
     return 2.0 * std::max(lower.particles().max_radius(), upper.particles().max_radius()) + settings.skin_m;
   }
 
-  /// New halos from the parts' (prepared) grains, exchanged.
-  void exchange_new_halos() {
+  /// At a rebuild (both parts prepared): the grains that crossed the cut change part, then the
+  /// new halos are chosen and exchanged.
+  void migrate_and_exchange_halos() {
+    const auto to_upper = lower.emigrate([this](const Vec<D>& x) { return x[0] >= cut_m; });
+    const auto to_lower = upper.emigrate([this](const Vec<D>& x) { return x[0] < cut_m; });
+    lower.immigrate(to_lower);
+    upper.immigrate(to_upper);
+    migrated += to_upper.size() + to_lower.size();
     halo_lower = select_halo<D>(lower.particles(), reach(), [this](const Vec<D>& x) { return cut_m - x[0]; });
     halo_upper = select_halo<D>(upper.particles(), reach(), [this](const Vec<D>& x) { return x[0] - cut_m; });
     lower.set_remote_ghosts(pack_halo(upper.particles(), halo_upper));
@@ -96,7 +119,7 @@ struct TwoParts {
   void start() {
     lower.prepare_rebuild();
     upper.prepare_rebuild();
-    exchange_new_halos();
+    migrate_and_exchange_halos();
     lower.complete_rebuild();
     upper.complete_rebuild();
     lower.refresh_forces();
@@ -110,7 +133,7 @@ struct TwoParts {
     if (rebuild) {
       lower.prepare_rebuild();
       upper.prepare_rebuild();
-      exchange_new_halos();
+      migrate_and_exchange_halos();
     } else {
       std::vector<Vec<D>> x, v;
       pack_halo_state(upper.particles(), halo_upper, x, v);
@@ -120,15 +143,6 @@ struct TwoParts {
     }
     lower.end_step(rebuild);
     upper.end_step(rebuild);
-  }
-
-  /// Whether every grain is still on its part's side of the cut (without migration the halo
-  /// covers only grains that are).
-  bool sides_kept() const {
-    bool ok = true;
-    for (const auto& x : lower.particles().position) ok = ok && x[0] < cut_m;
-    for (const auto& x : upper.particles().position) ok = ok && x[0] >= cut_m;
-    return ok;
   }
 };
 
@@ -180,20 +194,23 @@ std::map<std::pair<std::int64_t, std::int64_t>, Vec<D>> remote_histories(const E
   return out;
 }
 
-}  // namespace
+/// How far the cut may part from the whole after some steps: positions [radii], energies
+/// [of the initial elastic energy].
+struct Bound {
+  int steps;
+  double position_per_radius, energy_relative;
+};
 
-TEMPLATE_TEST_CASE_SIG("two parts with remote ghosts step as the whole scene", "[dem][remote]", ((int D), D),
-                       2, 3) {
-  const int part_threads = GENERATE(1, 2);
-  INFO("the parts on " << part_threads << " thread(s)");
-  TwoParts<D> scene(part_threads);
+/// Steps the whole scene and its two parts side by side and compares them at each bound, beside
+/// the yardstick of the whole scene with another grain order (no reordering), which differs from
+/// it by the order of the sums alone.
+template <int D>
+void check_beside_whole(TwoParts<D>& scene, std::span<const Bound> bounds) {
   scene.start();
-  REQUIRE(scene.lower.threads() == part_threads);
   const std::size_t n = scene.grains.size();
   REQUIRE(scene.lower.particles().size() + scene.upper.particles().size() == n);
   REQUIRE(!scene.lower.remote_ghosts().empty());
   REQUIRE(!scene.upper.remote_ghosts().empty());
-
   // At the start every grain's force is the whole scene's, up to the order of the sums (a
   // grain's contacts are added in another order: a few roundings of the largest force).
   std::map<std::int64_t, std::pair<Vec<D>, Vec<D>>> whole, parts;
@@ -205,39 +222,20 @@ TEMPLATE_TEST_CASE_SIG("two parts with remote ghosts step as the whole scene", "
   const auto e0 = scene.whole.energy(), e0_parts = sum(scene.lower.energy(), scene.upper.energy());
   CHECK(e0_parts.elastic() == Approx(e0.elastic()).epsilon(1e-13));
   CHECK(e0_parts.kinetic == Approx(e0.kinetic).epsilon(1e-13));
+  const double energy_scale = std::max(e0.elastic(), e0.kinetic);
 
-  // The yardstick for later steps: the whole scene with another grain order (no reordering),
-  // which differs from it by the order of the sums alone. Contacts that open and close amplify
-  // roundings, so after many steps two such runs part by more than one rounding.
   EngineSettings unordered = scene.settings;
   unordered.reorder_every = 0;
   unordered.dt_s = scene.whole.dt();
   Engine<D> whole_unordered(scene.grains, paper_law<D>(0.2, 0.5), unordered, Symmetry<D>::none(),
-                            box_walls<D>(scene.side_m));
-  // How far the cut may part from the whole at each horizon: a few roundings at first (of a
-  // position, 1e-14 of a radius; of an energy summed over some 3,000 contacts in another order,
-  // 1e-12 of it). Contacts that open and close then amplify roundings: the grain order alone parts
-  // two whole runs by 2e-18 m at 1,000 steps and 1e-7 m at 10,000, and the cut on two threads by
-  // up to 100 times more (the order of every shared grain's sums changes), while the energies stay
-  // within 3e-7 of each other. A lost force, a history reset at a rebuild or a miscounted half
-  // share moves the energies by 1e-4 or more.
-  struct Bound {
-    int steps;
-    double position_per_radius, energy_relative;
-  };
-  const std::array<Bound, 4> bounds{
-      {{10, 1e-14, 1e-12}, {100, 1e-14, 1e-12}, {1000, 1e-10, 1e-10}, {10000, 1e-2, 3e-6}}};
-  bool sides_kept = true;
+                            box_walls<D>(scene.side_m, scene.box.flowing()));
   int done = 0;
   for (const auto& bound : bounds) {
-    const int horizon = bound.steps;
-    for (; done < horizon; ++done) {
+    for (; done < bound.steps; ++done) {
       scene.whole.step();
       whole_unordered.step();
       scene.step();
-      sides_kept = sides_kept && scene.sides_kept();
     }
-    REQUIRE(sides_kept);  // the test's premise: no grain needed to migrate
     whole.clear();
     parts.clear();
     std::map<std::int64_t, std::pair<Vec<D>, Vec<D>>> reordered;
@@ -245,17 +243,21 @@ TEMPLATE_TEST_CASE_SIG("two parts with remote ghosts step as the whole scene", "
     by_id(whole_unordered, reordered);
     by_id(scene.lower, parts);
     by_id(scene.upper, parts);
+    REQUIRE(parts.size() == n);  // every grain in exactly one part
     const auto [dx_order, df_order] = worst_difference<D>(whole, reordered);
     const auto [dx_parts, df_parts] = worst_difference<D>(whole, parts);
     const auto e = scene.whole.energy(), e_order = whole_unordered.energy();
     const auto e_parts = sum(scene.lower.energy(), scene.upper.energy());
-    INFO("after " << horizon << " steps: the grain order alone moves grains by " << dx_order << " m (forces "
-                  << df_order << " of the largest), the cut by " << dx_parts << " m (" << df_parts
-                  << "); elastic energy " << e.elastic() << " J: " << e_order.elastic() - e.elastic() << " / "
-                  << e_parts.elastic() - e.elastic() << " J; dissipated " << e.dissipated() << " J: "
+    INFO("after " << bound.steps << " steps (" << scene.migrated
+                  << " migrations): the grain order alone moves "
+                  << "grains by " << dx_order << " m (forces " << df_order << " of the largest), the cut by "
+                  << dx_parts << " m (" << df_parts << "); elastic energy " << e.elastic()
+                  << " J: " << e_order.elastic() - e.elastic() << " / " << e_parts.elastic() - e.elastic()
+                  << " J; kinetic " << e.kinetic << " J: " << e_order.kinetic - e.kinetic << " / "
+                  << e_parts.kinetic - e.kinetic << " J; dissipated " << e.dissipated() << " J: "
                   << e_order.dissipated() - e.dissipated() << " / " << e_parts.dissipated() - e.dissipated());
     CHECK(dx_parts <= bound.position_per_radius * radius_m);
-    const double energy_bound = bound.energy_relative * e0.elastic();
+    const double energy_bound = bound.energy_relative * energy_scale;
     CHECK(std::abs(e_parts.elastic() - e.elastic()) <= energy_bound);
     CHECK(std::abs(e_parts.dissipated() - e.dissipated()) <= energy_bound);
     CHECK(std::abs(e_parts.kinetic - e.kinetic) <= energy_bound);
@@ -263,7 +265,7 @@ TEMPLATE_TEST_CASE_SIG("two parts with remote ghosts step as the whole scene", "
   }
   CHECK(scene.lower.list_builds() > 3);
   CHECK(scene.lower.list_builds() == scene.upper.list_builds());
-  CHECK(scene.whole.energy().dissipated() > 0.1 * e0.elastic());  // the half shares are exercised
+  CHECK(scene.whole.energy().dissipated() > 0.1 * energy_scale);  // the half shares are exercised
 
   // The two copies of every shared pair's history are exact negatives, bit for bit.
   const auto of_lower = remote_histories(scene.lower), of_upper = remote_histories(scene.upper);
@@ -280,14 +282,51 @@ TEMPLATE_TEST_CASE_SIG("two parts with remote ghosts step as the whole scene", "
   CHECK(negated);
 }
 
+}  // namespace
+
+// How far the cut may part from the whole: a few roundings at first (of a position, 1e-14 of a
+// radius; of an energy summed over some 3,000 contacts in another order, 1e-12 of it). Contacts
+// that open and close then amplify roundings: the grain order alone parts two whole runs of the
+// jammed box by 2e-18 m at 1,000 steps and 1e-7 m at 10,000, and the cut on two threads by up
+// to 100 times more (the order of every shared grain's sums changes), while the energies stay
+// within 3e-7 of each other. A lost force, a history reset at a rebuild or a miscounted half
+// share moves the energies by 1e-4 or more (checked by breaking each).
+TEMPLATE_TEST_CASE_SIG("two parts with remote ghosts step as the whole scene", "[dem][remote]", ((int D), D),
+                       2, 3) {
+  const int part_threads = GENERATE(1, 2);
+  INFO("the parts on " << part_threads << " thread(s)");
+  TwoParts<D> scene(Box{part_threads});
+  REQUIRE(scene.lower.threads() == part_threads);
+  const std::array<Bound, 4> bounds{
+      {{10, 1e-14, 1e-12}, {100, 1e-14, 1e-12}, {1000, 1e-10, 1e-10}, {10000, 1e-2, 3e-6}}};
+  check_beside_whole(scene, std::span<const Bound>(bounds));
+  CHECK(scene.migrated == 0);  // jammed: nobody crossed
+}
+
+TEMPLATE_TEST_CASE_SIG("grains that cross the cut migrate with their contact history", "[dem][remote]",
+                       ((int D), D), 2, 3) {
+  const int part_threads = GENERATE(1, 2);
+  INFO("the parts on " << part_threads << " thread(s)");
+  TwoParts<D> scene(Box{part_threads, 20.0});  // 200 um in 1e4 steps: the grains near the cut cross it
+  // Drifting at 20 m/s the scene is more chaotic: the grain order alone parts two whole runs by
+  // 7e-13 m at 1,000 steps (as the cut does), 5e-11 m at 3,000 and 3e-8 m at 5,000; the cut parts them by at
+  // most 12 times more at 3,000 steps (2.2e-6 of a radius in 3D) and the energies by 1.3e-8.
+  const std::array<Bound, 4> bounds{
+      {{10, 1e-14, 1e-12}, {100, 1e-14, 1e-12}, {1000, 1e-8, 1e-9}, {3000, 1e-5, 1e-7}}};
+  check_beside_whole(scene, std::span<const Bound>(bounds));
+  CHECK(scene.migrated > 20);
+}
+
 TEST_CASE("a part with remote ghosts continues bit for bit from a checkpoint", "[dem][remote][checkpoint]") {
-  TwoParts<3> scene;
+  // The drifting box: grains migrate before and after the checkpoint (the sanitizer pass's
+  // run of the migration path, whose longer cases it skips).
+  TwoParts<3> scene(Box{1, 20.0});
   scene.start();
   for (int k = 0; k < 500; ++k) scene.step();
   io::BinaryWriter lower_file, upper_file;
   scene.lower.save(lower_file);
   scene.upper.save(upper_file);
-  TwoParts<3> resumed;  // built from the same inputs, then loaded
+  TwoParts<3> resumed(Box{1, 20.0});  // built from the same inputs, then loaded
   io::BinaryReader lower_in(lower_file.bytes(), "lower"), upper_in(upper_file.bytes(), "upper");
   resumed.lower.load(lower_in);
   resumed.upper.load(upper_in);
@@ -301,6 +340,8 @@ TEST_CASE("a part with remote ghosts continues bit for bit from a checkpoint", "
   CHECK(scene.lower.particles().position == resumed.lower.particles().position);
   CHECK(scene.upper.particles().velocity == resumed.upper.particles().velocity);
   CHECK(scene.lower.energy().total() == resumed.lower.energy().total());
+  CHECK(scene.migrated > 20);  // before the checkpoint and after it
+  CHECK(resumed.migrated > 0);
 }
 
 TEST_CASE("remote ghosts: misuse and bad buffers are refused with one line", "[dem][remote]") {
@@ -323,4 +364,29 @@ TEST_CASE("remote ghosts: misuse and bad buffers are refused with one line", "[d
   EngineSettings small = scene.part_settings;
   small.id_count = 3;
   CHECK_THROWS_WITH((Engine<2>(scene.grains, paper_law<2>(), small)), Catch::Contains("id_count 3 is below"));
+}
+
+TEST_CASE("migration: misuse and bad arrivals are refused with one line", "[dem][remote]") {
+  TwoParts<2> scene;
+  const auto anywhere = [](const Vec<2>&) { return true; };
+  CHECK_THROWS_WITH(scene.lower.emigrate(anywhere), Catch::Contains("only at a list rebuild"));
+  CHECK_THROWS_WITH(scene.lower.immigrate(Migrants<2>{}), Catch::Contains("only at a list rebuild"));
+  scene.lower.prepare_rebuild();
+  scene.upper.prepare_rebuild();
+  CHECK_THROWS_WITH(scene.lower.energy(), Catch::Contains("between prepare_rebuild and the end"));
+  CHECK_THROWS_WITH(scene.lower.emigrate(anywhere),
+                    Catch::Contains("all 288 grains of this part would leave"));
+  // A grain the part already holds, arriving again.
+  auto twice =
+      scene.upper.emigrate([&](const Vec<2>& x) { return x == scene.upper.particles().position[0]; });
+  REQUIRE(twice.size() == 1);
+  scene.lower.immigrate(twice);
+  CHECK_THROWS_WITH(scene.lower.immigrate(twice), Catch::Contains("is already in this part"));
+  auto broken = twice;
+  broken.history_start.push_back(0);
+  CHECK_THROWS_WITH(scene.lower.immigrate(broken), Catch::Contains("history layout does not hold together"));
+  broken = twice;
+  broken.grains.radius[0] = -1.0;
+  broken.grains.id[0] = scene.upper.particles().id[0];  // a fresh id, but a negative radius
+  CHECK_THROWS_WITH(scene.lower.immigrate(broken), Catch::Contains("non-positive size or mass"));
 }

@@ -262,6 +262,53 @@ class Engine {
     return remote_;
   }
 
+  /// At a list rebuild, after prepare_rebuild and before the halo is chosen: takes out the grains
+  /// for which leaves(x) holds (they moved into another part), with the histories they take along.
+  Migrants<D> emigrate(const std::function<bool(const VecD&)>& leaves) {
+    require(rebuild_prepared_, "grains may leave a part only at a list rebuild (call prepare_rebuild first)");
+    auto& p = particles_;
+    std::vector<std::uint32_t> kept, gone;
+    for (std::uint32_t i = 0; i < p.size(); ++i) (leaves(p.position[i]) ? gone : kept).push_back(i);
+    Migrants<D> out;
+    if (gone.empty()) return out;
+    require(!kept.empty(),
+            "all {} grains of this part would leave it at step {}: too many parts for the scene", p.size(),
+            steps_);
+    out.grains = p;
+    out.grains.select(gone);
+    carry_.taken_by(out.grains.id, out.history_start, out.histories);
+    p.select(kept);
+    return out;
+  }
+
+  /// The grains another part's emigrate() gave this one, at the same rebuild.
+  void immigrate(const Migrants<D>& arrivals) {
+    require(rebuild_prepared_,
+            "grains may arrive in a part only at a list rebuild (call prepare_rebuild first)");
+    require(arrivals.valid(), "arriving grains: {} grains whose history layout does not hold together",
+            arrivals.size());
+    if (arrivals.empty()) return;
+    const auto& q = arrivals.grains;
+    require(q.velocity.size() == q.size() && q.force.size() == q.size() && q.radius.size() == q.size() &&
+                q.inv_mass.size() == q.size() && q.id.size() == q.size(),
+            "arriving grains: arrays of different lengths");
+    std::vector<char> seen(id_count(), 0);
+    for (const auto id : particles_.id) seen[std::size_t(id)] = 1;
+    for (std::size_t k = 0; k < q.size(); ++k) {
+      const auto id = q.id[k];
+      require(id >= 0 && std::size_t(id) < id_count() && !seen[std::size_t(id)],
+              "arriving grain id {} is already in this part or not below the scene's {} grains", id,
+              id_count());
+      require(q.radius[k] > 0.0 && std::isfinite(q.radius[k]) && q.inv_mass[k] >= 0.0 &&
+                  std::isfinite(q.inv_mass[k]) && q.position[k].allFinite() && q.velocity[k].allFinite(),
+              "arriving grain {} has a non-positive size or mass or a non-finite state", id);
+      seen[std::size_t(id)] = 1;
+    }
+    carry_.merge(q.id, arrivals.history_start, arrivals.histories, id_count());
+    particles_.append(q);
+    check_time_step(dt_);  // a smaller or lighter grain may have arrived
+  }
+
   /// Lists rebuilt (after prepare_rebuild) when `rebuild_lists`, then forces and the second
   /// half kick.
   void end_step(bool rebuild_lists) {
@@ -396,6 +443,7 @@ class Engine {
 
   // ---- diagnostics -------------------------------------------------------------------
   EnergyBudget energy() const {
+    require_lists_current();
     EnergyBudget e = budget_;  // its elastic terms are zero: they are sums of the state
     e.kinetic = particles_.kinetic_energy();
     e.potential = 0.0;
@@ -424,6 +472,7 @@ class Engine {
   /// order: blocks of rows visited on threads and joined in block order give the serial sequence.
   template <class Visit>
   void for_each_contact_of_rows(std::uint32_t begin, std::uint32_t end, Visit&& visit) const {
+    require_lists_current();
     const auto& p = particles_;
     for (std::uint32_t i = begin; i < end; ++i) {
       for (std::uint32_t e = grain_list_.begin(i); e < grain_list_.end(i); ++e) {
@@ -629,6 +678,11 @@ class Engine {
   double rebuild_distance2() const {
     const double half_skin = 0.5 * settings_.skin_m * (1.0 - 1e-3);
     return half_skin * half_skin;
+  }
+  /// Between prepare_rebuild and the lists' rebuild the grains have moved in their arrays (and in
+  /// and out of a part) under the old lists: only the halo and migration calls may run then.
+  void require_lists_current() const {
+    require(!rebuild_prepared_, "contacts read between prepare_rebuild and the end of the list rebuild");
   }
   /// Stops at the first grain (in storage order) whose position is not finite.
   void check_finite_positions() const {

@@ -109,6 +109,56 @@ class HistoryCarry {
     return StoredHistory<D>::Zero();
   }
 
+  /// What grains leaving for another part take along, for the grains of `ids` in turn (grain k's
+  /// entries in [start[k], start[k + 1])): its own row's grain and wall entries, then those of the
+  /// rows here that name it, seen from it (the history negated). The part they leave keeps its
+  /// carry whole: its grains still find their side of a pair that is now shared. Image entries
+  /// stay: a cut may not meet a symmetry boundary (docs/design_mpi_scene.md).
+  void taken_by(std::span<const std::int64_t> ids, std::vector<std::uint32_t>& start,
+                std::vector<Entry>& taken) const {
+    std::vector<std::vector<Entry>> per_grain(ids.size());
+    const std::size_t rows = start_.empty() ? 0 : start_.size() - 1;
+    std::vector<std::int64_t> index_of(rows, -1);
+    for (std::size_t k = 0; k < ids.size(); ++k)
+      if (std::size_t(ids[k]) < rows) index_of[std::size_t(ids[k])] = std::int64_t(k);
+    for (std::size_t row = 0; row < rows; ++row)
+      for (auto e = start_[row]; e < start_[row + 1]; ++e) {
+        const auto& c = entries_[e];
+        if (c.transform != 0) continue;
+        if (index_of[row] >= 0) per_grain[std::size_t(index_of[row])].push_back(c);
+        if (c.partner_id >= 0 && std::size_t(c.partner_id) < rows && index_of[std::size_t(c.partner_id)] >= 0)
+          per_grain[std::size_t(index_of[std::size_t(c.partner_id)])].push_back(
+              {std::int64_t(row), 0, to_stored<D>(-to_double(c.history))});
+      }
+    start.assign(1, 0);
+    taken.clear();
+    for (const auto& entries : per_grain) {
+      taken.insert(taken.end(), entries.begin(), entries.end());
+      start.push_back(std::uint32_t(taken.size()));
+    }
+  }
+
+  /// Adds what grains arriving from another part brought (taken_by's layout) to the rows of their
+  /// ids; `id_count` rows when nothing was carried yet.
+  void merge(std::span<const std::int64_t> ids, std::span<const std::uint32_t> start,
+             std::span<const Entry> brought, std::size_t id_count) {
+    if (start_.empty()) start_.assign(id_count + 1, 0);
+    const std::size_t rows = start_.size() - 1;
+    std::vector<std::uint32_t> extra(rows, 0);
+    for (std::size_t k = 0; k < ids.size(); ++k) extra[std::size_t(ids[k])] += start[k + 1] - start[k];
+    std::vector<std::uint32_t> grown(rows + 1, 0);
+    for (std::size_t row = 0; row < rows; ++row)
+      grown[row + 1] = grown[row] + (start_[row + 1] - start_[row]) + extra[row];
+    std::vector<Entry> entries(grown.back());
+    std::vector<std::uint32_t> fill(grown.begin(), grown.end() - 1);
+    for (std::size_t row = 0; row < rows; ++row)
+      for (auto e = start_[row]; e < start_[row + 1]; ++e) entries[fill[row]++] = entries_[e];
+    for (std::size_t k = 0; k < ids.size(); ++k)
+      for (auto e = start[k]; e < start[k + 1]; ++e) entries[fill[std::size_t(ids[k])]++] = brought[e];
+    start_.swap(grown);
+    entries_.swap(entries);
+  }
+
   /// Follows the wrap of grains back into a periodic domain: wrap_of_id[id] is the transform
   /// W applied to grain id (0 = none). A pair (i, T(o)) becomes (i, W_i T W_o^-1), and i's
   /// history turns with i: xi -> A_Wi xi.

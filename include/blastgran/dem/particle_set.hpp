@@ -95,6 +95,19 @@ struct ParticleSet {
     apply(id, order);
   }
 
+  /// Keeps the grains `kept` (indices, in that order) and drops the others.
+  void select(std::span<const std::uint32_t> kept) { permute(kept); }
+
+  /// Appends `other`'s grains (arrivals from another part of a decomposed scene).
+  void append(const ParticleSet& other) {
+    position.insert(position.end(), other.position.begin(), other.position.end());
+    velocity.insert(velocity.end(), other.velocity.begin(), other.velocity.end());
+    force.insert(force.end(), other.force.begin(), other.force.end());
+    radius.insert(radius.end(), other.radius.begin(), other.radius.end());
+    inv_mass.insert(inv_mass.end(), other.inv_mass.begin(), other.inv_mass.end());
+    id.insert(id.end(), other.id.begin(), other.id.end());
+  }
+
   double kinetic_energy() const {
     double sum = 0.0;
     for (std::size_t i = 0; i < size(); ++i)
@@ -123,7 +136,7 @@ struct ParticleSet {
  private:
   template <class T>
   static void apply(std::vector<T>& values, std::span<const std::uint32_t> order) {
-    std::vector<T> sorted(values.size());
+    std::vector<T> sorted(order.size());  // a permutation, or a selection
     for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = values[order[k]];
     values.swap(sorted);
   }

@@ -11,10 +11,15 @@
 //
 // The set is chosen at a list rebuild (select_halo: the grains within reach of a neighbour's
 // part) and refreshed every step with the same grains' positions and half-step velocities.
+//
+// Migrants<D>: grains that leave their part at a list rebuild for the part they moved into, with
+// the contact histories they take along (Engine::emigrate / Engine::immigrate).
 #include <blastgran/core/error.hpp>
 #include <blastgran/core/vec.hpp>
+#include <blastgran/dem/history_carry.hpp>
 #include <blastgran/dem/particle_set.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -76,6 +81,22 @@ struct RemoteGhosts {
     in.vector(radius);
     in.vector(inv_mass);
     in.vector(id);
+  }
+};
+
+template <int D>
+struct Migrants {
+  ParticleSet<D> grains;                                   // their whole state, ids included
+  std::vector<std::uint32_t> history_start{0};             // grain k's histories: [start[k], start[k + 1])
+  std::vector<typename HistoryCarry<D>::Entry> histories;  // seen from the migrant (HistoryCarry::taken_by)
+
+  std::size_t size() const { return grains.size(); }
+  bool empty() const { return grains.empty(); }
+  /// Whether the layout holds together: a start per grain, rising, ending at the entry count.
+  bool valid() const {
+    return history_start.size() == grains.size() + 1 && history_start.front() == 0 &&
+           std::is_sorted(history_start.begin(), history_start.end()) &&
+           history_start.back() == histories.size();
   }
 };
 
