@@ -35,13 +35,15 @@ std::vector<Wall<D>> box_walls(double side_m, bool open_along_x = false) {
   return walls;
 }
 
-/// The grains of `all` for which keep(x) holds, with their ids.
+/// The grains of `all` on one side of x = cut_m (below it when `lower`), with their ids.
 template <int D>
 ParticleSet<D> subset(const ParticleSet<D>& all, bool lower, double cut_m) {
   ParticleSet<D> part;
   for (std::size_t i = 0; i < all.size(); ++i)
-    if ((all.position[i][0] < cut_m) == lower)
+    if ((all.position[i][0] < cut_m) == lower) {
       part.add(all.position[i], all.velocity[i], all.radius[i], all.mass(i), all.id[i]);
+      part.inv_mass.back() = all.inv_mass[i];  // the very bits (1 / (1 / m) may round)
+    }
   return part;
 }
 
@@ -287,10 +289,11 @@ void check_beside_whole(TwoParts<D>& scene, std::span<const Bound> bounds) {
 // How far the cut may part from the whole: a few roundings at first (of a position, 1e-14 of a
 // radius; of an energy summed over some 3,000 contacts in another order, 1e-12 of it). Contacts
 // that open and close then amplify roundings: the grain order alone parts two whole runs of the
-// jammed box by 2e-18 m at 1,000 steps and 1e-7 m at 10,000, and the cut on two threads by up
-// to 100 times more (the order of every shared grain's sums changes), while the energies stay
-// within 3e-7 of each other. A lost force, a history reset at a rebuild or a miscounted half
-// share moves the energies by 1e-4 or more (checked by breaking each).
+// jammed box by 2e-18 m at 1,000 steps and 1-3e-7 m at 10,000. The cut parts them by as much on
+// one thread and by up to 15 times more on two (1.9e-6 m, 0.8 % of a radius: the order of every
+// shared grain's sums changes), while the energies stay within 3.3e-7 of each other. A lost
+// force, a history reset at a rebuild or a miscounted half share moves the energies by 1e-4 or
+// more (checked by breaking each).
 TEMPLATE_TEST_CASE_SIG("two parts with remote ghosts step as the whole scene", "[dem][remote]", ((int D), D),
                        2, 3) {
   const int part_threads = GENERATE(1, 2);
@@ -298,7 +301,7 @@ TEMPLATE_TEST_CASE_SIG("two parts with remote ghosts step as the whole scene", "
   TwoParts<D> scene(Box{part_threads});
   REQUIRE(scene.lower.threads() == part_threads);
   const std::array<Bound, 4> bounds{
-      {{10, 1e-14, 1e-12}, {100, 1e-14, 1e-12}, {1000, 1e-10, 1e-10}, {10000, 1e-2, 3e-6}}};
+      {{10, 1e-14, 1e-12}, {100, 1e-14, 1e-12}, {1000, 1e-10, 1e-10}, {10000, 2e-2, 3e-6}}};
   check_beside_whole(scene, std::span<const Bound>(bounds));
   CHECK(scene.migrated == 0);  // jammed: nobody crossed
 }
@@ -337,9 +340,15 @@ TEST_CASE("a part with remote ghosts continues bit for bit from a checkpoint", "
     scene.step();
     resumed.step();
   }
-  CHECK(scene.lower.particles().position == resumed.lower.particles().position);
-  CHECK(scene.upper.particles().velocity == resumed.upper.particles().velocity);
-  CHECK(scene.lower.energy().total() == resumed.lower.energy().total());
+  CHECK(upper_in.done());
+  for (const auto* part : {&scene.lower, &scene.upper}) {
+    const auto& again = part == &scene.lower ? resumed.lower : resumed.upper;
+    CHECK(part->particles().id == again.particles().id);
+    CHECK(part->particles().position == again.particles().position);
+    CHECK(part->particles().velocity == again.particles().velocity);
+    CHECK(part->energy().total() == again.energy().total());
+    CHECK(remote_histories(*part) == remote_histories(again));
+  }
   CHECK(scene.migrated > 20);  // before the checkpoint and after it
   CHECK(resumed.migrated > 0);
 }
@@ -364,6 +373,16 @@ TEST_CASE("remote ghosts: misuse and bad buffers are refused with one line", "[d
   EngineSettings small = scene.part_settings;
   small.id_count = 3;
   CHECK_THROWS_WITH((Engine<2>(scene.grains, paper_law<2>(), small)), Catch::Contains("id_count 3 is below"));
+  EngineSettings no_step = scene.part_settings;
+  no_step.dt_s = 0.0;
+  CHECK_THROWS_WITH((Engine<2>(scene.grains, paper_law<2>(), no_step)),
+                    Catch::Contains("needs the scene's time step"));
+  scene.whole.prepare_rebuild();
+  CHECK_THROWS_WITH(scene.whole.set_remote_ghosts(ghosts), Catch::Contains("holds a whole scene"));
+  CHECK_THROWS_WITH(scene.whole.begin_step(), Catch::Contains("half done"));
+  CHECK_THROWS_WITH(scene.whole.end_step(false), Catch::Contains("end_step(false) after prepare_rebuild"));
+  scene.whole.end_step(true);
+  CHECK_THROWS_WITH(scene.whole.end_step(true), Catch::Contains("end_step(true) without prepare_rebuild"));
 }
 
 TEST_CASE("migration: misuse and bad arrivals are refused with one line", "[dem][remote]") {

@@ -92,7 +92,7 @@ struct ContactView {
   double overlap_m;
   Vec<D> force_on_i;  // N
   Vec<D> contact_point;
-  double weight;  // 1, or 1/2 for a grain against its own mirror image
+  double weight;  // 1, or 1/2 for a grain against its own mirror image or a remote ghost
 };
 
 template <int D, class Law = LinearSpringDashpot<D>>
@@ -183,6 +183,8 @@ class Engine {
   /// First half kick and drift (velocity Verlet), walls and clock. Returns whether this engine's
   /// lists are due: a grain moved half the skin from its build position, or invalidate().
   bool begin_step() {
+    require(!rebuild_prepared_,
+            "a step begun while a list rebuild is half done (end_step(true) finishes it)");
     const double half = 0.5 * dt_;
     auto& p = particles_;
     const std::size_t n = p.size();
@@ -210,6 +212,8 @@ class Engine {
   /// domain and reorders them along the cell grid. The grains have their new order afterwards
   /// (a part picks the halo it sends from it); end_step(true) or complete_rebuild() finishes.
   void prepare_rebuild() {
+    require(!rebuild_prepared_,
+            "a list rebuild prepared twice (complete_rebuild or end_step(true) finishes it)");
     auto& p = particles_;
     const std::size_t n = p.size();
     // 1. Save the tangential history of open contacts, indexed by grain id.
@@ -241,6 +245,7 @@ class Engine {
   /// The grains of other parts near this one's edges, chosen at a list rebuild: between
   /// prepare_rebuild() and end_step(true) (their pairs are listed by the rebuild).
   void set_remote_ghosts(RemoteGhosts<D> ghosts) {
+    require_part_of_scene();
     require(rebuild_prepared_, "remote ghosts replaced outside a list rebuild (call prepare_rebuild first)");
     require(ghosts.valid(id_count()),
             "remote ghosts: {} ghosts with arrays of different lengths, an id "
@@ -265,6 +270,7 @@ class Engine {
   /// At a list rebuild, after prepare_rebuild and before the halo is chosen: takes out the grains
   /// for which leaves(x) holds (they moved into another part), with the histories they take along.
   Migrants<D> emigrate(const std::function<bool(const VecD&)>& leaves) {
+    require_part_of_scene();
     require(rebuild_prepared_, "grains may leave a part only at a list rebuild (call prepare_rebuild first)");
     auto& p = particles_;
     std::vector<std::uint32_t> kept, gone;
@@ -276,13 +282,18 @@ class Engine {
             steps_);
     out.grains = p;
     out.grains.select(gone);
-    carry_.taken_by(out.grains.id, out.history_start, out.histories);
+    const std::size_t images_left = carry_.taken_by(out.grains.id, out.history_start, out.histories);
+    require(images_left == 0,
+            "{} grains leave this part with {} contacts with symmetry images: a cut may not lie within reach "
+            "of a symmetry boundary (docs/design_mpi_scene.md)",
+            gone.size(), images_left);
     p.select(kept);
     return out;
   }
 
   /// The grains another part's emigrate() gave this one, at the same rebuild.
   void immigrate(const Migrants<D>& arrivals) {
+    require_part_of_scene();
     require(rebuild_prepared_,
             "grains may arrive in a part only at a list rebuild (call prepare_rebuild first)");
     require(arrivals.valid(), "arriving grains: {} grains whose history layout does not hold together",
@@ -304,6 +315,8 @@ class Engine {
               "arriving grain {} has a non-positive size or mass or a non-finite state", id);
       seen[std::size_t(id)] = 1;
     }
+    for (const auto& entry : arrivals.histories)
+      require(to_double(entry.history).allFinite(), "arriving grains: a contact history is not finite");
     carry_.merge(q.id, arrivals.history_start, arrivals.histories, id_count());
     particles_.append(q);
     check_time_step(dt_);  // a smaller or lighter grain may have arrived
@@ -312,6 +325,8 @@ class Engine {
   /// Lists rebuilt (after prepare_rebuild) when `rebuild_lists`, then forces and the second
   /// half kick.
   void end_step(bool rebuild_lists) {
+    require(rebuild_lists == rebuild_prepared_, "end_step({}) {} prepare_rebuild", rebuild_lists,
+            rebuild_lists ? "without" : "after");
     if (rebuild_lists) complete_rebuild();
     compute_forces(dt_);
     auto& p = particles_;
@@ -328,6 +343,13 @@ class Engine {
   /// refresh_forces.
   void complete_rebuild() {
     require(rebuild_prepared_, "list rebuild completed without prepare_rebuild");
+    if (!remote_.empty()) {  // a ghost of an owned grain would meet its own copy
+      std::vector<char> owned(id_count(), 0);
+      for (const auto id : particles_.id) owned[std::size_t(id)] = 1;
+      for (const auto id : remote_.id)
+        require(!owned[std::size_t(id)], "grain {} is both owned by this part and one of its remote ghosts",
+                id);
+    }
     build_lists();
     rebuild_prepared_ = false;
     carry_ = HistoryCarry<D>();
@@ -343,6 +365,7 @@ class Engine {
   /// restart builds the engine from the same inputs and then calls load().
   template <class Writer>
   void save(Writer& out) const {
+    require_lists_current();
     const auto& p = particles_;
     out.template value<std::uint32_t>(D);
     out.vector(p.position);
@@ -415,7 +438,9 @@ class Engine {
     gravity_ = in.template value<VecD>();
     budget_ = in.template value<EnergyBudget>();
     force_rebuild_ = in.template value<bool>();
-    overflow_build_ = -1;  // the loaded lists are not those the buffers were sized for
+    overflow_build_ = -1;       // the loaded lists are not those the buffers were sized for
+    rebuild_prepared_ = false;  // a checkpoint is written between steps
+    carry_ = HistoryCarry<D>();
     require(dt_ > 0.0 && std::isfinite(dt_) && std::isfinite(time_) && steps_ >= 0 && gravity_.allFinite(),
             "checkpoint '{}' is corrupt: time step {} s, time {} s, step {} or gravity not valid",
             in.source(), dt_, time_, steps_);
@@ -584,8 +609,8 @@ class Engine {
         if (overlap <= 0.0) continue;
         spring(i, Wall<D>::radius_m, overlap, 1.0, wall_list_.history[k]);
       }
-      for (std::uint32_t k = remote_list_.begin(i); k < remote_list_.end(i);
-           ++k) {  // half: the other part's half
+      // A pair with a remote ghost: this part's half (the other part counts the other).
+      for (std::uint32_t k = remote_list_.begin(i); k < remote_list_.end(i); ++k) {
         const std::uint32_t r = remote_list_.partner[k];
         const double dist = VecD(p.position[i] - remote_.position[r]).norm();
         const double overlap = p.radius[i] + remote_.radius[r] - dist;
@@ -607,6 +632,10 @@ class Engine {
     // carry is indexed by them.
     require(settings_.id_count == 0 || settings_.id_count >= std::int64_t(p.size()),
             "id_count {} is below the engine's {} grains", settings_.id_count, p.size());
+    require(settings_.id_count == 0 || settings_.dt_s > 0.0,
+            "a part of a scene (id_count {}) needs the scene's time step dt_s: its own grains would pick "
+            "their own",
+            settings_.id_count);
     std::vector<char> seen(id_count(), 0);
     for (std::size_t i = 0; i < p.size(); ++i) {
       const auto id = p.id[i];
@@ -681,6 +710,12 @@ class Engine {
   }
   /// Between prepare_rebuild and the lists' rebuild the grains have moved in their arrays (and in
   /// and out of a part) under the old lists: only the halo and migration calls may run then.
+  /// The calls that move grains or ghosts between parts need the scene's ids (id_count).
+  void require_part_of_scene() const {
+    require(settings_.id_count > 0,
+            "this engine holds a whole scene: set EngineSettings::id_count to the "
+            "scene's grain count to hold one part of it");
+  }
   void require_lists_current() const {
     require(!rebuild_prepared_, "contacts read between prepare_rebuild and the end of the list rebuild");
   }
@@ -858,6 +893,7 @@ class Engine {
   };
 
   void compute_forces(double history_dt) {
+    require_lists_current();
     auto& p = particles_;
     const std::size_t n = p.size();
     require(std::isfinite(gravity_.squaredNorm()), "gravity must be finite");

@@ -110,13 +110,15 @@ class HistoryCarry {
   }
 
   /// What grains leaving for another part take along, for the grains of `ids` in turn (grain k's
-  /// entries in [start[k], start[k + 1])): its own row's grain and wall entries, then those of the
-  /// rows here that name it, seen from it (the history negated). The part they leave keeps its
-  /// carry whole: its grains still find their side of a pair that is now shared. Image entries
-  /// stay: a cut may not meet a symmetry boundary (docs/design_mpi_scene.md).
-  void taken_by(std::span<const std::int64_t> ids, std::vector<std::uint32_t>& start,
-                std::vector<Entry>& taken) const {
+  /// entries in [start[k], start[k + 1])): its own row's entries with grains, remote ghosts and
+  /// walls, then those of the rows here that name it, seen from it (the history negated). The part
+  /// they leave keeps its carry whole: its grains still find their side of a pair that is now
+  /// shared. Returns how many image entries were left behind (a cut may not meet a symmetry
+  /// boundary, docs/design_mpi_scene.md: the caller refuses any).
+  std::size_t taken_by(std::span<const std::int64_t> ids, std::vector<std::uint32_t>& start,
+                       std::vector<Entry>& taken) const {
     std::vector<std::vector<Entry>> per_grain(ids.size());
+    std::size_t left_behind = 0;
     const std::size_t rows = start_.empty() ? 0 : start_.size() - 1;
     std::vector<std::int64_t> index_of(rows, -1);
     for (std::size_t k = 0; k < ids.size(); ++k)
@@ -124,7 +126,11 @@ class HistoryCarry {
     for (std::size_t row = 0; row < rows; ++row)
       for (auto e = start_[row]; e < start_[row + 1]; ++e) {
         const auto& c = entries_[e];
-        if (c.transform != 0) continue;
+        if (c.transform != 0) {
+          left_behind += index_of[row] >= 0 ||
+                         (std::size_t(c.partner_id) < rows && index_of[std::size_t(c.partner_id)] >= 0);
+          continue;
+        }
         if (index_of[row] >= 0) per_grain[std::size_t(index_of[row])].push_back(c);
         if (c.partner_id >= 0 && std::size_t(c.partner_id) < rows && index_of[std::size_t(c.partner_id)] >= 0)
           per_grain[std::size_t(index_of[std::size_t(c.partner_id)])].push_back(
@@ -136,6 +142,7 @@ class HistoryCarry {
       taken.insert(taken.end(), entries.begin(), entries.end());
       start.push_back(std::uint32_t(taken.size()));
     }
+    return left_behind;
   }
 
   /// Adds what grains arriving from another part brought (taken_by's layout) to the rows of their
