@@ -460,8 +460,9 @@ class Engine {
     // Cross-check the lists against the grain count so that a damaged file cannot index out of range.
     const bool ok = grain_list_.valid(n, n) && image_list_.valid(n, ghosts_.size()) &&
                     wall_list_.valid(n, walls_.size()) && remote_.valid(id_count()) &&
-                    remote_list_.valid(n, remote_.size()) && build_position_.size() == n &&
-                    ghosts_.valid(n, symmetry_);
+                    (remote_.empty() ? remote_list_.start.empty() && remote_list_.partner.empty()
+                                     : remote_list_.valid(n, remote_.size())) &&
+                    build_position_.size() == n && ghosts_.valid(n, symmetry_);
     require(ok, "checkpoint '{}' does not match this scene (lists, ghosts or walls out of range)",
             in.source());
   }
@@ -525,7 +526,7 @@ class Engine {
                              VecD(p.position[i] - (p.radius[i] - overlap) * wall.normal), 1.0},
               history);
       }
-      for (std::uint32_t e = remote_list_.begin(i); e < remote_list_.end(i); ++e) {
+      for (std::uint32_t e = remote_begin(i); e < remote_end(i); ++e) {
         const std::uint32_t r = remote_list_.partner[e];
         emit(i, remote_.position[r], remote_.velocity[r], remote_.radius[r], remote_.inv_mass[r],
              -1 - std::int64_t(walls_.size()) - std::int64_t(r), 0, 0.5, remote_list_.history[e], visit);
@@ -610,7 +611,7 @@ class Engine {
         spring(i, Wall<D>::radius_m, overlap, 1.0, wall_list_.history[k]);
       }
       // A pair with a remote ghost: this part's half (the other part counts the other).
-      for (std::uint32_t k = remote_list_.begin(i); k < remote_list_.end(i); ++k) {
+      for (std::uint32_t k = remote_begin(i); k < remote_end(i); ++k) {
         const std::uint32_t r = remote_list_.partner[k];
         const double dist = VecD(p.position[i] - remote_.position[r]).norm();
         const double overlap = p.radius[i] + remote_.radius[r] - dist;
@@ -710,6 +711,13 @@ class Engine {
   }
   /// Between prepare_rebuild and the lists' rebuild the grains have moved in their arrays (and in
   /// and out of a part) under the old lists: only the halo and migration calls may run then.
+  /// Row i of the remote list ([begin, end) empty when the list has no rows: a whole scene).
+  std::uint32_t remote_begin(std::uint32_t i) const {
+    return remote_list_.start.empty() ? 0 : remote_list_.begin(i);
+  }
+  std::uint32_t remote_end(std::uint32_t i) const {
+    return remote_list_.start.empty() ? 0 : remote_list_.end(i);
+  }
   /// The calls that move grains or ghosts between parts need the scene's ids (id_count).
   void require_part_of_scene() const {
     require(settings_.id_count > 0,
@@ -791,6 +799,7 @@ class Engine {
     for (const auto& piece : pieces)
       for (std::size_t k = 0; k < lists.size(); ++k) lists[k]->append(piece[k]);
     for (auto* list : lists) list->trim();
+    if (remote_.empty()) remote_list_ = ContactList<D>{};  // a whole scene keeps no rows (4 bytes a grain)
     build_position_.resize(n);
     for (std::size_t i = 0; i < n; ++i) build_position_[i] = p.position[i].template cast<float>();
     force_rebuild_ = false;
@@ -1008,7 +1017,7 @@ class Engine {
       const double candidates = double(grain_list_.end(i) - grain_list_.begin(i)) +
                                 double(image_list_.end(i) - image_list_.begin(i)) +
                                 double(wall_list_.end(i) - wall_list_.begin(i)) +
-                                double(remote_list_.end(i) - remote_list_.begin(i));
+                                double(remote_end(i) - remote_begin(i));
       work[i] = 1.0 + candidates + touching_pair_cost * touching;  // 1: the row's own loads and stores
     }
     const auto bounds = balanced_blocks(work, threads);
@@ -1119,7 +1128,7 @@ class Engine {
     // Pairs with remote ghosts: the force on the owned grain only (the other part evaluates the
     // pair too, for its grain), and half the dissipation each.
     for (std::uint32_t i = begin; i < end; ++i) {
-      for (std::uint32_t e = remote_list_.begin(i); e < remote_list_.end(i); ++e) {
+      for (std::uint32_t e = remote_begin(i); e < remote_end(i); ++e) {
         const std::uint32_t r = remote_list_.partner[e];
         const VecD d = p.position[i] - remote_.position[r];
         const double r2 = d.squaredNorm();
@@ -1206,7 +1215,7 @@ class Engine {
   // Part of a decomposed scene: the other parts' grains near this one, and the candidate
   // contacts of owned grains with them (partner a remote ghost index). Empty for a whole scene.
   RemoteGhosts<D> remote_;
-  ContactList<D> remote_list_;
+  ContactList<D> remote_list_;  // no rows at all while there are no remote ghosts
   // Between prepare_rebuild and complete_rebuild: the histories saved and the grains reordered.
   HistoryCarry<D> carry_;
   bool rebuild_prepared_ = false;
