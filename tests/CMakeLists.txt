@@ -16,6 +16,17 @@ foreach(source IN LISTS BLASTGRAN_TEST_SOURCES)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600)
 endforeach()
 
+# The DEM over MPI ranks (-DBLASTGRAN_MPI=ON): two ranks' slabs against the same parts in one
+# process (tests/mpi/; its own main, which starts MPI).
+if(BLASTGRAN_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+  add_executable(test_dem_mpi_slabs mpi/test_dem_mpi_slabs.cpp)
+  target_link_libraries(test_dem_mpi_slabs PRIVATE blastgran::blastgran blastgran_warnings Catch2::Catch2 MPI::MPI_C)
+  add_test(NAME mpi:dem_slabs COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 2 $<TARGET_FILE:test_dem_mpi_slabs>)
+  set_tests_properties(mpi:dem_slabs PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endif()
+
 # Command-line tests of the driver (bad input corpus, end-to-end runs).
 if(TARGET blastgran_cli)
   file(GLOB BLASTGRAN_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)

@@ -11,18 +11,11 @@
 // on), quit (0 -> r: no more jobs). A stop reaches each worker process once, whether the rank
 // saw the signal itself (mpirun forwards SIGTERM and SIGINT to every rank) or heard of it.
 #include <blastgran/core/error.hpp>
+#include <blastgran/core/mpi.hpp>
 #include <blastgran/core/process.hpp>
 #include <blastgran/study/job_runner.hpp>
 
 #include <fmt/core.h>
-// The MPI C interface only (OpenMPI and MPICH otherwise pull in the removed C++ bindings).
-#ifndef OMPI_SKIP_MPICXX
-#define OMPI_SKIP_MPICXX 1
-#endif
-#ifndef MPICH_SKIP_MPICXX
-#define MPICH_SKIP_MPICXX 1
-#endif
-#include <mpi.h>
 #include <signal.h>
 
 #include <chrono>
