@@ -24,8 +24,13 @@
 #include <blastgran/dem/ghosts.hpp>
 #include <blastgran/dem/history_carry.hpp>
 #include <blastgran/dem/particle_set.hpp>
+#include <blastgran/dem/remote_ghosts.hpp>
 #include <blastgran/dem/symmetry.hpp>
 #include <blastgran/dem/wall.hpp>
+#if defined(BLASTGRAN_HAVE_MPI)  // needs <mpi.h> and an MPI library linked by the user
+#include <blastgran/core/mpi.hpp>
+#include <blastgran/dem/mpi_slabs.hpp>
+#endif
 
 #include <blastgran/fem/charge_material.hpp>
 #include <blastgran/fem/charge_model.hpp>
