@@ -22,8 +22,9 @@ if(BLASTGRAN_MPI)
   find_package(MPI REQUIRED COMPONENTS C)
   add_executable(test_dem_mpi_slabs mpi/test_dem_mpi_slabs.cpp)
   target_link_libraries(test_dem_mpi_slabs PRIVATE blastgran::blastgran blastgran_warnings Catch2::Catch2 MPI::MPI_C)
-  add_test(NAME mpi:dem_slabs COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 2 $<TARGET_FILE:test_dem_mpi_slabs>)
-  set_tests_properties(mpi:dem_slabs PROPERTIES TIMEOUT 600 ENVIRONMENT
+  add_test(NAME mpi:dem_slabs COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 2 $<TARGET_FILE:test_dem_mpi_slabs> [two])
+  add_test(NAME mpi:dem_slabs_three COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 3 $<TARGET_FILE:test_dem_mpi_slabs> [three])
+  set_tests_properties(mpi:dem_slabs mpi:dem_slabs_three PROPERTIES TIMEOUT 600 ENVIRONMENT
     "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 endif()
 

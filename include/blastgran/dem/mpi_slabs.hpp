@@ -16,7 +16,9 @@
 #include <blastgran/dem/remote_ghosts.hpp>
 
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <exception>
 #include <span>
 #include <type_traits>
 #include <utility>
@@ -26,11 +28,19 @@ namespace blastgran::dem {
 
 namespace wire {
 
-/// Values sent as their bytes: plain data without pointers (scalars, Eigen's fixed-size vectors,
-/// which hold their scalars inline, and records of them). The trivially-copyable trait is too
-/// strict for Eigen, whose types declare their copies.
+/// The types sent as their bytes (opt-in: no pointers or views): scalars, Eigen's fixed-size
+/// vectors (their scalars inline) and the carried contact histories. 2D entries carry 4 bytes of
+/// padding, sent as they are (harmless, though a memory checker will name them).
 template <class T>
-inline constexpr bool plain_data = std::is_standard_layout_v<T> && std::is_trivially_destructible_v<T>;
+struct plain : std::is_arithmetic<T> {};
+template <class S, int R>
+struct plain<Eigen::Matrix<S, R, 1>> : std::true_type {};
+template <>
+struct plain<HistoryCarry<2>::Entry> : std::true_type {};
+template <>
+struct plain<HistoryCarry<3>::Entry> : std::true_type {};
+template <class T>
+inline constexpr bool plain_data = plain<T>::value;
 
 /// Appends a vector of a trivially copyable type: its length (u64), then its bytes.
 template <class T>
@@ -39,6 +49,7 @@ void put(std::vector<char>& out, const std::vector<T>& values) {
   const std::uint64_t n = values.size();
   const auto* head = reinterpret_cast<const char*>(&n);
   out.insert(out.end(), head, head + sizeof n);
+  if (n == 0) return;
   const auto* body = static_cast<const char*>(static_cast<const void*>(values.data()));
   out.insert(out.end(), body, body + n * sizeof(T));
 }
@@ -54,7 +65,7 @@ void take(std::span<const char>& in, std::vector<T>& values) {
   in = in.subspan(sizeof n);
   require(n <= in.size() / sizeof(T), "mpi slabs: a message announces {} values in {} bytes", n, in.size());
   values.resize(n);
-  std::memcpy(static_cast<void*>(values.data()), in.data(), n * sizeof(T));
+  if (n > 0) std::memcpy(static_cast<void*>(values.data()), in.data(), n * sizeof(T));
   in = in.subspan(n * sizeof(T));
 }
 
@@ -103,9 +114,9 @@ class SlabChain {
 
   /// Rank r of `comm` owns the grains with edges_m[r] <= x < edges_m[r + 1] (edges rising, one
   /// more than the ranks; the outer ones may be infinite).
-  SlabChain(std::vector<double> edges_m, MPI_Comm comm = MPI_COMM_WORLD) : comm_(comm) {
-    MPI_Comm_rank(comm_, &rank_);
-    MPI_Comm_size(comm_, &ranks_);
+  SlabChain(std::vector<double> edges_m, MPI_Comm comm = MPI_COMM_WORLD) {
+    MPI_Comm_rank(comm, &rank_);
+    MPI_Comm_size(comm, &ranks_);
     require(edges_m.size() == std::size_t(ranks_) + 1,
             "mpi slabs: {} slab edges for {} ranks (one more needed)", edges_m.size(), ranks_);
     for (std::size_t k = 0; k + 1 < edges_m.size(); ++k)
@@ -113,30 +124,39 @@ class SlabChain {
               edges_m[k + 1]);
     lo_m_ = edges_m[std::size_t(rank_)];
     hi_m_ = edges_m[std::size_t(rank_) + 1];
+    MPI_Comm_dup(comm, &comm_);  // its own messages: no other listener on `comm` sees them
     left_ = rank_ > 0 ? rank_ - 1 : MPI_PROC_NULL;
     right_ = rank_ + 1 < ranks_ ? rank_ + 1 : MPI_PROC_NULL;
   }
 
+  ~SlabChain() { MPI_Comm_free(&comm_); }
+  SlabChain(const SlabChain&) = delete;
+  SlabChain& operator=(const SlabChain&) = delete;
+
   /// The first exchange, after the engine's construction (its own first lists): migrants, halos,
   /// lists and forces with the ghosts.
   void start(Engine<D>& part) {
-    part.prepare_rebuild();
-    migrate_and_exchange_halos(part);
-    part.complete_rebuild();
-    part.refresh_forces();
+    together([&] {
+      part.prepare_rebuild();
+      migrate_and_exchange_halos(part);
+      part.complete_rebuild();
+      part.refresh_forces();
+    });
   }
 
   /// One step of this rank's part, in step with the other ranks.
   void step(Engine<D>& part) {
-    int rebuild = part.begin_step() ? 1 : 0;
-    MPI_Allreduce(MPI_IN_PLACE, &rebuild, 1, MPI_INT, MPI_LOR, comm_);
-    if (rebuild) {
-      part.prepare_rebuild();
-      migrate_and_exchange_halos(part);
-    } else {
-      exchange_halo_state(part);
-    }
-    part.end_step(rebuild != 0);
+    together([&] {
+      int rebuild = part.begin_step() ? 1 : 0;
+      MPI_Allreduce(MPI_IN_PLACE, &rebuild, 1, MPI_INT, MPI_LOR, comm_);
+      if (rebuild) {
+        part.prepare_rebuild();
+        migrate_and_exchange_halos(part);
+      } else {
+        exchange_halo_state(part);
+      }
+      part.end_step(rebuild != 0);
+    });
   }
 
   int rank() const { return rank_; }
@@ -146,6 +166,19 @@ class SlabChain {
   std::uint64_t grains_sent() const { return grains_sent_; }
 
  private:
+  /// Runs a phase; an error on one rank would leave its neighbours waiting for it forever, so
+  /// it ends every rank (MPI_Abort) after its one line.
+  template <class Phase>
+  void together(Phase&& phase) {
+    try {
+      phase();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "blastgran: rank %d of %d: %s\n", rank_, ranks_, e.what());
+      std::fflush(stderr);
+      MPI_Abort(comm_, 2);
+    }
+  }
+
   /// Sends `to_left` and `to_right` to the neighbours and returns what they sent back (empty at
   /// the chain's ends): lengths first, then the bytes, each with MPI_Sendrecv.
   std::pair<std::vector<char>, std::vector<char>> exchange(const std::vector<char>& to_left,
@@ -158,12 +191,15 @@ class SlabChain {
 
   void shift(const std::vector<char>& out, int to, std::vector<char>& in, int from) {
     std::uint64_t out_n = to == MPI_PROC_NULL ? 0 : out.size(), in_n = 0;
+    require(out_n <= max_message_bytes,
+            "mpi slabs: a message of {} bytes for rank {}, above the {} a rank reads", out_n, to,
+            max_message_bytes);
     MPI_Sendrecv(&out_n, 1, MPI_UINT64_T, to, 0, &in_n, 1, MPI_UINT64_T, from, 0, comm_, MPI_STATUS_IGNORE);
     require(in_n <= max_message_bytes,
             "mpi slabs: rank {} announces a message of {} bytes, above the {} read", from, in_n,
             max_message_bytes);
     in.resize(in_n);
-    MPI_Sendrecv(out.data(), int(out_n), MPI_CHAR, to, 1, in.data(), int(in_n), MPI_CHAR, from, 1, comm_,
+    MPI_Sendrecv(out.data(), int(out_n), MPI_BYTE, to, 1, in.data(), int(in_n), MPI_BYTE, from, 1, comm_,
                  MPI_STATUS_IGNORE);
     bytes_sent_ += out_n + (to == MPI_PROC_NULL ? 0 : sizeof out_n);
   }
@@ -183,10 +219,23 @@ class SlabChain {
       if (left_ != MPI_PROC_NULL) part.immigrate(migrants_from_bytes<D>(from_left));
       if (right_ != MPI_PROC_NULL) part.immigrate(migrants_from_bytes<D>(from_right));
     }
+    for (std::size_t i = 0; i < part.particles().size(); ++i) {  // a grain that skipped a slab
+      const double x = part.particles().position[i][0];
+      require(x >= lo_m_ && x < hi_m_,
+              "mpi slabs: grain {} at x = {:.6g} m lies outside rank {}'s slab [{:.6g}, {:.6g}) m "
+              "after migration: it crossed more than a neighbour's slab",
+              part.particles().id[i], x, rank_, lo_m_, hi_m_);
+    }
     // The halo's depth: the largest pair's contact distance over the scene, plus the skin.
     double r_max = part.particles().max_radius();
     MPI_Allreduce(MPI_IN_PLACE, &r_max, 1, MPI_DOUBLE, MPI_MAX, comm_);
     const double reach = 2.0 * r_max + part.skin_m();
+    // A halo reaches one neighbour: a slab between two must be at least that deep, or a grain of
+    // the one before would meet a grain of the one after.
+    require(left_ == MPI_PROC_NULL || right_ == MPI_PROC_NULL || hi_m_ - lo_m_ >= reach,
+            "mpi slabs: rank {}'s slab is {:.4g} m deep, below the halo's {:.4g} m (2 r_max + skin): use "
+            "fewer ranks",
+            rank_, hi_m_ - lo_m_, reach);
     halo_left_.clear(), halo_right_.clear();
     if (left_ != MPI_PROC_NULL)
       halo_left_ = select_halo<D>(part.particles(), reach, [this](const VecD& x) { return x[0] - lo_m_; });
@@ -210,9 +259,9 @@ class SlabChain {
     };
     const auto [from_left, from_right] = exchange(state(halo_left_), state(halo_right_));
     std::vector<VecD> all_x, all_v;
-    for (const auto* bytes : {&from_left, &from_right}) {  // in the order set_remote_ghosts had them
-      std::span<const char> in(*bytes);
-      if (in.empty()) continue;
+    for (const int side : {0, 1}) {  // in the order set_remote_ghosts had them
+      if ((side == 0 ? left_ : right_) == MPI_PROC_NULL) continue;
+      std::span<const char> in(side == 0 ? from_left : from_right);
       wire::take(in, x), wire::take(in, v);
       require(in.empty(), "mpi slabs: {} bytes after a halo state", in.size());
       all_x.insert(all_x.end(), x.begin(), x.end());
