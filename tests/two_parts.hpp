@@ -8,6 +8,7 @@
 #include <blastgran/dem/remote_ghosts.hpp>
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 namespace blastgran::test {
@@ -28,14 +29,15 @@ std::vector<Wall<D>> box_walls(double side_m, bool open_along_x = false) {
   return walls;
 }
 
-/// The grains of `all` on one side of x = cut_m (below it when `lower`), with their ids.
+/// The grains of `all` with lo_m <= x < hi_m, with their ids and inverse masses to the bit
+/// (1 / (1 / m) may round).
 template <int D>
-ParticleSet<D> subset(const ParticleSet<D>& all, bool lower, double cut_m) {
+ParticleSet<D> slab(const ParticleSet<D>& all, double lo_m, double hi_m) {
   ParticleSet<D> part;
   for (std::size_t i = 0; i < all.size(); ++i)
-    if ((all.position[i][0] < cut_m) == lower) {
+    if (all.position[i][0] >= lo_m && all.position[i][0] < hi_m) {
       part.add(all.position[i], all.velocity[i], all.radius[i], all.mass(i), all.id[i]);
-      part.inv_mass.back() = all.inv_mass[i];  // the very bits (1 / (1 / m) may round)
+      part.inv_mass.back() = all.inv_mass[i];
     }
   return part;
 }
@@ -89,8 +91,9 @@ struct TwoParts {
   std::size_t migrated = 0;                           // grains that changed part so far
 
   Engine<D> part(bool is_lower) const {
-    return Engine<D>(subset(grains, is_lower, cut_m), paper_law<D>(0.2, 0.5), part_settings,
-                     Symmetry<D>::none(), box_walls<D>(side_m, box.flowing()));
+    const double inf = std::numeric_limits<double>::infinity();
+    return Engine<D>(is_lower ? slab(grains, -inf, cut_m) : slab(grains, cut_m, inf), paper_law<D>(0.2, 0.5),
+                     part_settings, Symmetry<D>::none(), box_walls<D>(side_m, box.flowing()));
   }
   double reach() const {
     return 2.0 * std::max(lower.particles().max_radius(), upper.particles().max_radius()) + settings.skin_m;

@@ -3,7 +3,7 @@
 // rank as a whole scene (Engine::step) or cut into one slab per rank at equal grain counts.
 // Prints ns per particle-step, the halo and the bytes a step each rank sends. Run it as
 // `mpirun -np 1|2 mpi_slabs [n] [steps]` (benchmarks/mpi_slabs/run.sh interleaves both).
-#include "../../tests/dem_fixtures.hpp"
+#include "../../tests/two_parts.hpp"
 
 #include <blastgran/dem/mpi_slabs.hpp>
 
@@ -20,15 +20,6 @@ using namespace blastgran;
 using namespace blastgran::dem;
 
 namespace {
-
-std::vector<Wall<3>> walls_of_cube(double side_m) {
-  std::vector<Wall<3>> walls;
-  for (int d = 0; d < 3; ++d) {
-    walls.emplace_back(Vec<3>::Zero(), Vec<3>::Unit(d));
-    walls.emplace_back(side_m * Vec<3>::Unit(d), -Vec<3>::Unit(d));
-  }
-  return walls;
-}
 
 int positive(const char* text, const char* what) {
   const long value = std::strtol(text, nullptr, 10);
@@ -53,7 +44,7 @@ int main(int argc, char** argv) {
     settings.skin_m = 0.1 * radius_m;
     settings.threads = 1;
     const auto law = test::paper_law<3>(0.2, 0.5);
-    settings.dt_s = Engine<3>(grains, law, settings, Symmetry<3>::none(), walls_of_cube(side_m)).dt();
+    settings.dt_s = Engine<3>(grains, law, settings, Symmetry<3>::none(), test::box_walls<3>(side_m)).dt();
     settings.id_count = std::int64_t(grains.size());
     // Slab edges at equal grain counts along x.
     std::vector<double> x;
@@ -62,14 +53,8 @@ int main(int argc, char** argv) {
     std::vector<double> edges{-std::numeric_limits<double>::infinity()};
     for (int r = 1; r < ranks; ++r) edges.push_back(x[x.size() * std::size_t(r) / std::size_t(ranks)]);
     edges.push_back(std::numeric_limits<double>::infinity());
-    ParticleSet<3> mine;
-    for (std::size_t i = 0; i < grains.size(); ++i)
-      if (grains.position[i][0] >= edges[std::size_t(rank)] &&
-          grains.position[i][0] < edges[std::size_t(rank) + 1]) {
-        mine.add(grains.position[i], grains.velocity[i], grains.radius[i], grains.mass(i), grains.id[i]);
-        mine.inv_mass.back() = grains.inv_mass[i];
-      }
-    Engine<3> part(mine, law, settings, Symmetry<3>::none(), walls_of_cube(side_m));
+    Engine<3> part(test::slab(grains, edges[std::size_t(rank)], edges[std::size_t(rank) + 1]), law, settings,
+                   Symmetry<3>::none(), test::box_walls<3>(side_m));
     SlabChain<3> chain(edges);
     if (ranks > 1) chain.start(part);
     const auto advance = [&] { ranks > 1 ? chain.step(part) : part.step(); };

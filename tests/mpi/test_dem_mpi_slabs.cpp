@@ -93,14 +93,9 @@ TEMPLATE_TEST_CASE_SIG("three ranks' slabs step as the whole scene", "[three]", 
   const double s = local.spacing_m, inf = std::numeric_limits<double>::infinity();
   // Cuts through planes of grains (centres at (k + 1/2) s), so that grains cross them.
   const std::vector<double> edges{-inf, (local.n_side / 3 + 0.5) * s, (2 * local.n_side / 3 + 0.5) * s, inf};
-  ParticleSet<D> slab;
   const auto& g = local.grains;
-  for (std::size_t i = 0; i < g.size(); ++i)
-    if (g.position[i][0] >= edges[std::size_t(rank)] && g.position[i][0] < edges[std::size_t(rank) + 1]) {
-      slab.add(g.position[i], g.velocity[i], g.radius[i], g.mass(i), g.id[i]);
-      slab.inv_mass.back() = g.inv_mass[i];
-    }
-  Engine<D> mine(slab, test::paper_law<D>(0.2, 0.5), local.part_settings, Symmetry<D>::none(),
+  Engine<D> mine(test::slab(g, edges[std::size_t(rank)], edges[std::size_t(rank) + 1]),
+                 test::paper_law<D>(0.2, 0.5), local.part_settings, Symmetry<D>::none(),
                  test::box_walls<D>(local.side_m, true));
   SlabChain<D> chain(edges);
   chain.start(mine);

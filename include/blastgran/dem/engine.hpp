@@ -1126,9 +1126,11 @@ class Engine {
       }
     }
     // Pairs with remote ghosts: the force on the owned grain only (the other part evaluates the
-    // pair too, for its grain), and half the dissipation each.
-    for (std::uint32_t i = begin; i < end; ++i) {
-      for (std::uint32_t e = remote_begin(i); e < remote_end(i); ++e) {
+    // pair too, for its grain), and half the dissipation each. A whole scene has no remote rows and
+    // skips the pass.
+    const bool remote_rows = !remote_list_.start.empty();
+    for (std::uint32_t i = begin; remote_rows && i < end; ++i) {
+      for (std::uint32_t e = remote_list_.begin(i); e < remote_list_.end(i); ++e) {
         const std::uint32_t r = remote_list_.partner[e];
         const VecD d = p.position[i] - remote_.position[r];
         const double r2 = d.squaredNorm();
